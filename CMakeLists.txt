@@ -1,0 +1,111 @@
+cmake_minimum_required(VERSION 3.18)
+project(graspkit VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Grasp planning on triangle meshes: mass properties, plane splitting, wrench-space quality, hands")
+
+set(GRASPKIT_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(GRASPKIT_TOP_LEVEL ON)
+endif()
+option(GRASPKIT_BUILD_CLI "Build the graspkit command-line tool" ON)
+option(GRASPKIT_BUILD_TESTS "Build the GoogleTest suites" ${GRASPKIT_TOP_LEVEL})
+option(GRASPKIT_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ${GRASPKIT_TOP_LEVEL})
+option(GRASPKIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+find_program(GRASPKIT_CCACHE ccache)
+if(GRASPKIT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${GRASPKIT_CCACHE})
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(assimp REQUIRED)
+
+# Headers include each other relatively, so the installed tree (include/graspkit/...) and the source tree agree;
+# in the build tree <graspkit/...> resolves through a link to the source root, exactly as a consumer sees it.
+set(GRASPKIT_BUILD_INCLUDE ${PROJECT_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${GRASPKIT_BUILD_INCLUDE})
+if(NOT EXISTS ${GRASPKIT_BUILD_INCLUDE}/graspkit)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR} ${GRASPKIT_BUILD_INCLUDE}/graspkit SYMBOLIC)
+endif()
+
+set(GRASPKIT_PUBLIC_HEADERS
+  graspkit.h
+  common/error.h
+  geometry/triangle_mesh.h
+  geometry/mass_properties.h
+  geometry/mesh_validity.h
+  geometry/mesh_repair.h
+  io/units.h
+  io/mesh_reader.h
+  io/mesh_writer.h
+)
+set(GRASPKIT_SOURCES
+  geometry/triangle_mesh.cpp
+  geometry/detail/cgal_kernel.cpp
+  geometry/detail/mesh_topology.cpp
+  geometry/mass_properties.cpp
+  geometry/mesh_validity.cpp
+  geometry/self_intersections.cpp
+  geometry/mesh_repair.cpp
+  io/units.cpp
+  io/mesh_reader.cpp
+  io/native_readers.cpp
+  io/assimp_reader.cpp
+  io/mesh_writer.cpp
+)
+
+add_library(graspkit ${GRASPKIT_SOURCES})
+add_library(graspkit::graspkit ALIAS graspkit)
+target_include_directories(graspkit PUBLIC
+  $<BUILD_INTERFACE:${GRASPKIT_BUILD_INCLUDE}>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(graspkit
+  PUBLIC Eigen3::Eigen
+  PRIVATE CGAL::CGAL assimp::assimp)
+target_compile_options(graspkit PRIVATE -Wall -Wextra -Wno-unused-parameter)
+set_target_properties(graspkit PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+if(GRASPKIT_SANITIZE)
+  # Applied to every target below: library, CLI, tests.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+  target_compile_options(graspkit PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                          -fno-sanitize-recover=undefined)
+  target_link_options(graspkit PUBLIC -fsanitize=address,undefined)
+endif()
+
+if(GRASPKIT_BUILD_CLI)
+  add_subdirectory(cli)
+endif()
+if(GRASPKIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GRASPKIT_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# --- installation and the CMake package config -----------------------------------------------------------------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS graspkit EXPORT graspkitTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+foreach(header ${GRASPKIT_PUBLIC_HEADERS})
+  get_filename_component(dir ${header} DIRECTORY)
+  install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/graspkit/${dir})
+endforeach()
+install(EXPORT graspkitTargets NAMESPACE graspkit:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspkit)
+configure_package_config_file(cmake/graspkitConfig.cmake.in ${PROJECT_BINARY_DIR}/graspkitConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspkit)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/graspkitConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/graspkitConfig.cmake ${PROJECT_BINARY_DIR}/graspkitConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspkit)

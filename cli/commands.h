@@ -1,0 +1,11 @@
+// The subcommands of `graspkit`, one file each. The CLI is a thin driver: it reads, calls the library, prints.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace graspkit::cli {
+
+void add_inspect_command(CLI::App& app);
+void add_repair_command(CLI::App& app);
+
+}  // namespace graspkit::cli

@@ -1,0 +1,31 @@
+#include "commands.h"
+
+#include <graspkit/common/error.h>
+
+#include <cstdio>
+#include <exception>
+#include <new>
+
+int main(int argc, char** argv) {
+  CLI::App app{"graspkit: grasp planning and mesh preprocessing on triangle meshes (metres, SPEC conventions)"};
+  app.set_version_flag("--version", std::string("graspkit ") + GRASPKIT_VERSION);
+  app.require_subcommand(1);
+  graspkit::cli::add_inspect_command(app);
+  graspkit::cli::add_repair_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const graspkit::Error& e) {
+    // Bad input: the message names the file and the problem.
+    std::fprintf(stderr, "graspkit: error: %s\n", e.what());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "graspkit: error: out of memory\n");
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "graspkit: internal error: %s\n", e.what());
+    return 3;
+  }
+  return 0;
+}

@@ -1,0 +1,33 @@
+// The figures of `graspkit inspect` (SPEC §7), shared by every command that reports on a mesh.
+#pragma once
+
+#include <graspkit/geometry/mesh_validity.h>
+#include <graspkit/geometry/triangle_mesh.h>
+#include <graspkit/io/mesh_reader.h>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace graspkit::cli {
+
+/// Validity, mass properties and principal axes of a mesh as the JSON object of `inspect`. Mass properties are
+/// given only for closed meshes (null otherwise); `warnings` says when they need care.
+nlohmann::json mesh_report(const geometry::TriangleMesh& mesh);
+
+/// The same, for people: a few aligned lines.
+std::string format_mesh_report(const nlohmann::json& report);
+
+/// Options every command that reads a mesh shares.
+struct MeshInput {
+  std::string path;
+  std::string units = "m";
+  io::LoadedMesh load() const;
+};
+void add_mesh_input(CLI::App& command, MeshInput& input, const std::string& what = "mesh file");
+
+/// Prints `result` as JSON (`json`) or through `text`.
+void print_result(const nlohmann::json& result, bool json, const std::string& text);
+
+}  // namespace graspkit::cli

@@ -1,0 +1,154 @@
+#include "mesh_repair.h"
+
+#include "detail/cgal_kernel.h"
+
+#include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
+#include <CGAL/Polygon_mesh_processing/stitch_borders.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
+
+#include <algorithm>
+#include <iterator>
+#include <map>
+
+namespace graspkit::geometry {
+namespace PMP = CGAL::Polygon_mesh_processing;
+using detail::SurfaceMesh;
+
+namespace {
+
+// Triangles on the same three vertices: a pair of opposite orientations is a fin of no volume (a scan's fold
+// where two vertices coincide), so both go; of the same orientation, one stays.
+void drop_collapsed_and_duplicate_faces(TriangleMesh& mesh, RepairReport& report) {
+  struct Group {
+    std::size_t first;  // index into kept
+    int balance;        // copies in the first one's orientation minus copies in the opposite one
+  };
+  std::map<Triangle, Group> groups;  // by sorted vertex triple
+  std::vector<Triangle> kept;
+  kept.reserve(mesh.triangles.size());
+  for (const Triangle& t : mesh.triangles) {
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+      ++report.collapsed_faces_removed;
+      continue;
+    }
+    Triangle key = t;
+    std::sort(key.begin(), key.end());
+    const auto [it, inserted] = groups.try_emplace(key, Group{kept.size(), 1});
+    if (inserted) {
+      kept.push_back(t);
+      continue;
+    }
+    const Triangle& first = kept[it->second.first];
+    const bool same = (t[0] == first[0] && t[1] == first[1]) || (t[0] == first[1] && t[1] == first[2]) ||
+                      (t[0] == first[2] && t[1] == first[0]);
+    it->second.balance += same ? 1 : -1;
+  }
+  std::vector<Triangle> out;
+  out.reserve(kept.size());
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    Triangle key = kept[i];
+    std::sort(key.begin(), key.end());
+    const int balance = groups.at(key).balance;
+    if (balance > 0) {
+      out.push_back(kept[i]);
+    } else if (balance < 0) {
+      out.push_back({kept[i][0], kept[i][2], kept[i][1]});
+    }
+  }
+  report.duplicate_faces_removed = mesh.triangles.size() - report.collapsed_faces_removed - out.size();
+  mesh.triangles = std::move(out);
+}
+
+// The soup made an oriented manifold surface: points are copied where fans meet only at a vertex or where
+// more than two triangles share an edge.
+SurfaceMesh soup_to_surface(const TriangleMesh& mesh, RepairReport& report) {
+  std::vector<detail::Point> points;
+  points.reserve(mesh.vertices.size());
+  for (const Vec3& p : mesh.vertices) points.push_back(detail::to_point(p));
+  std::vector<std::array<std::size_t, 3>> polygons;
+  polygons.reserve(mesh.triangles.size());
+  for (const Triangle& t : mesh.triangles) polygons.push_back({std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])});
+  const std::size_t before = points.size();
+  PMP::orient_polygon_soup(points, polygons);
+  report.non_manifold_vertices_split = points.size() - before;
+  SurfaceMesh sm;
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, sm);
+  return sm;
+}
+
+std::size_t count_degenerate_faces(const SurfaceMesh& sm) {
+  return std::size_t(std::count_if(sm.faces().begin(), sm.faces().end(),
+                                   [&](auto f) { return PMP::is_degenerate_triangle_face(f, sm); }));
+}
+
+void fill_small_holes(SurfaceMesh& sm, std::size_t max_edges, RepairReport& report) {
+  std::vector<SurfaceMesh::Halfedge_index> cycles;
+  PMP::extract_boundary_cycles(sm, std::back_inserter(cycles));
+  for (auto h : cycles) {
+    std::size_t length = 0;
+    for (auto g : CGAL::halfedges_around_face(h, sm)) {
+      (void)g;
+      ++length;
+    }
+    if (length > max_edges) {
+      ++report.holes_left;
+      continue;
+    }
+    std::vector<SurfaceMesh::Face_index> added;
+    PMP::triangulate_hole(sm, h, std::back_inserter(added));
+    ++(added.empty() ? report.holes_left : report.holes_filled);
+  }
+}
+
+std::array<std::uint32_t, 3> face_vertices(const SurfaceMesh& sm, SurfaceMesh::Face_index f) {
+  const auto h = sm.halfedge(f);
+  return {sm.source(h).idx(), sm.target(h).idx(), sm.target(sm.next(h)).idx()};
+}
+
+bool same_cyclic_order(const std::array<std::uint32_t, 3>& a, const std::array<std::uint32_t, 3>& b) {
+  for (int shift = 0; shift < 3; ++shift)
+    if (a[0] == b[shift] && a[1] == b[(shift + 1) % 3]) return true;
+  return false;
+}
+
+}  // namespace
+
+TriangleMesh repair_mesh(TriangleMesh mesh, const RepairOptions& options, RepairReport& report) {
+  report = RepairReport{};
+  report.welded_vertices = weld_by_position(mesh);
+  drop_collapsed_and_duplicate_faces(mesh, report);
+  report.unused_vertices_removed = remove_unused_vertices(mesh);
+  if (mesh.triangles.empty()) return mesh;
+
+  SurfaceMesh sm = soup_to_surface(mesh, report);
+  report.border_edges_stitched = PMP::stitch_borders(sm);
+
+  const std::size_t degenerate_before = count_degenerate_faces(sm);
+  PMP::remove_degenerate_faces(sm);
+  sm.collect_garbage();
+  const std::size_t degenerate_after = count_degenerate_faces(sm);
+  report.degenerate_faces_removed = degenerate_before - std::min(degenerate_before, degenerate_after);
+
+  if (options.max_hole_edges > 0) fill_small_holes(sm, options.max_hole_edges, report);
+
+  if (CGAL::is_closed(sm)) {
+    std::vector<std::array<std::uint32_t, 3>> before;
+    for (auto f : sm.faces()) before.push_back(face_vertices(sm, f));
+    PMP::orient_to_bound_a_volume(sm);
+    std::size_t i = 0;
+    for (auto f : sm.faces()) report.reoriented |= !same_cyclic_order(before[i++], face_vertices(sm, f));
+  }
+  if (options.keep_largest_component) {
+    report.components_removed = PMP::keep_largest_connected_components(sm, 1);
+    sm.collect_garbage();
+  }
+  return detail::from_surface_mesh(sm);
+}
+
+}  // namespace graspkit::geometry

@@ -1,0 +1,39 @@
+// Mesh preprocessing: from a scanned or exported triangle soup to a closed, manifold, outward surface that the
+// volume integrals and the plane split can trust. Built on CGAL's Polygon_mesh_processing repair functions.
+#pragma once
+
+#include "triangle_mesh.h"
+
+#include <cstddef>
+
+namespace graspkit::geometry {
+
+struct RepairOptions {
+  std::size_t max_hole_edges = 200;      // holes bounded by at most this many edges are filled; 0 fills none
+  bool keep_largest_component = false;   // drop every connected component but the one of most triangles
+};
+
+/// What repair_mesh changed, step by step, in the order the steps run.
+struct RepairReport {
+  std::size_t welded_vertices = 0;              // merged with a vertex at exactly the same position
+  std::size_t collapsed_faces_removed = 0;      // triangles with a repeated vertex (after welding)
+  std::size_t duplicate_faces_removed = 0;      // on the same three vertices as another (see repair_mesh)
+  std::size_t unused_vertices_removed = 0;
+  std::size_t non_manifold_vertices_split = 0;  // vertex copies made to separate fans meeting at a point or edge
+  std::size_t border_edges_stitched = 0;        // pairs of border edges at the same position, joined
+  std::size_t degenerate_faces_removed = 0;     // zero-area triangles, removed by edge collapses and flips
+  std::size_t holes_filled = 0;
+  std::size_t holes_left = 0;                   // larger than max_hole_edges
+  bool reoriented = false;                      // some component was turned to bound a volume
+  std::size_t components_removed = 0;
+};
+
+/// Runs, in order: weld by position; drop triangles with a repeated vertex; of triangles on the same three
+/// vertices keep one, or none where as many face each way (a zero-volume fin left by coincident vertices); orient the
+/// soup and split non-manifold vertices and edges (PMP::orient_polygon_soup); stitch borders; remove zero-area
+/// triangles (PMP::remove_degenerate_faces); fill small holes (PMP::triangulate_hole); when closed, orient every
+/// component to bound a volume (PMP::orient_to_bound_a_volume); optionally keep the largest component.
+/// Vertices keep their exact positions (hole filling adds no vertices), so a closed input keeps its volume.
+TriangleMesh repair_mesh(TriangleMesh mesh, const RepairOptions& options, RepairReport& report);
+
+}  // namespace graspkit::geometry

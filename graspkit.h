@@ -1,0 +1,11 @@
+// graspkit: one include for the whole library. Data flows io -> geometry -> decomposition -> grasp.
+#pragma once
+
+#include "common/error.h"
+#include "geometry/mass_properties.h"
+#include "geometry/mesh_repair.h"
+#include "geometry/mesh_validity.h"
+#include "geometry/triangle_mesh.h"
+#include "io/mesh_reader.h"
+#include "io/mesh_writer.h"
+#include "io/units.h"

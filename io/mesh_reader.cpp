@@ -1,0 +1,96 @@
+#include "mesh_reader.h"
+
+#include "../common/error.h"
+#include "detail/native_readers.h"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <sys/stat.h>
+
+namespace graspkit::io {
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  const std::size_t dot = path.find_last_of('.');
+  const std::size_t slash = path.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string ext = path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+bool is_native(const std::string& format) {
+  return format == "obj" || format == "off" || format == "ply" || format == "stl";
+}
+
+detail::RawMesh parse_native(std::string_view bytes, const std::string& format) {
+  if (format == "obj") return detail::read_obj(bytes);
+  if (format == "off") return detail::read_off(bytes);
+  if (format == "ply") return detail::read_ply(bytes);
+  return detail::read_stl(bytes);
+}
+
+// Checks the raw data and turns it into the toolkit's mesh: indices in range, coordinates finite, units
+// applied, vertices welded.
+LoadedMesh finish(detail::RawMesh raw, const std::string& format, const ReadOptions& options) {
+  if (raw.vertices.empty()) throw Error("no vertices");
+  if (raw.triangles.empty())
+    throw Error("no faces (" + std::to_string(raw.vertices.size()) + " vertices without faces)");
+  if (raw.vertices.size() > std::size_t(INT32_MAX)) throw Error("more vertices than graspkit indexes");
+  for (std::size_t i = 0; i < raw.vertices.size(); ++i)
+    if (!raw.vertices[i].allFinite()) throw Error("vertex " + std::to_string(i + 1) + " has a non-finite coordinate");
+  LoadedMesh out;
+  out.format = format;
+  out.single_precision = raw.single_precision;
+  out.file_vertices = raw.vertices.size();
+  geometry::TriangleMesh& mesh = out.mesh;
+  mesh.triangles.reserve(raw.triangles.size());
+  const long long n = (long long)raw.vertices.size();
+  for (std::size_t f = 0; f < raw.triangles.size(); ++f) {
+    geometry::Triangle t;
+    for (int k = 0; k < 3; ++k) {
+      const long long i = raw.triangles[f][k];
+      if (i < 0 || i >= n)
+        throw Error("face " + std::to_string(f + 1) + " refers to vertex " + std::to_string(i + 1) +
+                    " of " + std::to_string(n));
+      t[k] = std::int32_t(i);
+    }
+    mesh.triangles.push_back(t);
+  }
+  mesh.vertices = std::move(raw.vertices);
+  const double scale = metres_per_unit(options.units);
+  if (scale != 1.0)
+    for (geometry::Vec3& v : mesh.vertices) v *= scale;
+  if (options.weld) out.welded_vertices = geometry::weld_by_position(mesh);
+  return out;
+}
+
+}  // namespace
+
+LoadedMesh parse_mesh(std::string_view bytes, const std::string& format, const ReadOptions& options) {
+  if (!is_native(format)) throw Error("no in-memory reader for format '" + format + "'");
+  return finish(parse_native(bytes, format), format, options);
+}
+
+LoadedMesh read_mesh(const std::string& path, const ReadOptions& options) {
+  try {
+    struct stat info;
+    if (stat(path.c_str(), &info) != 0) throw Error("no such file");
+    if (S_ISDIR(info.st_mode)) throw Error("is a directory");
+    const std::string format = lower_extension(path);
+    if (!is_native(format)) return finish(detail::read_with_assimp(path), "assimp:" + format, options);
+    std::ifstream file(path, std::ios::binary);
+    if (!file) throw Error("cannot open for reading");
+    std::string bytes(std::size_t(info.st_size), '\0');
+    if (!file.read(bytes.data(), std::streamsize(bytes.size()))) throw Error("read error");
+    if (bytes.empty()) throw Error("empty file");
+    return finish(parse_native(bytes, format), format, options);
+  } catch (const Error& e) {
+    throw Error(path + ": " + e.what());
+  } catch (const std::bad_alloc&) {
+    throw Error(path + ": out of memory while reading");
+  }
+}
+
+}  // namespace graspkit::io
