@@ -1,1 +1,12 @@
+find_package(benchmark REQUIRED)
 
+# Each binary compares graspkit with a baseline run in the same process (the machines are noisy).
+function(graspkit_benchmark name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE graspkit_test_support benchmark::benchmark benchmark::benchmark_main)
+endfunction()
+
+if(TARGET graspkit_test_support)
+  graspkit_benchmark(bench_mass_properties mass_properties_bench.cpp)
+  graspkit_benchmark(bench_mesh_io mesh_io_bench.cpp)
+endif()

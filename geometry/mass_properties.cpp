@@ -59,7 +59,8 @@ Vec3 world_axis_in_plane(const Vec3& normal) {
 MassProperties mass_properties(const TriangleMesh& mesh) {
   MassProperties out;
   if (mesh.triangles.empty()) return out;
-  const Vec3 r = bounding_box(mesh).center();
+  // Any point near the mesh serves as the reference; a vertex costs nothing to find.
+  const Vec3 r = mesh.vertices[mesh.triangles.front()[0]];
   constexpr std::size_t kBlock = 1024;
   Sums total;
   const Triangle* t = mesh.triangles.data();

@@ -18,9 +18,9 @@ struct MassProperties {
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about the centre of mass, m^5 (times density)
 };
 
-/// Integrates about the centre of the bounding box rather than the origin: a mesh 1 km away keeps the
-/// precision it has at the origin (coordinates near the reference subtract exactly). Partial sums are blocked
-/// so that rounding grows with the number of blocks, not of triangles.
+/// Integrates about a vertex of the mesh rather than the origin: a mesh 1 km away keeps the precision it has at
+/// the origin (coordinates near the reference subtract exactly). Partial sums are blocked so that rounding
+/// grows with the number of blocks, not of triangles.
 MassProperties mass_properties(const TriangleMesh& mesh);
 
 /// Principal moments (ascending) and axes (column i is the axis of moment i) of an inertia tensor, forming a

@@ -12,10 +12,13 @@ namespace {
 
 bool has_repeated_index(const Triangle& t) { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; }
 
-// CGAL's exact test is the arbiter of "bounds a volume": it accounts for nested shells (cavities). It needs a
-// closed, manifold, oriented surface without self-intersections.
+// CGAL's exact tests are the arbiters: the components nest consistently (a cavity faces inward) and the
+// outermost faces outward (does_bound_a_volume alone also accepts an inside-out surface, bounding the space
+// outside it). They need a closed, manifold, oriented surface without self-intersections.
 bool bounds_positive_volume(const TriangleMesh& mesh) {
-  return CGAL::Polygon_mesh_processing::does_bound_a_volume(detail::to_surface_mesh(mesh));
+  const detail::SurfaceMesh sm = detail::to_surface_mesh(mesh);
+  return CGAL::Polygon_mesh_processing::is_outward_oriented(sm) &&
+         CGAL::Polygon_mesh_processing::does_bound_a_volume(sm);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <memory>
 #include <sys/stat.h>
 
 namespace graspkit::io {
@@ -80,12 +81,13 @@ LoadedMesh read_mesh(const std::string& path, const ReadOptions& options) {
     if (S_ISDIR(info.st_mode)) throw Error("is a directory");
     const std::string format = lower_extension(path);
     if (!is_native(format)) return finish(detail::read_with_assimp(path), "assimp:" + format, options);
+    if (info.st_size == 0) throw Error("empty file");
     std::ifstream file(path, std::ios::binary);
     if (!file) throw Error("cannot open for reading");
-    std::string bytes(std::size_t(info.st_size), '\0');
-    if (!file.read(bytes.data(), std::streamsize(bytes.size()))) throw Error("read error");
-    if (bytes.empty()) throw Error("empty file");
-    return finish(parse_native(bytes, format), format, options);
+    const std::size_t size = std::size_t(info.st_size);
+    std::unique_ptr<char[]> bytes(new char[size]);  // not zeroed: the read fills it
+    if (!file.read(bytes.get(), std::streamsize(size))) throw Error("read error");
+    return finish(parse_native(std::string_view(bytes.get(), size), format), format, options);
   } catch (const Error& e) {
     throw Error(path + ": " + e.what());
   } catch (const std::bad_alloc&) {

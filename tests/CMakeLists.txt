@@ -1,1 +1,36 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# Generators of meshes with known answers and paths to the test data, shared by every suite and the benchmarks.
+add_library(graspkit_test_support STATIC support/mesh_generators.cpp support/test_paths.cpp)
+target_link_libraries(graspkit_test_support PUBLIC graspkit::graspkit)
+target_include_directories(graspkit_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(graspkit_test_support PUBLIC GRASPKIT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# One binary per module: each links once, and CTest lists every test case on its own.
+function(graspkit_test_suite name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE graspkit_test_support GTest::gtest GTest::gtest_main)
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+graspkit_test_suite(io_tests io/mesh_io_test.cpp)
+graspkit_test_suite(geometry_tests
+  geometry/mass_properties_test.cpp
+  geometry/validity_test.cpp
+  geometry/repair_test.cpp)
+if(TARGET graspkit_cli)
+  graspkit_test_suite(cli_tests cli/cli_test.cpp)
+  target_compile_definitions(cli_tests PRIVATE GRASPKIT_CLI="$<TARGET_FILE:graspkit_cli>")
+  add_dependencies(cli_tests graspkit_cli)
+endif()
+
+# The installed package works for a consumer: install into a scratch prefix, build a tiny project against it.
+if(NOT GRASPKIT_SANITIZE)
+  add_test(NAME package_consumer
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-test -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+  set_tests_properties(package_consumer PROPERTIES TIMEOUT 300)
+endif()

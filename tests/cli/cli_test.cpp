@@ -1,0 +1,120 @@
+// The CLI end to end: the SPEC §7 keys, and bad input answered by one line on stderr and a status of 1-3.
+#include "support/mesh_generators.h"
+#include "support/test_paths.h"
+
+#include <graspkit/io/mesh_writer.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sys/wait.h>
+
+namespace graspkit::testing {
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string out, err;
+  double seconds = 0;
+};
+
+CliRun run_cli(const std::string& args) {
+  const std::string dir = temp_dir("cli-run");
+  const std::string command = std::string(GRASPKIT_CLI) + " " + args + " >" + dir + "/out 2>" + dir + "/err";
+  const auto start = std::chrono::steady_clock::now();
+  const int raw = std::system(command.c_str());
+  CliRun r;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  auto slurp = [](const std::string& p) {
+    std::ifstream f(p);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+  r.out = slurp(dir + "/out");
+  r.err = slurp(dir + "/err");
+  return r;
+}
+
+TEST(Cli, VersionAndHelp) {
+  EXPECT_EQ(run_cli("--version").status, 0);
+  for (const char* command : {"", "inspect ", "repair "}) {
+    const CliRun r = run_cli(std::string(command) + "--help");
+    EXPECT_EQ(r.status, 0) << command;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << command;
+  }
+}
+
+TEST(Cli, InspectJsonHasTheSpecKeys) {
+  const CliRun r = run_cli("inspect " + data_path("tri_evo_bowl.obj") + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"triangles", "vertices", "closed", "manifold", "outward", "volume", "area", "center_of_mass",
+                          "inertia", "principal_moments", "principal_axes", "bbox", "components", "genus"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["triangles"], 7910);
+  EXPECT_TRUE(j["closed"].get<bool>());
+  EXPECT_EQ(j["inertia"].size(), 3u);
+  EXPECT_EQ(j["principal_axes"][2].size(), 3u);
+  EXPECT_GT(j["volume"].get<double>(), 0);
+}
+
+TEST(Cli, InspectUnitsScaleTheFigures) {
+  const std::string path = temp_dir("cli-units") + "/box_mm.off";
+  io::write_mesh(path, box(10, 20, 30));  // millimetres
+  const auto j = nlohmann::json::parse(run_cli("inspect " + path + " --units mm --json").out);
+  EXPECT_NEAR(j["volume"].get<double>(), 6e-6, 1e-20);
+  EXPECT_NEAR(j["bbox"]["max"][2].get<double>(), 0.03, 1e-17);
+}
+
+TEST(Cli, RepairWritesAClosedOutwardMeshAndReportsChanges) {
+  const std::string out = temp_dir("cli-repair") + "/mustard.ply";
+  const CliRun r = run_cli("repair " + data_path("ycb_006_mustard_bottle.obj") + " -o " + out + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["changed"]["collapsed_faces_removed"], 2);
+  EXPECT_TRUE(j["mesh"]["closed"].get<bool>());
+  EXPECT_TRUE(j["mesh"]["manifold"].get<bool>());
+  EXPECT_TRUE(j["mesh"]["outward"].get<bool>());
+  const auto back = nlohmann::json::parse(run_cli("inspect " + out + " --json").out);
+  EXPECT_EQ(back["volume"], j["mesh"]["volume"]);
+}
+
+TEST(Cli, OpenTriangleIsInspectedWithoutVolume) {
+  const std::string path = temp_dir("cli-open") + "/one.obj";
+  std::ofstream(path) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  const CliRun r = run_cli("inspect " + path + " --json");
+  ASSERT_EQ(r.status, 0);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["closed"].get<bool>());
+  EXPECT_TRUE(j["volume"].is_null());
+}
+
+TEST(Cli, BadInputIsOneLineOnStderrAndStatusOneToThree) {
+  const std::string dir = temp_dir("cli-bad");
+  std::ofstream(dir + "/empty.obj");
+  std::ofstream(dir + "/nan.obj") << "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  std::ofstream(dir + "/garbage.stl") << std::string(1000, '\x7f');
+  for (const std::string name : {"empty.obj", "nan.obj", "garbage.stl", "does_not_exist.obj"}) {
+    const CliRun r = run_cli("inspect " + dir + "/" + name + " --json");
+    EXPECT_GE(r.status, 1) << name;
+    EXPECT_LE(r.status, 3) << name;
+    EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_LT(r.seconds, 1.0) << name;
+  }
+}
+
+TEST(Cli, UsageErrorsExitNonZero) {
+  EXPECT_NE(run_cli("").status, 0);
+  EXPECT_NE(run_cli("inspect").status, 0);
+  EXPECT_NE(run_cli("inspect x.obj --units furlong").status, 0);
+  EXPECT_NE(run_cli("frobnicate").status, 0);
+}
+
+}  // namespace
+}  // namespace graspkit::testing

@@ -1,0 +1,267 @@
+// Readers and writers: exact round trips, every native format and variant, assimp formats, and bad input.
+#include <graspkit/common/error.h>
+#include <graspkit/io/mesh_reader.h>
+#include <graspkit/io/mesh_writer.h>
+
+#include "support/mesh_generators.h"
+#include "support/test_paths.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+#include <random>
+
+namespace graspkit::testing {
+namespace {
+
+using io::parse_mesh;
+using io::read_mesh;
+
+void write_file(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+}
+
+// A mesh whose coordinates need all 17 digits, and some that are awkward to print.
+TriangleMesh awkward_mesh() {
+  TriangleMesh m = uv_sphere(1.0 / 3.0, 6, 9);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> jitter(-1e-3, 1e-3);
+  for (Vec3& v : m.vertices) v += Vec3(jitter(rng), jitter(rng), jitter(rng));
+  m.vertices[2] = {5e-324, -0.0, 1e300};
+  m.vertices[3] = {0.1, 0.2, 0.30000000000000004};
+  return m;
+}
+
+class RoundTrip : public ::testing::TestWithParam<const char*> {};
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// Triangle by triangle, the corners are at the same positions, bit for bit.
+void expect_same_corners(const TriangleMesh& a, const TriangleMesh& b) {
+  ASSERT_EQ(a.triangles.size(), b.triangles.size());
+  for (std::size_t f = 0; f < a.triangles.size(); ++f)
+    for (int k = 0; k < 3; ++k)
+      for (int d = 0; d < 3; ++d) {
+        const double x = a.vertices[a.triangles[f][k]][d], y = b.vertices[b.triangles[f][k]][d];
+        ASSERT_TRUE(same_bits(x, y)) << "triangle " << f << " corner " << k << ": " << x << " vs " << y;
+      }
+}
+
+TEST_P(RoundTrip, WriteThenReadGivesTheSameMeshBitForBit) {
+  const TriangleMesh m = awkward_mesh();
+  const std::string format = GetParam();
+  const std::string path = temp_dir("roundtrip") + "/mesh." + format;
+  io::write_mesh(path, m);
+  const TriangleMesh back = read_mesh(path).mesh;
+  expect_same_corners(back, m);
+  if (format != "stl") {  // STL has no shared vertices: welding numbers them in order of first use
+    EXPECT_EQ(back.triangles, m.triangles);
+    EXPECT_EQ(back.vertices.size(), m.vertices.size());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, RoundTrip, ::testing::Values("off", "obj", "ply", "stl"));
+
+TEST(ObjReader, NegativeIndicesPolygonsAndAttributes) {
+  const std::string text =
+      "# comment\nmtllib missing.mtl\no thing\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\n"
+      "usemtl red\ns off\nf 1/1/1 2/1/1 3/1/1 4/1/1\nf -4//1 -2//1 -1//1\n";
+  const auto m = parse_mesh(text, "obj", {io::Units::metres, false}).mesh;
+  ASSERT_EQ(m.triangles.size(), 3u);
+  EXPECT_EQ(m.triangles[0], (geometry::Triangle{0, 1, 2}));  // quad fanned from its first vertex
+  EXPECT_EQ(m.triangles[1], (geometry::Triangle{0, 2, 3}));
+  EXPECT_EQ(m.triangles[2], (geometry::Triangle{0, 2, 3}));
+}
+
+TEST(ObjReader, MissingMaterialFileDoesNotFailTheLoad) {
+  const auto loaded = read_mesh(data_path("ycb_006_mustard_bottle.obj"));
+  EXPECT_EQ(loaded.mesh.triangles.size(), 16384u);
+  EXPECT_EQ(loaded.file_vertices, 8194u);
+  EXPECT_EQ(loaded.welded_vertices, 1u);  // the coincident pair
+  EXPECT_FALSE(loaded.single_precision);
+}
+
+TEST(OffReader, CommentsCountsOnTheHeaderLineAndColours) {
+  const std::string text = "OFF 4 2 0 # counts here\n0 0 0\n1 0 0 # a comment\n\n1 1 0\n0 1 0\n"
+                           "3 0 1 2 255 0 0\n3 0 2 3\n";
+  const auto m = parse_mesh(text, "off").mesh;
+  EXPECT_EQ(m.vertices.size(), 4u);
+  EXPECT_EQ(m.triangles.size(), 2u);
+}
+
+std::string binary_ply(bool big_endian) {
+  std::string header = std::string("ply\nformat ") + (big_endian ? "binary_big_endian" : "binary_little_endian") +
+                       " 1.0\nelement vertex 3\nproperty double x\nproperty double y\nproperty double z\n"
+                       "property uchar red\nelement face 1\nproperty list uchar int vertex_indices\n"
+                       "element extra 1\nproperty list uchar float stuff\nend_header\n";
+  auto put = [&](const void* p, std::size_t n) {
+    std::string b(static_cast<const char*>(p), n);
+    if (big_endian) std::reverse(b.begin(), b.end());
+    header += b;
+  };
+  const double xyz[9] = {0.1, 0, 0, 1, 0.2, 0, 0, 1, 0.3};
+  for (int v = 0; v < 3; ++v) {
+    for (int k = 0; k < 3; ++k) put(&xyz[3 * v + k], 8);
+    header += '\x07';
+  }
+  header += '\x03';
+  for (std::int32_t i : {0, 1, 2}) put(&i, 4);
+  header += '\x02';
+  const float f = 1.5f;
+  put(&f, 4);
+  put(&f, 4);
+  return header;
+}
+
+TEST(PlyReader, BinaryLittleAndBigEndianWithExtraProperties) {
+  for (bool big : {false, true}) {
+    const auto m = parse_mesh(binary_ply(big), "ply", {io::Units::metres, false}).mesh;
+    ASSERT_EQ(m.vertices.size(), 3u) << big;
+    ASSERT_EQ(m.triangles.size(), 1u);
+    EXPECT_EQ(m.vertices[0], Vec3(0.1, 0, 0));
+    EXPECT_EQ(m.vertices[2], Vec3(0, 1, 0.3));
+  }
+}
+
+TEST(PlyReader, TruncatedBinaryIsAnError) {
+  const std::string ply = binary_ply(false);
+  EXPECT_THROW(parse_mesh(ply.substr(0, ply.size() - 20), "ply"), Error);
+}
+
+std::string binary_stl(const TriangleMesh& m, const std::string& header_start = "binary") {
+  std::string bytes(80, '\0');
+  std::memcpy(bytes.data(), header_start.data(), header_start.size());
+  const auto n = std::uint32_t(m.triangles.size());
+  bytes.append(reinterpret_cast<const char*>(&n), 4);
+  for (const auto& t : m.triangles) {
+    float record[12] = {};
+    for (int k = 0; k < 3; ++k)
+      for (int d = 0; d < 3; ++d) record[3 + 3 * k + d] = float(m.vertices[t[k]][d]);
+    bytes.append(reinterpret_cast<const char*>(record), sizeof record);
+    bytes.append(2, '\0');
+  }
+  return bytes;
+}
+
+TEST(StlReader, BinaryIsWeldedToAClosedMesh) {
+  const TriangleMesh cube = unit_cube();
+  // A binary file whose header starts with "solid" must still be read as binary.
+  const auto loaded = parse_mesh(binary_stl(cube, "solid but binary"), "stl");
+  EXPECT_EQ(loaded.mesh.vertices.size(), 8u);
+  EXPECT_EQ(loaded.welded_vertices, 28u);
+  expect_same_corners(loaded.mesh, cube);
+  EXPECT_TRUE(loaded.single_precision);
+}
+
+TEST(StlReader, TruncatedBinaryNamesTheSizes) {
+  std::string bytes = binary_stl(unit_cube());
+  bytes.resize(bytes.size() - 10);
+  try {
+    parse_mesh(bytes, "stl");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("12 triangles"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Units, MillimetresAreScaledToMetres) {
+  const std::string text = "v 0 0 0\nv 1000 0 0\nv 0 250 0\nf 1 2 3\n";
+  const auto m = parse_mesh(text, "obj", {io::Units::millimetres, true}).mesh;
+  EXPECT_EQ(m.vertices[1], Vec3(1, 0, 0));
+  EXPECT_EQ(m.vertices[2], Vec3(0, 0.25, 0));
+  EXPECT_THROW(io::parse_units("inch"), Error);
+}
+
+TEST(AssimpReader, ReadsGltfWithEmbeddedBuffer) {
+  // A glTF 2.0 file with one triangle; the buffer is a base64 data URI.
+  const float positions[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const std::uint16_t indices[3] = {0, 1, 2};
+  std::string buffer(reinterpret_cast<const char*>(positions), sizeof positions);
+  buffer.append(reinterpret_cast<const char*>(indices), sizeof indices);
+  buffer.append(6, '\0');  // to 48 bytes, a whole number of base64 groups
+  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string b64;
+  for (std::size_t i = 0; i < buffer.size(); i += 3) {
+    const unsigned n = (unsigned char)buffer[i] << 16 | (unsigned char)buffer[i + 1] << 8 | (unsigned char)buffer[i + 2];
+    for (int k = 3; k >= 0; --k) b64 += table[(n >> (6 * k)) & 63];
+  }
+  const std::string gltf =
+      R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
+      R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],)"
+      R"("buffers":[{"byteLength":48,"uri":"data:application/octet-stream;base64,)" + b64 + R"("}],)"
+      R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":6}],)"
+      R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},)"
+      R"({"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"}]})";
+  const std::string path = temp_dir("gltf") + "/triangle.gltf";
+  write_file(path, gltf);
+  const auto loaded = read_mesh(path);
+  EXPECT_EQ(loaded.format, "assimp:gltf");
+  ASSERT_EQ(loaded.mesh.triangles.size(), 1u);
+  EXPECT_EQ(loaded.mesh.vertices.size(), 3u);
+}
+
+// Every bad input gives graspkit::Error whose message names the file and the problem.
+struct BadInput {
+  const char* name;
+  std::string bytes;
+  const char* problem;
+};
+
+class BadInputs : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadInputs, ThrowAnErrorNamingFileAndProblem) {
+  const BadInput& bad = GetParam();
+  const std::string path = temp_dir("bad") + "/" + bad.name;
+  write_file(path, bad.bytes);
+  try {
+    read_mesh(path);
+    FAIL() << "no error for " << bad.name;
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find(path), std::string::npos) << message;
+    EXPECT_NE(message.find(bad.problem), std::string::npos) << message;
+  }
+}
+
+std::string random_bytes(std::size_t n) {
+  std::mt19937 rng(1);
+  std::string s(n, '\0');
+  for (char& c : s) c = char(rng());
+  return s;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Files, BadInputs,
+    ::testing::Values(BadInput{"empty.obj", "", "empty"}, BadInput{"garbage.stl", random_bytes(4096), "STL"},
+                      BadInput{"garbage.ply", random_bytes(4096), "PLY"},
+                      BadInput{"garbage.off", random_bytes(4096), "OFF"},
+                      BadInput{"garbage.obj", random_bytes(4096), "vert"},
+                      BadInput{"truncated.stl", std::string(80, '\0') + "\xe8\x03" + std::string(502, '\0'), "1000 triangles"},
+                      BadInput{"nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "non-finite"},
+                      BadInput{"inf.off", "OFF\n3 1 0\ninf 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "non-finite"},
+                      BadInput{"vertices_only.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n", "no faces"},
+                      BadInput{"bad_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n", "vertex 7 of 3"},
+                      BadInput{"zero_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "bad face index"},
+                      BadInput{"huge_counts.off", "OFF\n999999999 999999999 0\n", "counts"},
+                      BadInput{"short_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n", "face index"},
+                      BadInput{"garbage.gltf", "{ not json", ""}),
+    [](const auto& info) {
+      std::string n = info.param.name;
+      for (char& c : n)
+        if (!std::isalnum((unsigned char)c)) c = '_';
+      return n;
+    });
+
+TEST(BadInput, MissingFileAndDirectory) {
+  EXPECT_THROW(read_mesh("/nonexistent/mesh.obj"), Error);
+  EXPECT_THROW(read_mesh(temp_dir("dir")), Error);
+}
+
+TEST(Writer, UnknownExtensionIsAnError) {
+  EXPECT_THROW(io::write_mesh(temp_dir("writer") + "/mesh.xyz", unit_cube()), Error);
+  EXPECT_THROW(io::write_mesh("/nonexistent/dir/mesh.obj", unit_cube()), Error);
+}
+
+}  // namespace
+}  // namespace graspkit::testing
