@@ -35,6 +35,12 @@ if(NOT EXISTS ${GRASPKIT_BUILD_INCLUDE}/graspkit)
   file(CREATE_LINK ${PROJECT_SOURCE_DIR} ${GRASPKIT_BUILD_INCLUDE}/graspkit SYMBOLIC)
 endif()
 
+if(GRASPKIT_SANITIZE)
+  # For every target: library, CLI, tests.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 set(GRASPKIT_PUBLIC_HEADERS
   graspkit.h
   common/error.h
@@ -72,14 +78,6 @@ target_link_libraries(graspkit
 target_compile_options(graspkit PRIVATE -Wall -Wextra -Wno-unused-parameter)
 set_target_properties(graspkit PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-if(GRASPKIT_SANITIZE)
-  # Applied to every target below: library, CLI, tests.
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
-  target_compile_options(graspkit PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                          -fno-sanitize-recover=undefined)
-  target_link_options(graspkit PUBLIC -fsanitize=address,undefined)
-endif()
 
 if(GRASPKIT_BUILD_CLI)
   add_subdirectory(cli)

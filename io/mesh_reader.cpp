@@ -5,9 +5,10 @@
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
-#include <memory>
+#include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace graspkit::io {
 namespace {
@@ -44,7 +45,7 @@ LoadedMesh finish(detail::RawMesh raw, const std::string& format, const ReadOpti
   LoadedMesh out;
   out.format = format;
   out.single_precision = raw.single_precision;
-  out.file_vertices = raw.vertices.size();
+  out.file_vertices = raw.welded ? raw.file_vertices : raw.vertices.size();
   geometry::TriangleMesh& mesh = out.mesh;
   mesh.triangles.reserve(raw.triangles.size());
   const long long n = (long long)raw.vertices.size();
@@ -63,9 +64,30 @@ LoadedMesh finish(detail::RawMesh raw, const std::string& format, const ReadOpti
   const double scale = metres_per_unit(options.units);
   if (scale != 1.0)
     for (geometry::Vec3& v : mesh.vertices) v *= scale;
-  if (options.weld) out.welded_vertices = geometry::weld_by_position(mesh);
+  out.welded_vertices = out.file_vertices - mesh.vertices.size();
+  if (options.weld && !raw.welded) out.welded_vertices += geometry::weld_by_position(mesh);
   return out;
 }
+
+// The file's bytes mapped read-only: no copy, and the pages come straight from the page cache.
+class MappedFile {
+ public:
+  MappedFile(const std::string& path, std::size_t size) : size_(size) {
+    const int fd = ::open(path.c_str(), O_RDONLY);
+    if (fd < 0) throw Error("cannot open for reading");
+    data_ = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    ::close(fd);
+    if (data_ == MAP_FAILED) throw Error("cannot map for reading");
+  }
+  ~MappedFile() { ::munmap(data_, size_); }
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  std::string_view bytes() const { return {static_cast<const char*>(data_), size_}; }
+
+ private:
+  void* data_ = nullptr;
+  std::size_t size_;
+};
 
 }  // namespace
 
@@ -82,12 +104,8 @@ LoadedMesh read_mesh(const std::string& path, const ReadOptions& options) {
     const std::string format = lower_extension(path);
     if (!is_native(format)) return finish(detail::read_with_assimp(path), "assimp:" + format, options);
     if (info.st_size == 0) throw Error("empty file");
-    std::ifstream file(path, std::ios::binary);
-    if (!file) throw Error("cannot open for reading");
-    const std::size_t size = std::size_t(info.st_size);
-    std::unique_ptr<char[]> bytes(new char[size]);  // not zeroed: the read fills it
-    if (!file.read(bytes.get(), std::streamsize(size))) throw Error("read error");
-    return finish(parse_native(std::string_view(bytes.get(), size), format), format, options);
+    const MappedFile file(path, std::size_t(info.st_size));
+    return finish(parse_native(file.bytes(), format), format, options);
   } catch (const Error& e) {
     throw Error(path + ": " + e.what());
   } catch (const std::bad_alloc&) {

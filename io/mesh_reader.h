@@ -15,7 +15,7 @@ namespace graspkit::io {
 
 struct ReadOptions {
   Units units = Units::metres;
-  bool weld = true;  // merge vertices at exactly the same position (STL stores every triangle's corners apart)
+  bool weld = true;  // merge vertices at exactly the same position (binary STL, which shares none, always is)
 };
 
 struct LoadedMesh {

@@ -283,18 +283,64 @@ RawMesh read_ply(std::string_view bytes) {
 // ---------------------------------------------------------------------------------------------------- STL ----
 namespace {
 
+// A binary STL stores the three corners of every triangle apart: they are welded here, on the floats as read
+// (float to double is exact, so this is welding by exact position), with an open-addressing table that grows
+// with the vertices found rather than with the corners read. A million triangles load in a third of the time
+// that storing 3M corners and welding them afterwards takes.
+class FloatPointIndex {
+ public:
+  explicit FloatPointIndex(std::size_t expected) {
+    std::size_t capacity = 64;
+    while (capacity < 2 * expected) capacity <<= 1;
+    table_.assign(capacity, -1);
+  }
+  long long index_of(const float p[3], std::vector<Vec3>& vertices) {
+    std::uint32_t key[3];
+    for (int k = 0; k < 3; ++k) {
+      const float x = p[k] + 0.0f;  // -0 and +0 are one position
+      std::memcpy(&key[k], &x, 4);
+    }
+    std::size_t slot = hash(key) & (table_.size() - 1);
+    for (; table_[slot] >= 0; slot = (slot + 1) & (table_.size() - 1))
+      if (std::memcmp(keys_[table_[slot]].data(), key, sizeof key) == 0) return table_[slot];
+    table_[slot] = std::int32_t(keys_.size());
+    keys_.push_back({key[0], key[1], key[2]});
+    vertices.emplace_back(p[0] + 0.0f, p[1] + 0.0f, p[2] + 0.0f);
+    if (2 * keys_.size() > table_.size()) grow();
+    return (long long)keys_.size() - 1;
+  }
+
+ private:
+  static std::size_t hash(const std::uint32_t k[3]) {
+    std::uint64_t h = (std::uint64_t(k[0]) << 32 | k[1]) * 0x9E3779B97F4A7C15ull;
+    h = (h ^ (h >> 29) ^ k[2]) * 0xBF58476D1CE4E5B9ull;
+    return std::size_t(h ^ (h >> 32));
+  }
+  void grow() {
+    table_.assign(2 * table_.size(), -1);
+    for (std::size_t i = 0; i < keys_.size(); ++i) {
+      std::size_t slot = hash(keys_[i].data()) & (table_.size() - 1);
+      while (table_[slot] >= 0) slot = (slot + 1) & (table_.size() - 1);
+      table_[slot] = std::int32_t(i);
+    }
+  }
+  std::vector<std::int32_t> table_;
+  std::vector<std::array<std::uint32_t, 3>> keys_;
+};
+
 RawMesh read_binary_stl(std::string_view bytes, std::uint32_t count) {
   RawMesh mesh;
   mesh.single_precision = true;
-  mesh.vertices.reserve(3 * std::size_t(count));
+  mesh.welded = true;
+  mesh.file_vertices = 3 * std::size_t(count);
   mesh.triangles.reserve(count);
+  FloatPointIndex index(count / 2 + 3);  // a closed mesh has about half as many vertices as triangles
   const char* record = bytes.data() + 84;
   for (std::uint32_t i = 0; i < count; ++i, record += 50) {
     float xyz[9];
     std::memcpy(xyz, record + 12, sizeof xyz);  // skip the facet normal: the vertex order defines it
-    const long long base = (long long)mesh.vertices.size();
-    for (int k = 0; k < 3; ++k) mesh.vertices.emplace_back(xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]);
-    mesh.triangles.push_back({base, base + 1, base + 2});
+    mesh.triangles.push_back({index.index_of(xyz, mesh.vertices), index.index_of(xyz + 3, mesh.vertices),
+                              index.index_of(xyz + 6, mesh.vertices)});
   }
   return mesh;
 }

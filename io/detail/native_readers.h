@@ -8,10 +8,13 @@
 
 namespace graspkit::io::detail {
 
-/// Vertices and triangles as the file states them: not welded, indices not yet checked against the vertices.
+/// Vertices and triangles as the file states them, indices not yet checked against the vertices. Not welded,
+/// but for binary STL, which stores no shared vertices at all and is welded as it is read.
 struct RawMesh {
   std::vector<geometry::Vec3> vertices;
   std::vector<std::array<long long, 3>> triangles;
+  std::size_t file_vertices = 0;  // corners in the file, when welded on reading
+  bool welded = false;
   bool single_precision = false;
 };
 

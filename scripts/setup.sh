@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs what graspkit needs from Debian 12's packages, builds it (Release, in build/) and runs the main job on
+# a bundled example: `graspkit inspect` on a scanned mustard bottle. Run as root or with sudo available.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(cmake g++ make ccache libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev libnlopt-cxx-dev
+          libassimp-dev libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libqhull-dev)
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
+needed=()
+for p in "${packages[@]}"; do installed "$p" || needed+=("$p"); done
+if [ ${#needed[@]} -gt 0 ]; then
+  $sudo apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${needed[@]}"
+fi
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j"$(nproc)"
+build/cli/graspkit inspect tests/data/ycb_006_mustard_bottle.obj
