@@ -48,7 +48,9 @@ set(GRASPKIT_PUBLIC_HEADERS
   geometry/mass_properties.h
   geometry/mesh_validity.h
   geometry/mesh_repair.h
+  geometry/plane_split.h
   io/units.h
+  decomposition/inertial_decomposition.h
   io/mesh_reader.h
   io/mesh_writer.h
 )
@@ -60,7 +62,10 @@ set(GRASPKIT_SOURCES
   geometry/mesh_validity.cpp
   geometry/self_intersections.cpp
   geometry/mesh_repair.cpp
+  geometry/plane_split.cpp
+  geometry/cut_cap.cpp
   io/units.cpp
+  decomposition/inertial_decomposition.cpp
   io/mesh_reader.cpp
   io/native_readers.cpp
   io/assimp_reader.cpp

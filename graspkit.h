@@ -2,9 +2,11 @@
 #pragma once
 
 #include "common/error.h"
+#include "decomposition/inertial_decomposition.h"
 #include "geometry/mass_properties.h"
 #include "geometry/mesh_repair.h"
 #include "geometry/mesh_validity.h"
+#include "geometry/plane_split.h"
 #include "geometry/triangle_mesh.h"
 #include "io/mesh_reader.h"
 #include "io/mesh_writer.h"

@@ -7,5 +7,7 @@ namespace graspkit::cli {
 
 void add_inspect_command(CLI::App& app);
 void add_repair_command(CLI::App& app);
+void add_split_command(CLI::App& app);
+void add_decompose_command(CLI::App& app);
 
 }  // namespace graspkit::cli

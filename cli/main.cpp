@@ -12,6 +12,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   graspkit::cli::add_inspect_command(app);
   graspkit::cli::add_repair_command(app);
+  graspkit::cli::add_split_command(app);
+  graspkit::cli::add_decompose_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,47 @@
+// Exact plane split of a closed mesh into two closed meshes, the cut polygons triangulated as caps shared by
+// both sides (paper §IV, the SPLIT step of Algorithm 2).
+#pragma once
+
+#include "triangle_mesh.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace graspkit::geometry {
+
+/// The plane {x : normal · (x − point) = 0}, taken exactly as these doubles state it; the normal need not be
+/// unit length.
+struct Plane {
+  Vec3 point = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ();
+};
+
+/// One side of a cut: a closed mesh when the input was closed, and for each triangle the input triangle it lies
+/// in, or -1 for the cap.
+struct SplitSide {
+  TriangleMesh mesh;
+  std::vector<std::int32_t> source_triangle;
+  std::size_t cap_triangles = 0;
+};
+
+struct SplitResult {
+  SplitSide below;  // normal · (x − point) < 0
+  SplitSide above;  // normal · (x − point) > 0
+  std::size_t cut_vertices = 0;  // new vertices where edges cross the plane (shared by both sides)
+};
+
+/// Splits a closed, manifold, oriented mesh by a plane.
+///
+/// The side of every vertex is decided exactly (CGAL's Mpzf where doubles cannot tell). Vertices exactly on the
+/// plane belong to both sides, so a plane through vertices, edges or whole faces makes no slivers; an edge that
+/// crosses it gets one new vertex, shared by both sides, so their volumes add up to the input's. A computed
+/// crossing that rounds onto an endpoint makes that endpoint an on-plane vertex instead. Faces lying in the
+/// plane go to the side their solid is on. The cut polygons — several loops, nested ones included (an annulus)
+/// — are triangulated by a constrained Delaunay triangulation in the plane and added to both sides with
+/// opposite orientations. A plane that misses the mesh leaves one side empty.
+///
+/// Throws graspkit::Error when the cut's boundary does not close (the mesh is not closed) or the cap cannot be
+/// triangulated without new vertices (coincident or crossing cut edges: repair the mesh first).
+SplitResult split(const TriangleMesh& mesh, const Plane& plane);
+
+}  // namespace graspkit::geometry
