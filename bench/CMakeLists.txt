@@ -9,4 +9,6 @@ endfunction()
 if(TARGET graspkit_test_support)
   graspkit_benchmark(bench_mass_properties mass_properties_bench.cpp)
   graspkit_benchmark(bench_mesh_io mesh_io_bench.cpp)
+  graspkit_benchmark(bench_split split_bench.cpp)
+  target_link_libraries(bench_split PRIVATE CGAL::CGAL)  # the PMP::clip baseline
 endif()

@@ -7,6 +7,7 @@
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
+#include <algorithm>
 #include <deque>
 #include <unordered_map>
 
@@ -51,21 +52,29 @@ std::size_t triangulate_cap(const std::vector<Vec3>& vertices,
   if (border.empty()) return 0;
   // Dropping the dominant coordinate projects onto the plane without arithmetic, so without rounding.
   const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  // All points at once: CGAL sorts them along a Hilbert curve first, which matters here, since cut points come in
+  // loop order and often lie on a common circle (a solid of revolution), the worst order for one-by-one
+  // insertion.
+  std::vector<std::int32_t> ids;
+  ids.reserve(2 * border.size());
+  for (const auto& [a, b] : border) {
+    ids.push_back(a);
+    ids.push_back(b);
+  }
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  std::vector<std::pair<Kernel::Point_2, std::int32_t>> points;
+  points.reserve(ids.size());
+  for (std::int32_t i : ids) points.emplace_back(Kernel::Point_2(vertices[i][u], vertices[i][v]), i);
   Cdt cdt;
-  std::unordered_map<std::int32_t, Cdt::Vertex_handle> handles;
-  auto handle = [&](std::int32_t i) {
-    auto [it, inserted] = handles.try_emplace(i);
-    if (inserted) {
-      const std::size_t before = cdt.number_of_vertices();
-      it->second = cdt.insert(Kernel::Point_2(vertices[i][u], vertices[i][v]));
-      if (cdt.number_of_vertices() == before)
-        throw Error("two cut vertices coincide in the plane (a pinched or self-touching mesh); repair it first");
-      it->second->info() = i;
-    }
-    return it->second;
-  };
+  cdt.insert(points.begin(), points.end());
+  if (cdt.number_of_vertices() != points.size())
+    throw Error("two cut vertices coincide in the plane (a pinched or self-touching mesh); repair it first");
+  std::unordered_map<std::int32_t, Cdt::Vertex_handle> handle;
+  handle.reserve(points.size());
+  for (auto vh : cdt.finite_vertex_handles()) handle.emplace(vh->info(), vh);
   try {
-    for (const auto& [a, b] : border) cdt.insert_constraint(handle(a), handle(b));
+    for (const auto& [a, b] : border) cdt.insert_constraint(handle.at(a), handle.at(b));
   } catch (const CGAL::Failure_exception&) {
     throw Error("the cut's edges cross in the plane (a self-intersecting mesh?); repair it first");
   }

@@ -133,6 +133,20 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
   result.cut_vertices = crossings.size();
   SideBuilder below{result.below, std::vector<std::int32_t>(nv, -1), {}, {}, {}};
   SideBuilder above{result.above, std::vector<std::int32_t>(nv, -1), {}, {}, {}};
+  std::vector<std::int32_t> on_plane;
+  std::size_t count_below = 0, count_above = 0;
+  for (std::size_t v = 0; v < nv; ++v) {
+    count_below += side[v] <= 0;
+    count_above += side[v] >= 0;
+    if (side[v] == 0) on_plane.push_back(std::int32_t(v));
+  }
+  // Room for everything up front: growing million-element arrays costs more than the split itself.
+  for (auto [s, n] : {std::pair{&below, count_below}, std::pair{&above, count_above}}) {
+    s->out.mesh.vertices.reserve(n + crossings.size());
+    s->on_cut.reserve(n + crossings.size());
+    s->out.mesh.triangles.reserve(mesh.triangles.size() * n / std::max<std::size_t>(nv, 1) + 3 * band.size());
+    s->out.source_triangle.reserve(s->out.mesh.triangles.capacity());
+  }
   for (std::size_t v = 0; v < nv; ++v) {
     for (SideBuilder* s : {&below, &above}) {
       if (side[v] == (s == &below ? 1 : -1)) continue;
@@ -149,7 +163,7 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
     }
   }
 
-  const bool any_on_plane = std::any_of(side.begin(), side.end(), [](std::int8_t x) { return x == 0; });
+  bool faces_in_plane = false;
   std::vector<bool> in_band(mesh.triangles.size(), false);
   for (std::int32_t f : band) in_band[f] = true;
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
@@ -165,6 +179,7 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
     if (!any_below || !any_above) {
       SideBuilder* s = any_below ? &below : &above;
       if (!any_below && !any_above) {  // in the plane: it bounds the solid on the side it faces away from
+        faces_in_plane = true;
         const Vec3 normal = (position[t[1]] - position[t[0]]).cross(position[t[2]] - position[t[0]]);
         s = normal.dot(plane.normal) > 0 ? &below : &above;
       }
@@ -199,13 +214,27 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
 
   Eigen::Index axis = 0;
   plane.normal.cwiseAbs().maxCoeff(&axis);
+  TriangleMesh& up = above.out.mesh;
+  above.out.cap_triangles = detail::triangulate_cap(up.vertices, above.border(), int(axis), up.triangles);
+  if (faces_in_plane) {  // the two sides' borders differ by the faces in the plane: a cap each
+    TriangleMesh& down = below.out.mesh;
+    below.out.cap_triangles = detail::triangulate_cap(down.vertices, below.border(), int(axis), down.triangles);
+  } else {  // the same cap, turned over, in the other side's numbering
+    std::unordered_map<std::int32_t, std::int32_t> to_below;
+    for (std::int32_t v : on_plane) to_below.emplace(above.vertex_id[v], below.vertex_id[v]);
+    for (std::size_t c = 0; c < crossings.size(); ++c) to_below.emplace(above.crossing_id[c], below.crossing_id[c]);
+    for (std::size_t i = up.triangles.size() - above.out.cap_triangles; i < up.triangles.size(); ++i) {
+      const Triangle& t = up.triangles[i];
+      below.out.mesh.triangles.push_back({to_below.at(t[0]), to_below.at(t[2]), to_below.at(t[1])});
+    }
+    below.out.cap_triangles = above.out.cap_triangles;
+  }
   for (SideBuilder* s : {&below, &above}) {
     TriangleMesh& m = s->out.mesh;
-    s->out.cap_triangles = detail::triangulate_cap(m.vertices, s->border(), int(axis), m.triangles);
     s->out.source_triangle.resize(m.triangles.size(), -1);
     if (m.triangles.empty()) {
       m.vertices.clear();
-    } else if (any_on_plane) {
+    } else if (!on_plane.empty()) {
       remove_unused_vertices(m);  // on-plane vertices that only the other side uses
     }
   }
