@@ -46,14 +46,12 @@ std::uint64_t edge_key(std::int32_t a, std::int32_t b) {
   return a < b ? std::uint64_t(a) << 32 | std::uint32_t(b) : std::uint64_t(b) << 32 | std::uint32_t(a);
 }
 
-// The output being built for one side: vertices, triangles, where each came from, and the directed edges that
-// lie on the cut (between two on-plane vertices), from which the cap's boundary is found.
+// The output being built for one side. Its vertices are laid out as [strictly on this side][on the plane][crossings],
+// so that the cut's vertices are the tail: a vertex lies on the cut iff its index is at least `first_on_plane`.
 struct SideBuilder {
   SplitSide& out;
-  std::vector<std::int32_t> vertex_id;       // input vertex -> output vertex, -1 if not on this side
-  std::vector<std::int32_t> crossing_id;     // crossing -> output vertex
-  std::vector<bool> on_cut;                  // output vertex -> lies on the plane
-  std::unordered_set<std::uint64_t> cut_edges;  // directed, (a << 32 | b)
+  std::int32_t first_on_plane = 0, first_crossing = 0;
+  std::unordered_set<std::uint64_t> cut_edges;  // directed edges between two cut vertices, (a << 32 | b)
 
   void add(std::int32_t a, std::int32_t b, std::int32_t c, std::int32_t source) {
     out.mesh.triangles.push_back({a, b, c});
@@ -65,7 +63,7 @@ struct SideBuilder {
     const std::int32_t t[3] = {a, b, c};
     for (int k = 0; k < 3; ++k) {
       const std::int32_t p = t[k], q = t[(k + 1) % 3];
-      if (on_cut[p] && on_cut[q]) cut_edges.insert(std::uint64_t(p) << 32 | std::uint32_t(q));
+      if (p >= first_on_plane && q >= first_on_plane) cut_edges.insert(std::uint64_t(p) << 32 | std::uint32_t(q));
     }
   }
 
@@ -84,6 +82,27 @@ struct SideBuilder {
       if (d != 0) throw Error("the cut's boundary does not close: the mesh is not closed (repair it first)");
     std::sort(edges.begin(), edges.end());  // determinism: hash order is not
     return edges;
+  }
+
+  // Drops on-plane vertices that no triangle of this side uses (the surface touched the plane from the other
+  // side). Only the band and cap triangles, from `first_band` on, can refer to them.
+  void drop_unused_on_plane(std::size_t first_band) {
+    auto& triangles = out.mesh.triangles;
+    std::vector<std::int32_t> remap(out.mesh.vertices.size() - first_on_plane, -1);
+    for (std::size_t i = first_band; i < triangles.size(); ++i)
+      for (std::int32_t v : triangles[i])
+        if (v >= first_on_plane) remap[v - first_on_plane] = 0;
+    if (std::find(remap.begin(), remap.end(), -1) == remap.end()) return;
+    std::int32_t next = first_on_plane;
+    for (std::size_t k = 0; k < remap.size(); ++k) {
+      if (remap[k] < 0) continue;
+      remap[k] = next;
+      out.mesh.vertices[next++] = out.mesh.vertices[first_on_plane + k];
+    }
+    out.mesh.vertices.resize(next);
+    for (std::size_t i = first_band; i < triangles.size(); ++i)
+      for (std::int32_t& v : triangles[i])
+        if (v >= first_on_plane) v = remap[v - first_on_plane];
   }
 };
 
@@ -131,64 +150,65 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
 
   SplitResult result;
   result.cut_vertices = crossings.size();
-  SideBuilder below{result.below, std::vector<std::int32_t>(nv, -1), {}, {}, {}};
-  SideBuilder above{result.above, std::vector<std::int32_t>(nv, -1), {}, {}, {}};
-  std::vector<std::int32_t> on_plane;
-  std::size_t count_below = 0, count_above = 0;
-  for (std::size_t v = 0; v < nv; ++v) {
-    count_below += side[v] <= 0;
-    count_above += side[v] >= 0;
-    if (side[v] == 0) on_plane.push_back(std::int32_t(v));
-  }
-  // Room for everything up front: growing million-element arrays costs more than the split itself.
-  for (auto [s, n] : {std::pair{&below, count_below}, std::pair{&above, count_above}}) {
-    s->out.mesh.vertices.reserve(n + crossings.size());
-    s->on_cut.reserve(n + crossings.size());
-    s->out.mesh.triangles.reserve(mesh.triangles.size() * n / std::max<std::size_t>(nv, 1) + 3 * band.size());
-    s->out.source_triangle.reserve(s->out.mesh.triangles.capacity());
-  }
-  for (std::size_t v = 0; v < nv; ++v) {
-    for (SideBuilder* s : {&below, &above}) {
-      if (side[v] == (s == &below ? 1 : -1)) continue;
-      s->vertex_id[v] = std::int32_t(s->out.mesh.vertices.size());
-      s->out.mesh.vertices.push_back(position[v]);
-      s->on_cut.push_back(side[v] == 0);
-    }
-  }
-  for (SideBuilder* s : {&below, &above}) {
-    for (const Vec3& x : crossings) {
-      s->crossing_id.push_back(std::int32_t(s->out.mesh.vertices.size()));
-      s->out.mesh.vertices.push_back(x);
-      s->on_cut.push_back(true);
-    }
-  }
+  SideBuilder below{result.below}, above{result.above};
+  auto builder = [&](int side_sign) -> SideBuilder& { return side_sign < 0 ? below : above; };
 
-  bool faces_in_plane = false;
-  std::vector<bool> in_band(mesh.triangles.size(), false);
-  for (std::int32_t f : band) in_band[f] = true;
+  // Vertex numbering: `local[v]` is v's index on its own side, or, for a vertex on the plane, its rank among
+  // those, which both sides place after their own vertices.
+  std::vector<std::int32_t> local(nv);
+  std::vector<std::int32_t> on_plane;
+  std::int32_t strict[2] = {0, 0};  // below, above
+  for (std::size_t v = 0; v < nv; ++v) {
+    if (side[v] == 0) {
+      local[v] = std::int32_t(on_plane.size());
+      on_plane.push_back(std::int32_t(v));
+    } else {
+      local[v] = strict[side[v] > 0]++;
+    }
+  }
+  for (int k = 0; k < 2; ++k) {
+    SideBuilder& s = k ? above : below;
+    s.first_on_plane = strict[k];
+    s.first_crossing = strict[k] + std::int32_t(on_plane.size());
+    std::vector<Vec3>& out = s.out.mesh.vertices;
+    out.resize(std::size_t(s.first_crossing) + crossings.size());
+    std::copy(crossings.begin(), crossings.end(), out.begin() + s.first_crossing);
+    for (std::size_t i = 0; i < on_plane.size(); ++i) out[s.first_on_plane + i] = position[on_plane[i]];
+  }
+  for (std::size_t v = 0; v < nv; ++v)
+    if (side[v] != 0) builder(side[v]).out.mesh.vertices[local[v]] = position[v];
+  auto id = [&](SideBuilder& s, std::int32_t v) { return side[v] == 0 ? s.first_on_plane + local[v] : local[v]; };
+  auto cut = [&](SideBuilder& s, std::int32_t a, std::int32_t b) {
+    return s.first_crossing + crossing_of.at(edge_key(a, b));
+  };
+
+  // Triangles strictly on one side, as they are (the bulk of the work), then the band.
+  for (SideBuilder* s : {&below, &above}) {
+    const std::size_t n = mesh.triangles.size() * std::size_t(s->first_on_plane) / std::max<std::size_t>(nv, 1);
+    s->out.mesh.triangles.reserve(n + 4 * band.size());
+    s->out.source_triangle.reserve(n + 4 * band.size());
+  }
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
     const Triangle& t = mesh.triangles[f];
-    const auto source = std::int32_t(f);
-    if (!in_band[f]) {
-      SideBuilder& s = side[t[0]] < 0 ? below : above;
-      s.add(s.vertex_id[t[0]], s.vertex_id[t[1]], s.vertex_id[t[2]], source);
-      continue;
-    }
+    if (straddles(t)) continue;
+    builder(side[t[0]]).add(local[t[0]], local[t[1]], local[t[2]], std::int32_t(f));
+  }
+  const std::size_t first_band[2] = {below.out.mesh.triangles.size(), above.out.mesh.triangles.size()};
+  bool faces_in_plane = false;
+  for (std::int32_t f : band) {
+    const Triangle& t = mesh.triangles[f];
     const int s0 = side[t[0]], s1 = side[t[1]], s2 = side[t[2]];
     const bool any_below = s0 < 0 || s1 < 0 || s2 < 0, any_above = s0 > 0 || s1 > 0 || s2 > 0;
-    if (!any_below || !any_above) {
+    if (!any_below || !any_above) {  // touches the plane from one side
       SideBuilder* s = any_below ? &below : &above;
       if (!any_below && !any_above) {  // in the plane: it bounds the solid on the side it faces away from
         faces_in_plane = true;
         const Vec3 normal = (position[t[1]] - position[t[0]]).cross(position[t[2]] - position[t[0]]);
         s = normal.dot(plane.normal) > 0 ? &below : &above;
       }
-      s->add_band(s->vertex_id[t[0]], s->vertex_id[t[1]], s->vertex_id[t[2]], source);
+      s->add_band(id(*s, t[0]), id(*s, t[1]), id(*s, t[2]), f);
       continue;
     }
-    auto cut = [&](SideBuilder& s, std::int32_t a, std::int32_t b) {
-      return s.crossing_id[crossing_of.at(edge_key(a, b))];
-    };
     // Rotate the corners (keeping their cyclic order) so that the odd one out comes first.
     int first = 0;
     if (s0 == 0 || s1 == 0 || s2 == 0) {
@@ -198,17 +218,17 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
     }
     const std::int32_t p = t[first], q = t[(first + 1) % 3], r = t[(first + 2) % 3];
     if (side[p] == 0) {  // through a corner: q and r on opposite sides
-      SideBuilder& sq = side[q] < 0 ? below : above;
-      SideBuilder& sr = side[r] < 0 ? below : above;
-      sq.add_band(sq.vertex_id[p], sq.vertex_id[q], cut(sq, q, r), source);
-      sr.add_band(sr.vertex_id[p], cut(sr, q, r), sr.vertex_id[r], source);
+      SideBuilder& sq = builder(side[q]);
+      SideBuilder& sr = builder(side[r]);
+      sq.add_band(id(sq, p), id(sq, q), cut(sq, q, r), f);
+      sr.add_band(id(sr, p), cut(sr, q, r), id(sr, r), f);
     } else {  // p alone on its side
-      SideBuilder& sp = side[p] < 0 ? below : above;
-      SideBuilder& so = side[p] < 0 ? above : below;
-      sp.add_band(sp.vertex_id[p], cut(sp, p, q), cut(sp, p, r), source);
+      SideBuilder& sp = builder(side[p]);
+      SideBuilder& so = builder(-side[p]);
+      sp.add_band(id(sp, p), cut(sp, p, q), cut(sp, p, r), f);
       const std::int32_t pq = cut(so, p, q), pr = cut(so, p, r);
-      so.add_band(pq, so.vertex_id[q], so.vertex_id[r], source);
-      so.add_band(pq, so.vertex_id[r], pr, source);
+      so.add_band(pq, id(so, q), id(so, r), f);
+      so.add_band(pq, id(so, r), pr, f);
     }
   }
 
@@ -219,24 +239,22 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
   if (faces_in_plane) {  // the two sides' borders differ by the faces in the plane: a cap each
     TriangleMesh& down = below.out.mesh;
     below.out.cap_triangles = detail::triangulate_cap(down.vertices, below.border(), int(axis), down.triangles);
-  } else {  // the same cap, turned over, in the other side's numbering
-    std::unordered_map<std::int32_t, std::int32_t> to_below;
-    for (std::int32_t v : on_plane) to_below.emplace(above.vertex_id[v], below.vertex_id[v]);
-    for (std::size_t c = 0; c < crossings.size(); ++c) to_below.emplace(above.crossing_id[c], below.crossing_id[c]);
+  } else {  // the same cap, turned over, in the other side's numbering: only the cut's tail differs
+    const std::int32_t shift = below.first_on_plane - above.first_on_plane;
     for (std::size_t i = up.triangles.size() - above.out.cap_triangles; i < up.triangles.size(); ++i) {
       const Triangle& t = up.triangles[i];
-      below.out.mesh.triangles.push_back({to_below.at(t[0]), to_below.at(t[2]), to_below.at(t[1])});
+      below.out.mesh.triangles.push_back({t[0] + shift, t[2] + shift, t[1] + shift});
     }
     below.out.cap_triangles = above.out.cap_triangles;
   }
-  for (SideBuilder* s : {&below, &above}) {
-    TriangleMesh& m = s->out.mesh;
-    s->out.source_triangle.resize(m.triangles.size(), -1);
-    if (m.triangles.empty()) {
+  for (int k = 0; k < 2; ++k) {
+    SideBuilder& s = k ? above : below;
+    TriangleMesh& m = s.out.mesh;
+    s.out.source_triangle.resize(m.triangles.size(), -1);
+    if (m.triangles.empty())
       m.vertices.clear();
-    } else if (!on_plane.empty()) {
-      remove_unused_vertices(m);  // on-plane vertices that only the other side uses
-    }
+    else if (!on_plane.empty())
+      s.drop_unused_on_plane(first_band[k]);
   }
   return result;
 }
