@@ -114,8 +114,11 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
   const std::vector<Vec3>& position = mesh.vertices;
   const std::size_t nv = position.size();
   std::vector<std::int8_t> side(nv);
-  for (std::size_t v = 0; v < nv; ++v) side[v] = std::int8_t(exact_side(position[v], plane));
+  for (std::size_t i = 0; i < nv; ++i) side[i] = std::int8_t(exact_side(position[i], plane));
 
+  Eigen::Index axis = 0;
+  plane.normal.cwiseAbs().maxCoeff(&axis);
+  const int u = int(axis + 1) % 3, v = int(axis + 2) % 3;
   auto straddles = [&](const Triangle& t) {
     const int s0 = side[t[0]], s1 = side[t[1]], s2 = side[t[2]];
     return !(s0 == s1 && s1 == s2 && s0 != 0);
@@ -138,8 +141,13 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
         const std::int32_t a = std::min(t[k], t[(k + 1) % 3]), b = std::max(t[k], t[(k + 1) % 3]);
         if (side[a] * side[b] >= 0 || crossing_of.count(edge_key(a, b))) continue;
         const Vec3 x = crossing(position[a], position[b], plane);
-        if (x == position[a] || x == position[b]) {
-          side[x == position[a] ? a : b] = 0;
+        // The cap is triangulated in the projection that drops the dominant axis: a crossing that rounds onto
+        // an endpoint there (unless the edge runs along that axis) would coincide with the endpoint's other
+        // crossings.
+        const bool along_axis = position[a][u] == position[b][u] && position[a][v] == position[b][v];
+        const auto lands_on = [&](const Vec3& p) { return !along_axis && x[u] == p[u] && x[v] == p[v]; };
+        if (lands_on(position[a]) || lands_on(position[b])) {
+          side[lands_on(position[a]) ? a : b] = 0;
           snapped = true;
         }
         crossing_of.emplace(edge_key(a, b), std::int32_t(crossings.size()));
@@ -158,12 +166,12 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
   std::vector<std::int32_t> local(nv);
   std::vector<std::int32_t> on_plane;
   std::int32_t strict[2] = {0, 0};  // below, above
-  for (std::size_t v = 0; v < nv; ++v) {
-    if (side[v] == 0) {
-      local[v] = std::int32_t(on_plane.size());
-      on_plane.push_back(std::int32_t(v));
+  for (std::size_t i = 0; i < nv; ++i) {
+    if (side[i] == 0) {
+      local[i] = std::int32_t(on_plane.size());
+      on_plane.push_back(std::int32_t(i));
     } else {
-      local[v] = strict[side[v] > 0]++;
+      local[i] = strict[side[i] > 0]++;
     }
   }
   for (int k = 0; k < 2; ++k) {
@@ -175,9 +183,9 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
     std::copy(crossings.begin(), crossings.end(), out.begin() + s.first_crossing);
     for (std::size_t i = 0; i < on_plane.size(); ++i) out[s.first_on_plane + i] = position[on_plane[i]];
   }
-  for (std::size_t v = 0; v < nv; ++v)
-    if (side[v] != 0) builder(side[v]).out.mesh.vertices[local[v]] = position[v];
-  auto id = [&](SideBuilder& s, std::int32_t v) { return side[v] == 0 ? s.first_on_plane + local[v] : local[v]; };
+  for (std::size_t i = 0; i < nv; ++i)
+    if (side[i] != 0) builder(side[i]).out.mesh.vertices[local[i]] = position[i];
+  auto id = [&](SideBuilder& s, std::int32_t i) { return side[i] == 0 ? s.first_on_plane + local[i] : local[i]; };
   auto cut = [&](SideBuilder& s, std::int32_t a, std::int32_t b) {
     return s.first_crossing + crossing_of.at(edge_key(a, b));
   };
@@ -232,8 +240,6 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
     }
   }
 
-  Eigen::Index axis = 0;
-  plane.normal.cwiseAbs().maxCoeff(&axis);
   TriangleMesh& up = above.out.mesh;
   above.out.cap_triangles = detail::triangulate_cap(up.vertices, above.border(), int(axis), up.triangles);
   if (faces_in_plane) {  // the two sides' borders differ by the faces in the plane: a cap each

@@ -19,7 +19,9 @@ graspkit_test_suite(io_tests io/mesh_io_test.cpp)
 graspkit_test_suite(geometry_tests
   geometry/mass_properties_test.cpp
   geometry/validity_test.cpp
-  geometry/repair_test.cpp)
+  geometry/repair_test.cpp
+  geometry/plane_split_test.cpp)
+graspkit_test_suite(decomposition_tests decomposition/inertial_decomposition_test.cpp)
 if(TARGET graspkit_cli)
   graspkit_test_suite(cli_tests cli/cli_test.cpp)
   target_compile_definitions(cli_tests PRIVATE GRASPKIT_CLI="$<TARGET_FILE:graspkit_cli>")

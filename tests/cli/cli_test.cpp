@@ -41,7 +41,7 @@ CliRun run_cli(const std::string& args) {
 
 TEST(Cli, VersionAndHelp) {
   EXPECT_EQ(run_cli("--version").status, 0);
-  for (const char* command : {"", "inspect ", "repair "}) {
+  for (const char* command : {"", "inspect ", "repair ", "split ", "decompose "}) {
     const CliRun r = run_cli(std::string(command) + "--help");
     EXPECT_EQ(r.status, 0) << command;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << command;
@@ -81,6 +81,41 @@ TEST(Cli, RepairWritesAClosedOutwardMeshAndReportsChanges) {
   EXPECT_TRUE(j["mesh"]["outward"].get<bool>());
   const auto back = nlohmann::json::parse(run_cli("inspect " + out + " --json").out);
   EXPECT_EQ(back["volume"], j["mesh"]["volume"]);
+}
+
+TEST(Cli, SplitWritesClosedPartsWhoseVolumesAddUp) {
+  const std::string dir = temp_dir("cli-split");
+  io::write_mesh(dir + "/glass.off", glass(32, 20));
+  const CliRun r = run_cli("split " + dir + "/glass.off --plane 0,0,0.06,0,0,1 -o " + dir + "/cut --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["parts"].size(), 2u);
+  double sum = 0;
+  for (const auto& part : j["parts"]) {
+    EXPECT_TRUE(part["closed"].get<bool>());
+    EXPECT_TRUE(part["manifold"].get<bool>());
+    EXPECT_TRUE(std::ifstream(part["file"].get<std::string>()).good());
+    sum += part["volume"].get<double>();
+  }
+  EXPECT_NEAR(sum, j["input_volume"].get<double>(), 1e-12 * j["input_volume"].get<double>());
+  EXPECT_GE(j["time_ms"].get<double>(), 0.0);
+  const CliRun axis = run_cli("split " + dir + "/glass.off --axis 0 -o " + dir + "/axis --json");
+  ASSERT_EQ(axis.status, 0) << axis.err;
+  EXPECT_EQ(nlohmann::json::parse(axis.out)["parts"].size(), 2u);
+  EXPECT_NE(run_cli("split " + dir + "/glass.off -o " + dir + "/none").status, 0);  // neither --axis nor --plane
+  EXPECT_NE(run_cli("split " + dir + "/glass.off --axis 0 --plane 0,0,0,0,0,1 -o " + dir + "/both").status, 0);
+}
+
+TEST(Cli, DecomposeListsTheLeaves) {
+  const std::string dir = temp_dir("cli-decompose");
+  const CliRun r = run_cli("decompose " + data_path("tri_evo_bowl.obj") + " --depth 2 -o " + dir + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["components"].size(), 4u);
+  for (const auto& c : j["components"]) {
+    EXPECT_TRUE(c["closed"].get<bool>());
+    EXPECT_EQ(c["path"].get<std::string>().size(), 5u);
+  }
 }
 
 TEST(Cli, OpenTriangleIsInspectedWithoutVolume) {

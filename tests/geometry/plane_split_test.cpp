@@ -1,0 +1,210 @@
+// The exact plane split: closed parts whose volumes add up, planes through vertices, edges and faces, nested
+// cap loops, and bad input.
+#include <graspkit/common/error.h>
+#include <graspkit/geometry/mass_properties.h>
+#include <graspkit/geometry/mesh_repair.h>
+#include <graspkit/geometry/plane_split.h>
+#include <graspkit/io/mesh_reader.h>
+
+#include "support/invariants.h"
+#include "support/mesh_generators.h"
+#include "support/test_paths.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace graspkit::testing {
+namespace {
+
+using geometry::Plane;
+using geometry::split;
+
+double volume(const TriangleMesh& m) { return geometry::mass_properties(m).volume; }
+
+// Both sides closed solids whose volumes add up to the input's. With `allow_pinches`, a side may keep a
+// vertex where two of its wedges meet (a saddle vertex exactly on the plane).
+void expect_valid_split(const TriangleMesh& mesh, const Plane& plane, bool allow_pinches = false) {
+  const auto r = split(mesh, plane);
+  const double total = volume(mesh);
+  double sum = 0;
+  for (const auto* s : {&r.below, &r.above}) {
+    if (s->mesh.empty()) continue;
+    if (allow_pinches) {
+      geometry::ValidityOptions fast;
+      fast.check_self_intersections = false;
+      const auto v = geometry::check_validity(s->mesh, fast);
+      EXPECT_TRUE(v.closed && v.edge_manifold && v.oriented && v.degenerate_faces == 0);
+    } else {
+      EXPECT_TRUE(is_closed_solid(s->mesh)) << (s == &r.below ? "below" : "above");
+    }
+    EXPECT_EQ(s->source_triangle.size(), s->mesh.triangles.size());
+    sum += volume(s->mesh);
+  }
+  EXPECT_NEAR(sum, total, 1e-12 * total);
+}
+
+TEST(Split, CubeInHalvesExactly) {
+  const auto r = split(unit_cube(), {{0.5, 0.5, 0.5}, {1, 0, 0}});
+  EXPECT_TRUE(is_closed_solid(r.below.mesh));
+  EXPECT_TRUE(is_closed_solid(r.above.mesh));
+  EXPECT_EQ(volume(r.below.mesh), 0.5);
+  EXPECT_EQ(volume(r.above.mesh), 0.5);
+  EXPECT_GT(r.below.cap_triangles, 0u);
+  EXPECT_EQ(r.below.cap_triangles, r.above.cap_triangles);
+  EXPECT_LT(geometry::bounding_box(r.below.mesh).max.x(), 0.5 + 1e-15);
+}
+
+TEST(Split, TwoCubesThroughTheirSharedVertexLayer) {
+  TriangleMesh two = merged(unit_cube(), translated(unit_cube(), Vec3(1, 0, 0)));
+  // Join them into one box: drop the two internal faces x = 1 and weld.
+  geometry::weld_by_position(two);
+  geometry::RepairReport report;
+  two = geometry::repair_mesh(two, {}, report);  // removes the internal pair of faces as a zero-volume fin
+  ASSERT_TRUE(is_closed_solid(two));
+  ASSERT_DOUBLE_EQ(volume(two), 2.0);
+  const auto r = split(two, {{1, 0, 0}, {1, 0, 0}});
+  EXPECT_EQ(r.cut_vertices, 0u);  // every crossing is an existing vertex
+  EXPECT_EQ(volume(r.below.mesh), 1.0);
+  EXPECT_EQ(volume(r.above.mesh), 1.0);
+  EXPECT_TRUE(is_closed_solid(r.below.mesh));
+  EXPECT_TRUE(is_closed_solid(r.above.mesh));
+}
+
+TEST(Split, PlaneThroughAFaceLeavesOneSideEmpty) {
+  for (double z : {0.0, 1.0}) {
+    const auto r = split(unit_cube(), {{0, 0, z}, {0, 0, 1}});
+    const auto& kept = z == 0 ? r.above : r.below;
+    const auto& gone = z == 0 ? r.below : r.above;
+    EXPECT_TRUE(gone.mesh.empty());
+    EXPECT_TRUE(gone.mesh.vertices.empty());
+    EXPECT_EQ(kept.mesh.triangles.size(), 12u);
+    EXPECT_EQ(kept.cap_triangles, 0u);
+    EXPECT_EQ(volume(kept.mesh), 1.0);
+  }
+}
+
+TEST(Split, PlaneThroughDiagonalEdges) {
+  expect_valid_split(unit_cube(), {{0, 0, 0}, {1, -1, 0}});
+  expect_valid_split(unit_cube(), {{0, 0, 0}, {1, 1, 1}});  // through a corner
+  expect_valid_split(unit_cube(), {{1, 0, 0}, {1, 1, 1}});  // through three corners
+}
+
+TEST(Split, PlaneThatMissesGivesTheWholeMeshOnOneSide) {
+  const TriangleMesh s = uv_sphere(1, 8, 16);
+  const auto r = split(s, {{0, 0, 5}, {0, 0, 1}});
+  EXPECT_TRUE(r.above.mesh.empty());
+  EXPECT_EQ(r.below.mesh.triangles, s.triangles);
+  EXPECT_EQ(r.below.mesh.vertices, s.vertices);
+}
+
+TEST(Split, GlassAcrossItsWallHasAnAnnularCap) {
+  // The paper's Fig. 7: the base is a cup (Euler characteristic 2), the top a ring (0).
+  const TriangleMesh g = glass(32, 20);
+  const auto r = split(g, {{0, 0, 0.06}, {0, 0, 1}});
+  geometry::ValidityOptions fast;
+  fast.check_self_intersections = false;
+  EXPECT_EQ(geometry::check_validity(r.below.mesh, fast).euler_characteristic, 2);
+  EXPECT_EQ(geometry::check_validity(r.above.mesh, fast).euler_characteristic, 0);
+  EXPECT_EQ(geometry::check_validity(r.above.mesh, fast).genus, 1);
+  expect_valid_split(g, {{0, 0, 0.06}, {0, 0, 1}});
+  // An annulus between two 32-gons needs at least 64 triangles; a disc would need 30 per loop.
+  EXPECT_GE(r.above.cap_triangles, 64u);
+}
+
+TEST(Split, TorusAcrossItsHoleAndThroughItsAxis) {
+  const TriangleMesh t = torus(0.1, 0.03, 48, 24);
+  const auto equator = split(t, {{0, 0, 0}, {0, 0, 1}});  // annular caps, each side a ring
+  geometry::ValidityOptions fast;
+  fast.check_self_intersections = false;
+  EXPECT_EQ(geometry::check_validity(equator.above.mesh, fast).genus, 1);
+  const auto axial = split(t, {{0, 0, 0}, {1, 0.3, 0}});  // two discs per side, each side one C-shaped piece
+  EXPECT_EQ(geometry::check_validity(axial.above.mesh, fast).components, 1u);
+  EXPECT_EQ(geometry::check_validity(axial.above.mesh, fast).genus, 0);
+  expect_valid_split(t, {{0, 0, 0}, {0, 0, 1}});
+  expect_valid_split(t, {{0, 0, 0}, {1, 0.3, 0}});
+  // A plane across the tube on one side of the ring cuts off a single piece, and leaves a C.
+  const auto chord = split(t, {{0, 0.05, 0}, {0, 1, 0}});  // beyond the inner rim
+  EXPECT_EQ(geometry::check_validity(chord.above.mesh, fast).components, 1u);
+  EXPECT_EQ(geometry::check_validity(chord.above.mesh, fast).genus, 0);
+  EXPECT_EQ(geometry::check_validity(chord.below.mesh, fast).genus, 0);
+}
+
+TEST(Split, ASideCanHoldSeveralPieces) {
+  const TriangleMesh two = merged(uv_sphere(1, 12, 24), translated(uv_sphere(1, 12, 24), Vec3(3, 0, 0)));
+  const auto r = split(two, {{0, 0, 0.1}, {0, 0, 1}});
+  geometry::ValidityOptions fast;
+  fast.check_self_intersections = false;
+  EXPECT_EQ(geometry::check_validity(r.below.mesh, fast).components, 2u);
+  EXPECT_EQ(geometry::check_validity(r.above.mesh, fast).components, 2u);
+  expect_valid_split(two, {{0, 0, 0.1}, {0, 0, 1}});
+}
+
+TEST(Split, RandomPlanesThroughSolidsAndVertices) {
+  std::mt19937_64 rng(42);
+  std::normal_distribution<double> gauss;
+  const TriangleMesh bowl = io::read_mesh(data_path("tri_evo_bowl.obj")).mesh;
+  geometry::RepairReport report;
+  const TriangleMesh mug = geometry::repair_mesh(io::read_mesh(data_path("ycb_025_mug.obj")).mesh, {}, report);
+  for (const TriangleMesh* m : {&bowl, &mug}) {
+    const Vec3 com = geometry::mass_properties(*m).center_of_mass;
+    for (int i = 0; i < 6; ++i) {
+      const Vec3 normal(gauss(rng), gauss(rng), gauss(rng));
+      expect_valid_split(*m, {com, normal});
+      // Through a vertex of the mesh, and axis-aligned through a vertex (many vertices on the plane).
+      const Vec3& v = m->vertices[std::size_t(rng() % m->vertices.size())];
+      expect_valid_split(*m, {v, normal});
+      expect_valid_split(*m, {v, Vec3::Unit(int(rng() % 3))}, true);
+    }
+  }
+}
+
+TEST(Split, FarFromTheOriginVolumesStillAddUp) {
+  const TriangleMesh far = translated(uv_sphere(0.05, 24, 48), Vec3(1000, 1000, -1000));
+  expect_valid_split(far, {{1000.01, 1000, -1000}, {1, 0.2, 0.1}});
+}
+
+TEST(Split, SourceTrianglesPointIntoTheInput) {
+  const TriangleMesh s = uv_sphere(1, 12, 24);
+  const auto r = split(s, {{0, 0, 0.1}, {0.1, 0, 1}});
+  for (const auto* side : {&r.below, &r.above}) {
+    std::size_t caps = 0;
+    for (std::size_t i = 0; i < side->mesh.triangles.size(); ++i) {
+      const std::int32_t f = side->source_triangle[i];
+      if (f < 0) {
+        ++caps;
+        continue;
+      }
+      ASSERT_LT(std::size_t(f), s.triangles.size());
+      // Each piece lies in the plane of its source triangle.
+      const auto& t = s.triangles[f];
+      const Vec3 n = (s.vertices[t[1]] - s.vertices[t[0]]).cross(s.vertices[t[2]] - s.vertices[t[0]]).normalized();
+      for (std::int32_t v : side->mesh.triangles[i])
+        EXPECT_NEAR(n.dot(side->mesh.vertices[v] - s.vertices[t[0]]), 0.0, 1e-12);
+    }
+    EXPECT_EQ(caps, side->cap_triangles);
+  }
+}
+
+TEST(Split, IsDeterministic) {
+  const TriangleMesh t = torus(0.1, 0.03, 32, 16);
+  const Plane p{{0.01, 0.02, 0.0}, {0.3, 0.1, 1}};
+  const auto a = split(t, p), b = split(t, p);
+  EXPECT_EQ(a.above.mesh.triangles, b.above.mesh.triangles);
+  EXPECT_EQ(a.above.mesh.vertices, b.above.mesh.vertices);
+  EXPECT_EQ(a.below.mesh.triangles, b.below.mesh.triangles);
+}
+
+TEST(Split, OpenMeshAcrossItsHoleIsAnError) {
+  TriangleMesh open = cylinder(1, 1, 16);
+  open.triangles.erase(open.triangles.begin());  // a wall triangle, which the plane z = 0.5 crosses
+  EXPECT_THROW(split(open, {{0, 0, 0.5}, {0, 0, 1}}), Error);
+}
+
+TEST(Split, BadPlaneIsAnError) {
+  EXPECT_THROW(split(unit_cube(), {{0, 0, 0}, {0, 0, 0}}), Error);
+  EXPECT_THROW(split(unit_cube(), {{0, 0, 0}, {std::nan(""), 0, 1}}), Error);
+}
+
+}  // namespace
+}  // namespace graspkit::testing
