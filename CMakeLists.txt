@@ -49,8 +49,10 @@ set(GRASPKIT_PUBLIC_HEADERS
   geometry/mesh_validity.h
   geometry/mesh_repair.h
   geometry/plane_split.h
+  geometry/convex_hull_6d.h
   io/units.h
   decomposition/inertial_decomposition.h
+  grasp/wrench_space.h
   io/mesh_reader.h
   io/mesh_writer.h
 )
@@ -64,8 +66,11 @@ set(GRASPKIT_SOURCES
   geometry/mesh_repair.cpp
   geometry/plane_split.cpp
   geometry/cut_cap.cpp
+  geometry/convex_hull_6d.cpp
+  geometry/hyperplane_6d.cpp
   io/units.cpp
   decomposition/inertial_decomposition.cpp
+  grasp/wrench_space.cpp
   io/mesh_reader.cpp
   io/native_readers.cpp
   io/assimp_reader.cpp

@@ -9,5 +9,6 @@ void add_inspect_command(CLI::App& app);
 void add_repair_command(CLI::App& app);
 void add_split_command(CLI::App& app);
 void add_decompose_command(CLI::App& app);
+void add_quality_command(CLI::App& app);
 
 }  // namespace graspkit::cli

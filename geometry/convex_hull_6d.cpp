@@ -1,0 +1,365 @@
+#include "convex_hull_6d.h"
+
+#include "../common/error.h"
+#include "detail/hyperplane_6d.h"
+
+#include <Eigen/QR>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace graspkit::geometry {
+namespace {
+
+using detail::FilteredHyperplane;
+
+struct Facet {
+  std::array<int, 6> v;
+  std::array<int, 6> neighbor;  // across the ridge opposite v[i]
+  FilteredHyperplane plane;
+  int sign = 1;       // outside is where sign · det[v1−v0, …, p−v0] > 0
+  int outside = -1;   // first point of its outside set, a list threaded through ConvexHull6::Impl::next
+  int furthest = -1;
+  double furthest_distance = 0;
+  bool alive = true;
+};
+
+// Distance from the origin to the simplex of the given points (Wolfe's minimum-norm-point algorithm): robust
+// however thin the simplex, where the distance to its hyperplane is not.
+double distance_to_simplex(const std::array<const Point6*, 6>& p) {
+  std::vector<int> corral;
+  std::vector<double> weight;
+  int start = 0;
+  for (int i = 1; i < 6; ++i)
+    if (p[i]->squaredNorm() < p[start]->squaredNorm()) start = i;
+  corral.push_back(start);
+  weight.push_back(1.0);
+  Point6 x = *p[start];
+  double scale = 0;
+  for (const Point6* q : p) scale = std::max(scale, q->squaredNorm());
+  for (int major = 0; major < 64; ++major) {
+    int best = 0;
+    for (int i = 1; i < 6; ++i)
+      if (x.dot(*p[i]) < x.dot(*p[best])) best = i;
+    if (x.squaredNorm() - x.dot(*p[best]) <= 1e-15 * scale) break;
+    if (std::find(corral.begin(), corral.end(), best) != corral.end()) break;
+    corral.push_back(best);
+    weight.push_back(0.0);
+    for (int minor = 0; minor < 64; ++minor) {
+      // The point of least norm in the affine hull of the corral: p0 + Q β.
+      const int k = int(corral.size()) - 1;
+      Eigen::Matrix<double, 6, Eigen::Dynamic> q(6, k);
+      for (int i = 0; i < k; ++i) q.col(i) = *p[corral[i + 1]] - *p[corral[0]];
+      const Eigen::VectorXd beta = q.colPivHouseholderQr().solve(-*p[corral[0]]);
+      std::vector<double> alpha(corral.size());
+      alpha[0] = 1.0 - beta.sum();
+      for (int i = 0; i < k; ++i) alpha[i + 1] = beta[i];
+      if (std::all_of(alpha.begin(), alpha.end(), [](double a) { return a > 1e-14; })) {
+        weight = alpha;
+        break;
+      }
+      double theta = 1.0;
+      int drop = 0;
+      for (std::size_t i = 0; i < alpha.size(); ++i) {
+        if (alpha[i] > 1e-14) continue;
+        const double t = weight[i] / (weight[i] - alpha[i]);
+        if (t < theta) {
+          theta = t;
+          drop = int(i);
+        }
+      }
+      for (std::size_t i = 0; i < alpha.size(); ++i) weight[i] = theta * alpha[i] + (1 - theta) * weight[i];
+      corral.erase(corral.begin() + drop);
+      weight.erase(weight.begin() + drop);
+    }
+    x.setZero();
+    for (std::size_t i = 0; i < corral.size(); ++i) x += weight[i] * *p[corral[i]];
+  }
+  return x.norm();
+}
+
+}  // namespace
+
+struct ConvexHull6::Impl {
+  std::vector<Point6> points;
+  std::vector<Facet> facets;
+  std::vector<int> alive;  // indices of the hull's facets after compute()
+  Point6 interior = Point6::Zero();
+  HullStatus status = HullStatus::flat;
+  bool exact = false;         // predicates: filtered only, or exact (the fallback when the first run is inconsistent)
+  bool consistent = true;     // the horizon ridges of every step paired up
+  // Work arrays kept between calls.
+  std::vector<int> next;  // outside-set lists: the point after each point, -1 at the end
+  std::vector<int> visible, visit, pool, created;
+  int epoch = 0;
+  struct Horizon {
+    int facet, slot, outside;
+  };
+  std::vector<Horizon> horizon;
+  // Open-addressing table of the ridges through the apex, keyed by their four other vertices, to pair new facets.
+  struct Ridge {
+    std::uint64_t key;
+    int facet, slot;
+  };
+  std::vector<Ridge> ridge_table;
+
+  std::array<const Point6*, 6> corners(const Facet& f) const {
+    std::array<const Point6*, 6> c;
+    for (int i = 0; i < 6; ++i) c[i] = &points[f.v[i]];
+    return c;
+  }
+  int side(const Facet& f, const Point6& p) const {
+    return f.sign * detail::orientation(corners(f), f.plane, p, exact);
+  }
+  double approximate_height(const Facet& f, const Point6& p) const {
+    return f.sign * f.plane.normal.dot(p - points[f.v[0]]);
+  }
+  // A facet on the given vertices, oriented so that the interior point is below it.
+  int add_facet(const std::array<int, 6>& v) {
+    Facet f;
+    f.v = v;
+    f.plane = detail::facet_hyperplane(corners(f));
+    f.sign = 1;
+    f.sign = -side(f, interior);  // never 0: the interior point is strictly inside
+    facets.push_back(f);
+    return int(facets.size()) - 1;
+  }
+  void assign(int point, const std::vector<int>& candidates) {
+    for (int c : candidates) {
+      Facet& f = facets[c];
+      if (side(f, points[point]) <= 0) continue;
+      next[point] = f.outside;
+      f.outside = point;
+      const double h = approximate_height(f, points[point]);
+      if (f.furthest < 0 || h > f.furthest_distance) {
+        f.furthest = point;
+        f.furthest_distance = h;
+      }
+      return;
+    }
+  }
+
+  bool initial_simplex(std::array<int, 7>& simplex);
+  void add_point(int facet_index);
+  HullStatus run();
+  HullStatus compute(const std::vector<Point6>& input);
+};
+
+// Seven points far from each other's affine hulls (Gram–Schmidt, greedy). None when the points are flat.
+bool ConvexHull6::Impl::initial_simplex(std::array<int, 7>& simplex) {
+  const int n = int(points.size());
+  Point6 mean = Point6::Zero();
+  for (const Point6& p : points) mean += p;
+  mean /= n;
+  int first = 0;
+  for (int i = 1; i < n; ++i)
+    if ((points[i] - mean).squaredNorm() > (points[first] - mean).squaredNorm()) first = i;
+  simplex[0] = first;
+  double extent = 0;
+  for (const Point6& p : points) extent = std::max(extent, (p - points[first]).norm());
+  if (extent == 0) return false;
+  std::vector<Point6> basis;
+  for (int k = 1; k < 7; ++k) {
+    int best = -1;
+    double best_norm = 0;
+    Point6 best_residual;
+    for (int i = 0; i < n; ++i) {
+      Point6 r = points[i] - points[first];
+      for (int pass = 0; pass < 2; ++pass)
+        for (const Point6& b : basis) r -= r.dot(b) * b;
+      if (r.norm() > best_norm) {
+        best_norm = r.norm();
+        best = i;
+        best_residual = r;
+      }
+    }
+    if (best < 0 || best_norm <= 1e-12 * extent) return false;
+    simplex[k] = best;
+    basis.push_back(best_residual / best_norm);
+  }
+  return true;
+}
+
+void ConvexHull6::Impl::add_point(int start) {
+  const int apex = facets[start].furthest;
+  // The facets that see the apex, found by walking from one that does. visit[f] is 2·epoch when f sees it,
+  // 2·epoch + 1 when it does not, anything smaller when not yet asked.
+  ++epoch;
+  visit.resize(facets.size(), 0);
+  visible.assign(1, start);
+  visit[start] = 2 * epoch;
+  horizon.clear();
+  for (std::size_t i = 0; i < visible.size(); ++i) {
+    const int f = visible[i];
+    for (int j = 0; j < 6; ++j) {
+      const int g = facets[f].neighbor[j];
+      if (visit[g] < 2 * epoch) {
+        visit[g] = side(facets[g], points[apex]) > 0 ? 2 * epoch : 2 * epoch + 1;
+        if (visit[g] == 2 * epoch) visible.push_back(g);
+      }
+      if (visit[g] == 2 * epoch + 1) horizon.push_back({f, j, g});
+    }
+  }
+  pool.clear();
+  for (int f : visible) {
+    for (int q = facets[f].outside; q >= 0; q = next[q])
+      if (q != apex) pool.push_back(q);
+    facets[f].outside = -1;
+    facets[f].alive = false;
+  }
+  // A cone of new facets from the apex over the horizon ridges.
+  std::size_t capacity = 16;
+  while (capacity < 10 * horizon.size()) capacity <<= 1;
+  ridge_table.assign(capacity, Ridge{~std::uint64_t(0), -1, -1});
+  created.clear();
+  for (const Horizon& h : horizon) {
+    const Facet& seen = facets[h.facet];
+    std::array<int, 6> v;
+    v[0] = apex;
+    for (int i = 0, k = 1; i < 6; ++i)
+      if (i != h.slot) v[k++] = seen.v[i];
+    std::sort(v.begin() + 1, v.end());  // so that every ridge's other four vertices come out sorted
+    const int n = add_facet(v);
+    created.push_back(n);
+    Facet& nf = facets[n];
+    nf.neighbor[0] = h.outside;
+    Facet& out = facets[h.outside];
+    for (int j = 0; j < 6; ++j)
+      if (out.neighbor[j] == h.facet) out.neighbor[j] = n;
+    for (int i = 1; i < 6; ++i) {  // the ridge opposite v[i] holds the apex and four horizon vertices
+      std::uint64_t key = 0;
+      for (int j = 1; j < 6; ++j)
+        if (j != i) key = key << 16 | std::uint64_t(nf.v[j]);
+      std::size_t slot = (key * 0x9E3779B97F4A7C15ull >> 20) & (capacity - 1);
+      while (ridge_table[slot].facet >= 0 && ridge_table[slot].key != key) slot = (slot + 1) & (capacity - 1);
+      Ridge& r = ridge_table[slot];
+      if (r.facet < 0) {
+        r = {key, n, i};
+      } else if (r.slot >= 0) {  // its twin: pair them
+        nf.neighbor[i] = r.facet;
+        facets[r.facet].neighbor[r.slot] = n;
+        r.slot = -1;
+      } else {
+        // Each ridge through the apex is shared by exactly two new facets; with rounding-level decisions a
+        // horizon can come out pinched, and then only the exact predicates will do.
+        consistent = false;
+        return;
+      }
+    }
+  }
+  for (const Ridge& r : ridge_table)
+    if (r.facet >= 0 && r.slot >= 0) {
+      consistent = false;
+      return;
+    }
+  for (int q : pool) assign(q, created);
+}
+
+HullStatus ConvexHull6::Impl::compute(const std::vector<Point6>& input) {
+  // Exact duplicates carry nothing: keep one of each.
+  points = input;
+  std::sort(points.begin(), points.end(), [](const Point6& a, const Point6& b) {
+    return std::lexicographical_compare(a.data(), a.data() + 6, b.data(), b.data() + 6);
+  });
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  if (points.size() > 65535) throw Error("a 6D hull of more than 65535 distinct points");  // ridge keys: 16 bits a vertex
+  exact = false;
+  if (run() == HullStatus::full && !consistent) {
+    exact = true;
+    run();
+  }
+  return status;
+}
+
+HullStatus ConvexHull6::Impl::run() {
+  consistent = true;
+  facets.clear();
+  facets.reserve(64 * points.size());
+  alive.clear();
+  visit.clear();
+  epoch = 0;
+  status = HullStatus::flat;
+  std::array<int, 7> simplex;
+  if (points.size() < 7 || !initial_simplex(simplex)) return status;
+  interior.setZero();
+  for (int i : simplex) interior += points[i];
+  interior /= 7;
+  {  // The seven points must be affinely independent exactly, not only by the tolerance above.
+    Facet probe;
+    for (int i = 0; i < 6; ++i) probe.v[i] = simplex[i];
+    probe.plane = detail::facet_hyperplane(corners(probe));
+    if (detail::orientation(corners(probe), probe.plane, points[simplex[6]], true) == 0) return status;
+  }
+  for (int i = 0; i < 7; ++i) {  // facet i leaves out simplex vertex i
+    std::array<int, 6> v;
+    for (int j = 0, k = 0; j < 7; ++j)
+      if (j != i) v[k++] = simplex[j];
+    add_facet(v);
+  }
+  for (int i = 0; i < 7; ++i)
+    for (int j = 0, k = 0; j < 7; ++j)
+      if (j != i) facets[i].neighbor[k++] = j;
+  next.assign(points.size(), -1);
+  std::vector<int> first_seven(7);
+  std::iota(first_seven.begin(), first_seven.end(), 0);
+  for (int q = 0; q < int(points.size()); ++q)
+    if (std::find(simplex.begin(), simplex.end(), q) == simplex.end()) assign(q, first_seven);
+  for (std::size_t f = 0; f < facets.size() && consistent; ++f)
+    if (facets[f].alive && facets[f].outside >= 0) add_point(int(f));
+  for (std::size_t f = 0; f < facets.size(); ++f)
+    if (facets[f].alive) alive.push_back(int(f));
+  status = HullStatus::full;
+  return status;
+}
+
+ConvexHull6::ConvexHull6() : impl_(std::make_unique<Impl>()) {}
+ConvexHull6::~ConvexHull6() = default;
+ConvexHull6::ConvexHull6(ConvexHull6&&) noexcept = default;
+ConvexHull6& ConvexHull6::operator=(ConvexHull6&&) noexcept = default;
+
+HullStatus ConvexHull6::compute(const std::vector<Point6>& points) { return impl_->compute(points); }
+
+std::size_t ConvexHull6::facet_count() const { return impl_->alive.size(); }
+
+bool ConvexHull6::contains_origin_strictly() const {
+  if (impl_->status != HullStatus::full) return false;
+  const Point6 origin = Point6::Zero();
+  for (int f : impl_->alive)
+    if (impl_->side(impl_->facets[f], origin) >= 0) return false;
+  return true;
+}
+
+double ConvexHull6::origin_depth() const {
+  if (!contains_origin_strictly()) return 0.0;
+  double depth = std::numeric_limits<double>::infinity();
+  std::vector<int> slivers;
+  for (int index : impl_->alive) {
+    const Facet& f = impl_->facets[index];
+    const Point6 normal = f.sign * f.plane.normal;
+    const Point6& v0 = impl_->points[f.v[0]];
+    const double norm = normal.norm();
+    const double distance = normal.dot(v0) / norm;
+    // Relative error of the distance from the rounding of the normal (see hyperplane_6d.cpp).
+    const double error = 40 * std::numeric_limits<double>::epsilon() * f.plane.magnitude / norm *
+                         (v0.norm() / std::max(distance, 1e-300) + 1);
+    if (error <= 1e-13)
+      depth = std::min(depth, distance);
+    else
+      slivers.push_back(index);
+  }
+  for (int index : slivers) depth = std::min(depth, distance_to_simplex(impl_->corners(impl_->facets[index])));
+  return depth;
+}
+
+double ConvexHull6::volume() const {
+  double sum = 0;
+  for (int index : impl_->alive) {
+    const Facet& f = impl_->facets[index];
+    sum += std::abs(f.plane.normal.dot(impl_->interior - impl_->points[f.v[0]]));
+  }
+  return sum / 720.0;  // each facet and the interior point bound a simplex of volume |det| / 6!
+}
+
+}  // namespace graspkit::geometry

@@ -1,0 +1,99 @@
+#include "wrench_space.h"
+
+#include "../common/error.h"
+
+#include <cmath>
+
+namespace graspkit::grasp {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+void check(const WrenchSpaceOptions& o) {
+  if (!(o.mu >= 0) || !std::isfinite(o.mu)) throw Error("friction coefficient must be finite and >= 0");
+  if (o.cone_edges < 3 || o.cone_edges > 64) throw Error("friction cones need 3 to 64 edges");
+  if (!(o.torque_scale > 0) || !std::isfinite(o.torque_scale)) throw Error("torque scale must be positive");
+  if (!o.center.allFinite()) throw Error("torque reference point must be finite");
+}
+
+// Tangents of a unit normal n, chosen as the checks and GraspIt do: t1 = n × (x or y axis), t2 = n × t1.
+void tangents(const Vec3& n, Vec3& t1, Vec3& t2) {
+  const Vec3 a = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  t1 = n.cross(a).normalized();
+  t2 = n.cross(t1);
+}
+
+}  // namespace
+
+std::string to_string(GraspStatus status) {
+  switch (status) {
+    case GraspStatus::ok:
+      return "ok";
+    case GraspStatus::not_force_closure:
+      return "not_force_closure";
+    case GraspStatus::degenerate:
+      return "degenerate";
+    default:
+      return "no_contacts";
+  }
+}
+
+std::vector<Wrench> contact_wrenches(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options) {
+  check(options);
+  std::vector<Wrench> w;
+  w.reserve(contacts.size() * std::size_t(options.cone_edges));
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const Contact& c = contacts[i];
+    if (!c.position.allFinite() || !c.normal.allFinite() || c.normal.norm() == 0)
+      throw Error("contact " + std::to_string(i) + " has a non-finite position or a zero normal");
+    const Vec3 n = -c.normal.normalized();  // the finger pushes inward
+    Vec3 t1, t2;
+    tangents(n, t1, t2);
+    const Vec3 arm = (c.position - options.center) / options.torque_scale;
+    for (int j = 0; j < options.cone_edges; ++j) {
+      const double theta = 2 * kPi * j / options.cone_edges;
+      const Vec3 f = n + options.mu * (std::cos(theta) * t1 + std::sin(theta) * t2);
+      Wrench e;
+      e << f, arm.cross(f);
+      w.push_back(e);
+    }
+  }
+  return w;
+}
+
+GraspQuality WrenchSpaceEvaluator::evaluate(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options) {
+  GraspQuality q;
+  if (contacts.empty()) return q;
+  wrenches_ = contact_wrenches(contacts, options);
+  if (options.norm == WrenchNorm::linf) {
+    // The Minkowski sum of the cones: one edge from every contact, in every combination.
+    std::vector<Wrench> sums(1, Wrench::Zero());
+    const int m = options.cone_edges;
+    for (std::size_t c = 0; c < contacts.size(); ++c) {
+      if (sums.size() * std::size_t(m) > 65535)
+        throw Error("L-infinity wrench space of more than 65535 sums: use fewer contacts or cone edges");
+      std::vector<Wrench> next;
+      next.reserve(sums.size() * std::size_t(m));
+      for (const Wrench& s : sums)
+        for (int j = 0; j < m; ++j) next.push_back(s + wrenches_[c * std::size_t(m) + std::size_t(j)]);
+      sums.swap(next);
+    }
+    wrenches_.swap(sums);
+  }
+  if (hull_.compute(wrenches_) == geometry::HullStatus::flat) {
+    q.status = GraspStatus::degenerate;
+    return q;
+  }
+  q.volume = hull_.volume();
+  q.force_closure = hull_.contains_origin_strictly();
+  q.status = q.force_closure ? GraspStatus::ok : GraspStatus::not_force_closure;
+  if (q.force_closure) q.epsilon = hull_.origin_depth();
+  return q;
+}
+
+GraspQuality grasp_quality(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options) {
+  WrenchSpaceEvaluator evaluator;
+  return evaluator.evaluate(contacts, options);
+}
+
+}  // namespace graspkit::grasp

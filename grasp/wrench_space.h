@@ -1,0 +1,65 @@
+// The grasp wrench space of hard-finger contacts with Coulomb friction (paper §III.A, SPEC §4): friction cones,
+// contact wrenches, the exact force-closure decision and the Ferrari–Canny quality ε.
+#pragma once
+
+#include "../geometry/convex_hull_6d.h"
+#include "../geometry/triangle_mesh.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace graspkit::grasp {
+
+using geometry::Vec3;
+using Wrench = geometry::Point6;  // [force; torque / ρ]
+
+/// A point contact on the object's surface. `normal` is the outward surface normal; the finger pushes along
+/// its opposite.
+struct Contact {
+  Vec3 position = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ();
+};
+
+enum class WrenchNorm {
+  l1,    // the hull of all contacts' cone edges (Ferrari & Canny's Q1): the sum of normal forces is 1
+  linf,  // the Minkowski sum of the contacts' cones: every normal force up to 1
+};
+
+struct WrenchSpaceOptions {
+  double mu = 0.5;           // Coulomb friction coefficient
+  int cone_edges = 8;        // edges of the linearised friction cone
+  Vec3 center = Vec3::Zero();  // torque reference: the object's centre of mass
+  double torque_scale = 1.0;   // ρ: torques are divided by it (SPEC: the largest distance from c to a vertex)
+  WrenchNorm norm = WrenchNorm::l1;
+};
+
+enum class GraspStatus { ok, not_force_closure, degenerate, no_contacts };
+std::string to_string(GraspStatus status);
+
+struct GraspQuality {
+  GraspStatus status = GraspStatus::no_contacts;
+  bool force_closure = false;
+  double epsilon = 0.0;  // distance from the origin to the nearest facet; 0 unless force closure
+  double volume = 0.0;   // of the grasp wrench space (0 when degenerate)
+};
+
+/// The edge wrenches of every contact: f_j = n + μ (cos θ_j t1 + sin θ_j t2), θ_j = 2πj/m, n the unit inward
+/// normal, w = [f, (p − c) × f / ρ]. Throws graspkit::Error for a zero or non-finite normal or bad options.
+std::vector<Wrench> contact_wrenches(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options);
+
+/// Evaluates grasps one after another, keeping its memory between calls (cheap to call millions of times).
+/// No global state: one evaluator per thread.
+class WrenchSpaceEvaluator {
+ public:
+  GraspQuality evaluate(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options);
+
+ private:
+  std::vector<Wrench> wrenches_;
+  geometry::ConvexHull6 hull_;
+};
+
+/// One-off form of WrenchSpaceEvaluator::evaluate.
+GraspQuality grasp_quality(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options);
+
+}  // namespace graspkit::grasp
