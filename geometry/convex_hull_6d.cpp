@@ -50,9 +50,9 @@ double distance_to_simplex(const std::array<const Point6*, 6>& p) {
     for (int minor = 0; minor < 64; ++minor) {
       // The point of least norm in the affine hull of the corral: p0 + Q β.
       const int k = int(corral.size()) - 1;
-      Eigen::Matrix<double, 6, Eigen::Dynamic> q(6, k);
+      Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> q(6, k);  // fixed capacity: no allocation
       for (int i = 0; i < k; ++i) q.col(i) = *p[corral[i + 1]] - *p[corral[0]];
-      const Eigen::VectorXd beta = q.colPivHouseholderQr().solve(-*p[corral[0]]);
+      const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> beta = q.colPivHouseholderQr().solve(-*p[corral[0]]);
       std::vector<double> alpha(corral.size());
       alpha[0] = 1.0 - beta.sum();
       for (int i = 0; i < k; ++i) alpha[i + 1] = beta[i];
@@ -144,7 +144,7 @@ struct ConvexHull6::Impl {
   bool initial_simplex(std::array<int, 7>& simplex);
   void add_point(int facet_index);
   HullStatus run();
-  HullStatus compute(const std::vector<Point6>& input);
+  HullStatus compute(const std::vector<Point6>& input, bool exact_predicates);
 };
 
 // Seven points far from each other's affine hulls (Gram–Schmidt, greedy). None when the points are flat.
@@ -257,7 +257,7 @@ void ConvexHull6::Impl::add_point(int start) {
   for (int q : pool) assign(q, created);
 }
 
-HullStatus ConvexHull6::Impl::compute(const std::vector<Point6>& input) {
+HullStatus ConvexHull6::Impl::compute(const std::vector<Point6>& input, bool exact_predicates) {
   // Exact duplicates carry nothing: keep one of each.
   points = input;
   std::sort(points.begin(), points.end(), [](const Point6& a, const Point6& b) {
@@ -265,7 +265,7 @@ HullStatus ConvexHull6::Impl::compute(const std::vector<Point6>& input) {
   });
   points.erase(std::unique(points.begin(), points.end()), points.end());
   if (points.size() > 65535) throw Error("a 6D hull of more than 65535 distinct points");  // ridge keys: 16 bits a vertex
-  exact = false;
+  exact = exact_predicates;
   if (run() == HullStatus::full && !consistent) {
     exact = true;
     run();
@@ -319,7 +319,9 @@ ConvexHull6::~ConvexHull6() = default;
 ConvexHull6::ConvexHull6(ConvexHull6&&) noexcept = default;
 ConvexHull6& ConvexHull6::operator=(ConvexHull6&&) noexcept = default;
 
-HullStatus ConvexHull6::compute(const std::vector<Point6>& points) { return impl_->compute(points); }
+HullStatus ConvexHull6::compute(const std::vector<Point6>& points, bool exact_predicates) {
+  return impl_->compute(points, exact_predicates);
+}
 
 std::size_t ConvexHull6::facet_count() const { return impl_->alive.size(); }
 
@@ -349,7 +351,16 @@ double ConvexHull6::origin_depth() const {
     else
       slivers.push_back(index);
   }
-  for (int index : slivers) depth = std::min(depth, distance_to_simplex(impl_->corners(impl_->facets[index])));
+  for (int index : slivers) {
+    // For any unit u, every point x of the simplex has |x| >= u·x >= min over its vertices of u·v: with the
+    // facet's own (if inaccurate) normal, a bound that spares the exact distance of most slivers.
+    const Facet& f = impl_->facets[index];
+    const Point6 u = (f.sign * f.plane.normal).normalized();
+    double bound = std::numeric_limits<double>::infinity();
+    for (int v : f.v) bound = std::min(bound, u.dot(impl_->points[v]));
+    if (bound * (1 - 1e-12) >= depth) continue;
+    depth = std::min(depth, distance_to_simplex(impl_->corners(f)));
+  }
   return depth;
 }
 

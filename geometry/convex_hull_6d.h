@@ -33,7 +33,9 @@ class ConvexHull6 {
   /// apart would only make slivers. Should that make a step's horizon inconsistent, the hull is built again with
   /// exact predicates throughout (long double, then CGAL::Mpzf). Exact duplicates are merged first; more than
   /// 65535 distinct points throw graspkit::Error.
-  HullStatus compute(const std::vector<Point6>& points);
+  HullStatus compute(const std::vector<Point6>& points) { return compute(points, false); }
+  /// The same with exact predicates from the start (slower; for tests and for callers who want no filter).
+  HullStatus compute(const std::vector<Point6>& points, bool exact_predicates);
 
   /// Is the origin strictly inside, certainly? False for a flat hull, and where the origin lies on a facet's
   /// hyperplane to within the filter's bound.

@@ -66,17 +66,16 @@ GraspQuality WrenchSpaceEvaluator::evaluate(const std::vector<Contact>& contacts
   if (contacts.empty()) return q;
   wrenches_ = contact_wrenches(contacts, options);
   if (options.norm == WrenchNorm::linf) {
-    // The Minkowski sum of the cones: one edge from every contact, in every combination.
+    // The Minkowski sum of the contacts' force sets, each the hull of its cone edges and zero (a normal force
+    // of at most 1 at every contact): every combination of one edge or none per contact.
     std::vector<Wrench> sums(1, Wrench::Zero());
-    const int m = options.cone_edges;
+    const std::size_t m = std::size_t(options.cone_edges);
     for (std::size_t c = 0; c < contacts.size(); ++c) {
-      if (sums.size() * std::size_t(m) > 65535)
+      if (sums.size() * (m + 1) > 65535)
         throw Error("L-infinity wrench space of more than 65535 sums: use fewer contacts or cone edges");
-      std::vector<Wrench> next;
-      next.reserve(sums.size() * std::size_t(m));
-      for (const Wrench& s : sums)
-        for (int j = 0; j < m; ++j) next.push_back(s + wrenches_[c * std::size_t(m) + std::size_t(j)]);
-      sums.swap(next);
+      const std::size_t n = sums.size();
+      for (std::size_t s = 0; s < n; ++s)
+        for (std::size_t j = 0; j < m; ++j) sums.push_back(sums[s] + wrenches_[c * m + j]);
     }
     wrenches_.swap(sums);
   }

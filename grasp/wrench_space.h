@@ -23,7 +23,7 @@ struct Contact {
 
 enum class WrenchNorm {
   l1,    // the hull of all contacts' cone edges (Ferrari & Canny's Q1): the sum of normal forces is 1
-  linf,  // the Minkowski sum of the contacts' cones: every normal force up to 1
+  linf,  // the Minkowski sum of the contacts' cones: every normal force up to 1 ((m+1)^k points; small grasps)
 };
 
 struct WrenchSpaceOptions {

@@ -22,6 +22,14 @@ graspkit_test_suite(geometry_tests
   geometry/repair_test.cpp
   geometry/plane_split_test.cpp)
 graspkit_test_suite(decomposition_tests decomposition/inertial_decomposition_test.cpp)
+
+# qhull is the test oracle of the wrench space (what GraspIt, Simox, OpenRAVE and Dex-Net use); not a dependency.
+find_library(GRASPKIT_QHULL_R qhull_r REQUIRED)
+add_library(graspkit_qhull_reference STATIC support/qhull_reference.cpp)
+target_link_libraries(graspkit_qhull_reference PUBLIC graspkit::graspkit ${GRASPKIT_QHULL_R})
+target_include_directories(graspkit_qhull_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+graspkit_test_suite(grasp_tests grasp/wrench_space_test.cpp geometry/convex_hull_6d_test.cpp)
+target_link_libraries(grasp_tests PRIVATE graspkit_qhull_reference)
 if(TARGET graspkit_cli)
   graspkit_test_suite(cli_tests cli/cli_test.cpp)
   target_compile_definitions(cli_tests PRIVATE GRASPKIT_CLI="$<TARGET_FILE:graspkit_cli>")

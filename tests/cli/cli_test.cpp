@@ -41,7 +41,7 @@ CliRun run_cli(const std::string& args) {
 
 TEST(Cli, VersionAndHelp) {
   EXPECT_EQ(run_cli("--version").status, 0);
-  for (const char* command : {"", "inspect ", "repair ", "split ", "decompose "}) {
+  for (const char* command : {"", "inspect ", "repair ", "split ", "decompose ", "quality "}) {
     const CliRun r = run_cli(std::string(command) + "--help");
     EXPECT_EQ(r.status, 0) << command;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << command;
@@ -116,6 +116,32 @@ TEST(Cli, DecomposeListsTheLeaves) {
     EXPECT_TRUE(c["closed"].get<bool>());
     EXPECT_EQ(c["path"].get<std::string>().size(), 5u);
   }
+}
+
+TEST(Cli, QualityOfOneGraspAndOfABatch) {
+  const std::string dir = temp_dir("cli-quality");
+  const std::string flat =
+      R"({"contacts": [{"position": [0.05, 0, 0], "normal": [1, 0, 0]}, {"position": [-0.05, 0, 0], "normal": [-1, 0, 0]}],)"
+      R"( "mu": 1.0, "cone_edges": 8, "center": [0, 0, 0], "torque_scale": 0.05})";
+  const std::string three =
+      R"({"contacts": [{"position": [1, 0, 0], "normal": [1, 0, 0]}, {"position": [-0.5, 0.866, 0], "normal": [-0.5, 0.866, 0]},)"
+      R"( {"position": [-0.5, -0.866, 0], "normal": [-0.5, -0.866, 0]}]})";
+  std::ofstream(dir + "/one.json") << flat;
+  std::ofstream(dir + "/batch.json") << "[" << flat << "," << three << "]";
+  const CliRun one = run_cli("quality " + dir + "/one.json --json");
+  ASSERT_EQ(one.status, 0) << one.err;
+  const auto j = nlohmann::json::parse(one.out);
+  EXPECT_EQ(j["status"], "degenerate");
+  EXPECT_FALSE(j["force_closure"].get<bool>());
+  for (const char* key : {"epsilon", "volume", "time_us"}) EXPECT_TRUE(j.contains(key)) << key;
+  const auto batch = nlohmann::json::parse(run_cli("quality " + dir + "/batch.json --json").out);
+  ASSERT_EQ(batch.size(), 2u);
+  EXPECT_EQ(batch[1]["status"], "ok");
+  EXPECT_GT(batch[1]["epsilon"].get<double>(), 0.0);
+  std::ofstream(dir + "/bad.json") << "{\"contacts\": [{\"position\": [0, 0]}]}";
+  const CliRun bad = run_cli("quality " + dir + "/bad.json");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("bad.json"), std::string::npos);
 }
 
 TEST(Cli, OpenTriangleIsInspectedWithoutVolume) {
