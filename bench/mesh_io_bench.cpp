@@ -27,19 +27,8 @@ void write_bytes(const std::string& path, const std::string& bytes) {
 
 const std::string& stl_file() {
   static const std::string path = [] {
-    const TriangleMesh& m = million_triangles();
-    std::string bytes(80, '\0');
-    const auto n = std::uint32_t(m.triangles.size());
-    bytes.append(reinterpret_cast<const char*>(&n), 4);
-    for (const auto& t : m.triangles) {
-      float record[12] = {};
-      for (int k = 0; k < 3; ++k)
-        for (int d = 0; d < 3; ++d) record[3 + 3 * k + d] = float(m.vertices[t[k]][d]);
-      bytes.append(reinterpret_cast<const char*>(record), sizeof record);
-      bytes.append(2, '\0');
-    }
     const std::string p = graspkit::testing::temp_dir("bench-io") + "/million.stl";
-    write_bytes(p, bytes);
+    write_bytes(p, graspkit::testing::binary_stl(million_triangles()));
     return p;
   }();
   return path;

@@ -109,13 +109,7 @@ T row_norm_product(const std::array<std::array<T, 6>, 5>& e) {
 
 }  // namespace
 
-OrientationStats& orientation_stats() {
-  thread_local OrientationStats stats;
-  return stats;
-}
-
 FilteredHyperplane facet_hyperplane(const std::array<const Point6*, 6>& facet) {
-  ++orientation_stats().hyperplanes;
   const auto e = edges<double>(facet);
   const auto c = cofactors(e);
   FilteredHyperplane h;
@@ -126,14 +120,11 @@ FilteredHyperplane facet_hyperplane(const std::array<const Point6*, 6>& facet) {
 
 int orientation(const std::array<const Point6*, 6>& facet, const FilteredHyperplane& plane, const Point6& p,
                 bool exact) {
-  ++orientation_stats().orientations;
   if (const int s = filtered_sign(plane.normal, plane.magnitude, facet, p); s != 0 || !exact) return s;
-  ++orientation_stats().long_double;
   {
     const auto e = edges<long double>(facet);
     if (const int s = filtered_sign(cofactors(e), row_norm_product(e), facet, p)) return s;
   }
-  ++orientation_stats().exact;
   const auto e = edges<CGAL::Mpzf>(facet);
   const auto c = cofactors(e);
   CGAL::Mpzf sum(0);

@@ -39,8 +39,14 @@ std::string to_string(GraspStatus status) {
 }
 
 std::vector<Wrench> contact_wrenches(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options) {
-  check(options);
   std::vector<Wrench> w;
+  contact_wrenches(contacts, options, w);
+  return w;
+}
+
+void contact_wrenches(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options, std::vector<Wrench>& w) {
+  check(options);
+  w.clear();
   w.reserve(contacts.size() * std::size_t(options.cone_edges));
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const Contact& c = contacts[i];
@@ -58,26 +64,25 @@ std::vector<Wrench> contact_wrenches(const std::vector<Contact>& contacts, const
       w.push_back(e);
     }
   }
-  return w;
 }
 
 GraspQuality WrenchSpaceEvaluator::evaluate(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options) {
   GraspQuality q;
   if (contacts.empty()) return q;
-  wrenches_ = contact_wrenches(contacts, options);
+  contact_wrenches(contacts, options, wrenches_);
   if (options.norm == WrenchNorm::linf) {
     // The Minkowski sum of the contacts' force sets, each the hull of its cone edges and zero (a normal force
     // of at most 1 at every contact): every combination of one edge or none per contact.
-    std::vector<Wrench> sums(1, Wrench::Zero());
+    sums_.assign(1, Wrench::Zero());
     const std::size_t m = std::size_t(options.cone_edges);
     for (std::size_t c = 0; c < contacts.size(); ++c) {
-      if (sums.size() * (m + 1) > 65535)
+      if (sums_.size() * (m + 1) > 65535)
         throw Error("L-infinity wrench space of more than 65535 sums: use fewer contacts or cone edges");
-      const std::size_t n = sums.size();
+      const std::size_t n = sums_.size();
       for (std::size_t s = 0; s < n; ++s)
-        for (std::size_t j = 0; j < m; ++j) sums.push_back(sums[s] + wrenches_[c * m + j]);
+        for (std::size_t j = 0; j < m; ++j) sums_.push_back(sums_[s] + wrenches_[c * m + j]);
     }
-    wrenches_.swap(sums);
+    wrenches_.swap(sums_);
   }
   if (hull_.compute(wrenches_) == geometry::HullStatus::flat) {
     q.status = GraspStatus::degenerate;

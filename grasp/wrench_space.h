@@ -47,6 +47,8 @@ struct GraspQuality {
 /// The edge wrenches of every contact: f_j = n + μ (cos θ_j t1 + sin θ_j t2), θ_j = 2πj/m, n the unit inward
 /// normal, w = [f, (p − c) × f / ρ]. Throws graspkit::Error for a zero or non-finite normal or bad options.
 std::vector<Wrench> contact_wrenches(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options);
+/// The same into `out` (its memory reused).
+void contact_wrenches(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options, std::vector<Wrench>& out);
 
 /// Evaluates grasps one after another, keeping its memory between calls (cheap to call millions of times).
 /// No global state: one evaluator per thread.
@@ -55,7 +57,7 @@ class WrenchSpaceEvaluator {
   GraspQuality evaluate(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options);
 
  private:
-  std::vector<Wrench> wrenches_;
+  std::vector<Wrench> wrenches_, sums_;
   geometry::ConvexHull6 hull_;
 };
 

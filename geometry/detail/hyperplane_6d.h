@@ -26,11 +26,4 @@ FilteredHyperplane facet_hyperplane(const std::array<const Point6*, 6>& facet);
 int orientation(const std::array<const Point6*, 6>& facet, const FilteredHyperplane& plane, const Point6& p,
                 bool exact);
 
-/// How many hyperplanes and orientations were computed, and how many orientations needed the long double or
-/// the exact stage (per thread; for tests and benchmarks).
-struct OrientationStats {
-  long long hyperplanes = 0, orientations = 0, long_double = 0, exact = 0;
-};
-OrientationStats& orientation_stats();
-
 }  // namespace graspkit::geometry::detail

@@ -129,21 +129,6 @@ TEST(PlyReader, TruncatedBinaryIsAnError) {
   EXPECT_THROW(parse_mesh(ply.substr(0, ply.size() - 20), "ply"), Error);
 }
 
-std::string binary_stl(const TriangleMesh& m, const std::string& header_start = "binary") {
-  std::string bytes(80, '\0');
-  std::memcpy(bytes.data(), header_start.data(), header_start.size());
-  const auto n = std::uint32_t(m.triangles.size());
-  bytes.append(reinterpret_cast<const char*>(&n), 4);
-  for (const auto& t : m.triangles) {
-    float record[12] = {};
-    for (int k = 0; k < 3; ++k)
-      for (int d = 0; d < 3; ++d) record[3 + 3 * k + d] = float(m.vertices[t[k]][d]);
-    bytes.append(reinterpret_cast<const char*>(record), sizeof record);
-    bytes.append(2, '\0');
-  }
-  return bytes;
-}
-
 TEST(StlReader, BinaryIsWeldedToAClosedMesh) {
   const TriangleMesh cube = unit_cube();
   // A binary file whose header starts with "solid" must still be read as binary.
@@ -261,6 +246,42 @@ TEST(BadInput, MissingFileAndDirectory) {
 TEST(Writer, UnknownExtensionIsAnError) {
   EXPECT_THROW(io::write_mesh(temp_dir("writer") + "/mesh.xyz", unit_cube()), Error);
   EXPECT_THROW(io::write_mesh("/nonexistent/dir/mesh.obj", unit_cube()), Error);
+}
+
+}  // namespace
+}  // namespace graspkit::testing
+
+namespace graspkit::testing {
+namespace {
+
+// Mutated valid files and random bytes in every native format: an error or a mesh, never a crash or a hang
+// (run under the sanitizers in CI).
+TEST(ReaderRobustness, MutatedFilesGiveAnErrorOrAMesh) {
+  std::mt19937 rng(11);
+  const TriangleMesh cube = unit_cube();
+  for (const std::string format : {"obj", "off", "ply", "stl"}) {
+    const std::string valid = io::format_mesh(cube, format);
+    for (int trial = 0; trial < 300; ++trial) {
+      std::string bytes = valid;
+      const int edits = 1 + int(rng() % 8);
+      for (int e = 0; e < edits && !bytes.empty(); ++e) {
+        const std::size_t at = rng() % bytes.size();
+        switch (rng() % 4) {
+          case 0: bytes[at] = char(rng()); break;                      // flip a byte
+          case 1: bytes.erase(at, 1 + rng() % 16); break;              // drop a run
+          case 2: bytes.insert(at, std::string(1 + rng() % 4, "0123456789-e.nan \n"[rng() % 18])); break;
+          default: bytes.resize(at); break;                            // truncate
+        }
+      }
+      try {
+        const auto loaded = parse_mesh(bytes, format);
+        for (const auto& t : loaded.mesh.triangles)
+          for (std::int32_t v : t) ASSERT_LT(std::size_t(v), loaded.mesh.vertices.size());
+        for (const auto& v : loaded.mesh.vertices) ASSERT_TRUE(v.allFinite());
+      } catch (const Error&) {
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "mesh_generators.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace graspkit::testing {
@@ -89,6 +90,21 @@ TriangleMesh glass(int segments, int rings) {
     profile.emplace_back(0.037 - 0.0063 * t, 0.12 - 0.11 * t);
   }
   return revolve(profile, segments);
+}
+
+std::string binary_stl(const TriangleMesh& mesh, const std::string& header_start) {
+  std::string bytes(80, '\0');
+  bytes.replace(0, std::min<std::size_t>(80, header_start.size()), header_start.substr(0, 80));
+  const auto n = std::uint32_t(mesh.triangles.size());
+  bytes.append(reinterpret_cast<const char*>(&n), 4);
+  for (const auto& t : mesh.triangles) {
+    float record[12] = {};
+    for (int k = 0; k < 3; ++k)
+      for (int d = 0; d < 3; ++d) record[3 + 3 * k + d] = float(mesh.vertices[t[k]][d]);
+    bytes.append(reinterpret_cast<const char*>(record), sizeof record);
+    bytes.append(2, '\0');
+  }
+  return bytes;
 }
 
 TriangleMesh translated(TriangleMesh mesh, const Vec3& t) {

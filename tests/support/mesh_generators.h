@@ -3,6 +3,8 @@
 
 #include <graspkit/geometry/triangle_mesh.h>
 
+#include <string>
+
 namespace graspkit::testing {
 
 using geometry::TriangleMesh;
@@ -21,6 +23,9 @@ TriangleMesh torus(double major, double minor, int rings, int segments);
 /// A solid of revolution with a cavity opening upwards (the glass of the paper's Fig. 7), about 4·segments·rings
 /// triangles.
 TriangleMesh glass(int segments, int rings);
+
+/// The bytes of a binary STL of the mesh (float coordinates, zero normals), its header starting as given.
+std::string binary_stl(const TriangleMesh& mesh, const std::string& header_start = "binary");
 
 /// The mesh moved by t.
 TriangleMesh translated(TriangleMesh mesh, const Vec3& t);
