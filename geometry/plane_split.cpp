@@ -11,6 +11,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include <sys/mman.h>
+
 namespace graspkit::geometry {
 namespace {
 
@@ -30,6 +32,17 @@ int exact_side(const Vec3& v, const Plane& plane) {
   CGAL::Mpzf exact(0);
   for (int k = 0; k < 3; ++k) exact = exact + CGAL::Mpzf(plane.normal[k]) * (CGAL::Mpzf(v[k]) - CGAL::Mpzf(plane.point[k]));
   return exact.sign();
+}
+
+// Reserves room for n elements and asks the kernel for huge pages there: a million-triangle split writes some
+// 30 MB of fresh memory, and on 4 KB pages the page faults alone cost as much as the split's own work.
+template <typename T>
+void reserve_fresh(std::vector<T>& v, std::size_t n) {
+  v.reserve(n);
+  constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(v.data()) + kHuge - 1) & ~(kHuge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(v.data() + v.capacity())) & ~(kHuge - 1);
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
 }
 
 double signed_offset(const Vec3& v, const Plane& plane) { return plane.normal.dot(v - plane.point); }
@@ -163,7 +176,9 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
 
   // Vertex numbering: `local[v]` is v's index on its own side, or, for a vertex on the plane, its rank among
   // those, which both sides place after their own vertices.
-  std::vector<std::int32_t> local(nv);
+  std::vector<std::int32_t> local;
+  reserve_fresh(local, nv);
+  local.resize(nv);
   std::vector<std::int32_t> on_plane;
   std::int32_t strict[2] = {0, 0};  // below, above
   for (std::size_t i = 0; i < nv; ++i) {
@@ -179,6 +194,7 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
     s.first_on_plane = strict[k];
     s.first_crossing = strict[k] + std::int32_t(on_plane.size());
     std::vector<Vec3>& out = s.out.mesh.vertices;
+    reserve_fresh(out, std::size_t(s.first_crossing) + crossings.size());
     out.resize(std::size_t(s.first_crossing) + crossings.size());
     std::copy(crossings.begin(), crossings.end(), out.begin() + s.first_crossing);
     for (std::size_t i = 0; i < on_plane.size(); ++i) out[s.first_on_plane + i] = position[on_plane[i]];
@@ -193,8 +209,8 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
   // Triangles strictly on one side, as they are (the bulk of the work), then the band.
   for (SideBuilder* s : {&below, &above}) {
     const std::size_t n = mesh.triangles.size() * std::size_t(s->first_on_plane) / std::max<std::size_t>(nv, 1);
-    s->out.mesh.triangles.reserve(n + 4 * band.size());
-    s->out.source_triangle.reserve(n + 4 * band.size());
+    reserve_fresh(s->out.mesh.triangles, n + 4 * band.size());
+    reserve_fresh(s->out.source_triangle, n + 4 * band.size());
   }
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
     const Triangle& t = mesh.triangles[f];
