@@ -99,11 +99,13 @@ struct ConvexHull6::Impl {
   };
   std::vector<Horizon> horizon;
   // Open-addressing table of the ridges through the apex, keyed by their four other vertices, to pair new facets.
+  // A slot is in use when its stamp is the current step's, so the table is never cleared.
   struct Ridge {
     std::uint64_t key;
-    int facet, slot;
+    int facet, slot, stamp;
   };
   std::vector<Ridge> ridge_table;
+  int ridge_stamp = 0;
 
   std::array<const Point6*, 6> corners(const Facet& f) const {
     std::array<const Point6*, 6> c;
@@ -210,9 +212,11 @@ void ConvexHull6::Impl::add_point(int start) {
     facets[f].alive = false;
   }
   // A cone of new facets from the apex over the horizon ridges.
-  std::size_t capacity = 16;
+  std::size_t capacity = std::max<std::size_t>(ridge_table.size(), 16);
   while (capacity < 10 * horizon.size()) capacity <<= 1;
-  ridge_table.assign(capacity, Ridge{~std::uint64_t(0), -1, -1});
+  if (capacity != ridge_table.size()) ridge_table.assign(capacity, Ridge{0, -1, -1, -1});
+  ++ridge_stamp;
+  int unpaired = 0;
   created.clear();
   for (const Horizon& h : horizon) {
     const Facet& seen = facets[h.facet];
@@ -233,14 +237,16 @@ void ConvexHull6::Impl::add_point(int start) {
       for (int j = 1; j < 6; ++j)
         if (j != i) key = key << 16 | std::uint64_t(nf.v[j]);
       std::size_t slot = (key * 0x9E3779B97F4A7C15ull >> 20) & (capacity - 1);
-      while (ridge_table[slot].facet >= 0 && ridge_table[slot].key != key) slot = (slot + 1) & (capacity - 1);
+      while (ridge_table[slot].stamp == ridge_stamp && ridge_table[slot].key != key) slot = (slot + 1) & (capacity - 1);
       Ridge& r = ridge_table[slot];
-      if (r.facet < 0) {
-        r = {key, n, i};
+      if (r.stamp != ridge_stamp) {
+        r = {key, n, i, ridge_stamp};
+        ++unpaired;
       } else if (r.slot >= 0) {  // its twin: pair them
         nf.neighbor[i] = r.facet;
         facets[r.facet].neighbor[r.slot] = n;
         r.slot = -1;
+        --unpaired;
       } else {
         // Each ridge through the apex is shared by exactly two new facets; with rounding-level decisions a
         // horizon can come out pinched, and then only the exact predicates will do.
@@ -249,11 +255,10 @@ void ConvexHull6::Impl::add_point(int start) {
       }
     }
   }
-  for (const Ridge& r : ridge_table)
-    if (r.facet >= 0 && r.slot >= 0) {
-      consistent = false;
-      return;
-    }
+  if (unpaired != 0) {
+    consistent = false;
+    return;
+  }
   for (int q : pool) assign(q, created);
 }
 
@@ -280,6 +285,8 @@ HullStatus ConvexHull6::Impl::run() {
   alive.clear();
   visit.clear();
   epoch = 0;
+  ridge_table.clear();
+  ridge_stamp = 0;
   status = HullStatus::flat;
   std::array<int, 7> simplex;
   if (points.size() < 7 || !initial_simplex(simplex)) return status;
