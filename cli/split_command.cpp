@@ -4,6 +4,7 @@
 #include <graspkit/common/error.h>
 #include <graspkit/decomposition/inertial_decomposition.h>
 #include <graspkit/geometry/mass_properties.h>
+#include <graspkit/geometry/mesh_repair.h>
 #include <graspkit/geometry/mesh_validity.h>
 #include <graspkit/geometry/plane_split.h>
 #include <graspkit/io/mesh_writer.h>
@@ -32,6 +33,14 @@ nlohmann::json part_summary(const geometry::TriangleMesh& mesh, const std::strin
           {"manifold", v.manifold()},
           {"components", v.components},
           {"genus", v.genus ? nlohmann::json(*v.genus) : nlohmann::json(nullptr)}};
+}
+
+// The input as split and decompose need it: without collapsed triangles and zero-volume fins, which a scan
+// leaves where it had coincident vertices and which would make every part non-manifold.
+geometry::TriangleMesh cleaned(geometry::TriangleMesh mesh, nlohmann::json& report) {
+  const geometry::DroppedFaces dropped = geometry::drop_collapsed_and_duplicate_faces(mesh);
+  report = {{"collapsed", dropped.collapsed}, {"duplicates", dropped.duplicates}};
+  return mesh;
 }
 
 geometry::Plane parse_plane(const std::vector<double>& values) {
@@ -68,15 +77,16 @@ void add_split_command(CLI::App& app) {
   command->add_flag("--json", options->json, "print the result as JSON");
   command->callback([options, axis, plane] {
     if ((axis->count() > 0) == (plane->count() > 0)) throw CLI::ValidationError("split", "give exactly one of --axis or --plane");
-    const io::LoadedMesh loaded = options->input.load();
+    nlohmann::json dropped;
+    const geometry::TriangleMesh mesh = cleaned(options->input.load().mesh, dropped);
     geometry::Plane cut_plane;
     if (options->axis >= 0) {
-      cut_plane = decomposition::inertial_cut_plane(decomposition::whole_object(loaded.mesh), options->axis);
+      cut_plane = decomposition::inertial_cut_plane(decomposition::whole_object(mesh), options->axis);
     } else {
       cut_plane = parse_plane(options->plane);
     }
     const auto start = std::chrono::steady_clock::now();
-    geometry::SplitResult result = geometry::split(loaded.mesh, cut_plane);
+    geometry::SplitResult result = geometry::split(mesh, cut_plane);
     const double time_ms = milliseconds_since(start);
 
     nlohmann::json parts = nlohmann::json::array();
@@ -92,7 +102,8 @@ void add_split_command(CLI::App& app) {
            << (part["closed"].get<bool>() ? "closed" : "open") << "\n";
       parts.push_back(part);
     }
-    const nlohmann::json out = {{"input_volume", geometry::mass_properties(loaded.mesh).volume},
+    const nlohmann::json out = {{"input_volume", geometry::mass_properties(mesh).volume},
+                                {"dropped_faces", dropped},
                                 {"plane", {{"point", {cut_plane.point.x(), cut_plane.point.y(), cut_plane.point.z()}},
                                            {"normal", {cut_plane.normal.x(), cut_plane.normal.y(), cut_plane.normal.z()}}}},
                                 {"parts", parts},
@@ -127,12 +138,13 @@ void add_decompose_command(CLI::App& app) {
       ->capture_default_str();
   command->add_flag("--json", options->json, "print the result as JSON");
   command->callback([options] {
-    const io::LoadedMesh loaded = options->input.load();
+    nlohmann::json dropped;
+    const geometry::TriangleMesh mesh = cleaned(options->input.load().mesh, dropped);
     decomposition::DecompositionOptions settings;
     settings.depth = options->depth;
     for (int k = 0; k < 3; ++k) settings.axis_order[k] = options->axes[k % options->axes.size()];
     const auto start = std::chrono::steady_clock::now();
-    const decomposition::Decomposition tree = decomposition::decompose(loaded.mesh, settings);
+    const decomposition::Decomposition tree = decomposition::decompose(mesh, settings);
     const double time_ms = milliseconds_since(start);
 
     std::filesystem::create_directories(options->directory);
@@ -149,6 +161,7 @@ void add_decompose_command(CLI::App& app) {
       components.push_back(entry);
     }
     const nlohmann::json out = {{"input_volume", tree.nodes.front().mass.volume},
+                                {"dropped_faces", dropped},
                                 {"components", components},
                                 {"time_ms", time_ms}};
     text << components.size() << " components in " << time_ms << " ms\n";

@@ -14,56 +14,12 @@
 
 #include <algorithm>
 #include <iterator>
-#include <map>
 
 namespace graspkit::geometry {
 namespace PMP = CGAL::Polygon_mesh_processing;
 using detail::SurfaceMesh;
 
 namespace {
-
-// Triangles on the same three vertices: a pair of opposite orientations is a fin of no volume (a scan's fold
-// where two vertices coincide), so both go; of the same orientation, one stays.
-void drop_collapsed_and_duplicate_faces(TriangleMesh& mesh, RepairReport& report) {
-  struct Group {
-    std::size_t first;  // index into kept
-    int balance;        // copies in the first one's orientation minus copies in the opposite one
-  };
-  std::map<Triangle, Group> groups;  // by sorted vertex triple
-  std::vector<Triangle> kept;
-  kept.reserve(mesh.triangles.size());
-  for (const Triangle& t : mesh.triangles) {
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
-      ++report.collapsed_faces_removed;
-      continue;
-    }
-    Triangle key = t;
-    std::sort(key.begin(), key.end());
-    const auto [it, inserted] = groups.try_emplace(key, Group{kept.size(), 1});
-    if (inserted) {
-      kept.push_back(t);
-      continue;
-    }
-    const Triangle& first = kept[it->second.first];
-    const bool same = (t[0] == first[0] && t[1] == first[1]) || (t[0] == first[1] && t[1] == first[2]) ||
-                      (t[0] == first[2] && t[1] == first[0]);
-    it->second.balance += same ? 1 : -1;
-  }
-  std::vector<Triangle> out;
-  out.reserve(kept.size());
-  for (std::size_t i = 0; i < kept.size(); ++i) {
-    Triangle key = kept[i];
-    std::sort(key.begin(), key.end());
-    const int balance = groups.at(key).balance;
-    if (balance > 0) {
-      out.push_back(kept[i]);
-    } else if (balance < 0) {
-      out.push_back({kept[i][0], kept[i][2], kept[i][1]});
-    }
-  }
-  report.duplicate_faces_removed = mesh.triangles.size() - report.collapsed_faces_removed - out.size();
-  mesh.triangles = std::move(out);
-}
 
 // The soup made an oriented manifold surface: points are copied where fans meet only at a vertex or where
 // more than two triangles share an edge.
@@ -119,10 +75,55 @@ bool same_cyclic_order(const std::array<std::uint32_t, 3>& a, const std::array<s
 
 }  // namespace
 
+DroppedFaces drop_collapsed_and_duplicate_faces(TriangleMesh& mesh) {
+  DroppedFaces dropped;
+  // Sort the triangles by their vertex sets (and by index within a set, so that the first one leads).
+  std::vector<std::pair<Triangle, std::int32_t>> keyed;
+  keyed.reserve(mesh.triangles.size());
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const Triangle& t = mesh.triangles[f];
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+      ++dropped.collapsed;
+      continue;
+    }
+    Triangle key = t;
+    std::sort(key.begin(), key.end());
+    keyed.emplace_back(key, std::int32_t(f));
+  }
+  std::sort(keyed.begin(), keyed.end());
+  // 1 keep as is, -1 keep turned over, 0 drop.
+  std::vector<std::int8_t> keep(mesh.triangles.size(), 0);
+  for (std::size_t i = 0; i < keyed.size();) {
+    std::size_t j = i;
+    const Triangle& first = mesh.triangles[keyed[i].second];
+    int balance = 0;  // copies in the first one's orientation minus copies in the opposite one
+    for (; j < keyed.size() && keyed[j].first == keyed[i].first; ++j) {
+      const Triangle& t = mesh.triangles[keyed[j].second];
+      const bool same = (t[0] == first[0] && t[1] == first[1]) || (t[0] == first[1] && t[1] == first[2]) ||
+                        (t[0] == first[2] && t[1] == first[0]);
+      balance += same ? 1 : -1;
+    }
+    keep[keyed[i].second] = std::int8_t(balance > 0 ? 1 : balance < 0 ? -1 : 0);
+    dropped.duplicates += j - i - (balance != 0 ? 1 : 0);
+    i = j;
+  }
+  std::vector<Triangle> out;
+  out.reserve(keyed.size());
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const Triangle& t = mesh.triangles[f];
+    if (keep[f] > 0) out.push_back(t);
+    if (keep[f] < 0) out.push_back({t[0], t[2], t[1]});
+  }
+  mesh.triangles = std::move(out);
+  return dropped;
+}
+
 TriangleMesh repair_mesh(TriangleMesh mesh, const RepairOptions& options, RepairReport& report) {
   report = RepairReport{};
   report.welded_vertices = weld_by_position(mesh);
-  drop_collapsed_and_duplicate_faces(mesh, report);
+  const DroppedFaces dropped = drop_collapsed_and_duplicate_faces(mesh);
+  report.collapsed_faces_removed = dropped.collapsed;
+  report.duplicate_faces_removed = dropped.duplicates;
   report.unused_vertices_removed = remove_unused_vertices(mesh);
   if (mesh.triangles.empty()) return mesh;
 

@@ -28,6 +28,18 @@ struct RepairReport {
   std::size_t components_removed = 0;
 };
 
+struct DroppedFaces {
+  std::size_t collapsed = 0;   // with a repeated vertex
+  std::size_t duplicates = 0;  // on the same three vertices as another
+};
+
+/// Drops triangles with a repeated vertex; of triangles on the same three vertices keeps one, or none where as
+/// many face each way: a fin of no volume, which a scan leaves where two vertices coincide and welding merges
+/// them. The first of each set stays, in the orientation of the majority. O(F log F); the volume integrals of a
+/// mesh without same-orientation duplicates are unchanged. The first step of repair_mesh, and what split and
+/// decompose run on their input.
+DroppedFaces drop_collapsed_and_duplicate_faces(TriangleMesh& mesh);
+
 /// Runs, in order: weld by position; drop triangles with a repeated vertex; of triangles on the same three
 /// vertices keep one, or none where as many face each way (a zero-volume fin left by coincident vertices); orient the
 /// soup and split non-manifold vertices and edges (PMP::orient_polygon_soup); stitch borders; remove zero-area
