@@ -106,6 +106,23 @@ TEST(Cli, SplitWritesClosedPartsWhoseVolumesAddUp) {
   EXPECT_NE(run_cli("split " + dir + "/glass.off --axis 0 --plane 0,0,0,0,0,1 -o " + dir + "/both").status, 0);
 }
 
+TEST(Cli, SplitOfAFlawedScanDropsItsFinsFirst) {
+  // The mug's coincident vertices leave collapsed triangles and zero-volume fins: dropped, the parts are manifold.
+  const std::string dir = temp_dir("cli-split-scan");
+  const CliRun r = run_cli("split " + data_path("ycb_025_mug.obj") + " --axis 1 -o " + dir + "/mug --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["dropped_faces"]["collapsed"], 6);
+  EXPECT_EQ(j["dropped_faces"]["duplicates"], 6);
+  double sum = 0;
+  for (const auto& part : j["parts"]) {
+    EXPECT_TRUE(part["closed"].get<bool>());
+    EXPECT_TRUE(part["manifold"].get<bool>());
+    sum += part["volume"].get<double>();
+  }
+  EXPECT_NEAR(sum, j["input_volume"].get<double>(), 1e-12 * j["input_volume"].get<double>());
+}
+
 TEST(Cli, DecomposeListsTheLeaves) {
   const std::string dir = temp_dir("cli-decompose");
   const CliRun r = run_cli("decompose " + data_path("tri_evo_bowl.obj") + " --depth 2 -o " + dir + " --json");
