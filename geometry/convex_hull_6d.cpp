@@ -214,6 +214,7 @@ void ConvexHull6::Impl::add_point(int start) {
   // A cone of new facets from the apex over the horizon ridges.
   std::size_t capacity = std::max<std::size_t>(ridge_table.size(), 16);
   while (capacity < 10 * horizon.size()) capacity <<= 1;
+  const int shift = 64 - __builtin_ctzll(capacity);  // Fibonacci hashing: the product's best-mixed top bits
   if (capacity != ridge_table.size()) ridge_table.assign(capacity, Ridge{0, -1, -1, -1});
   ++ridge_stamp;
   int unpaired = 0;
@@ -236,7 +237,7 @@ void ConvexHull6::Impl::add_point(int start) {
       std::uint64_t key = 0;
       for (int j = 1; j < 6; ++j)
         if (j != i) key = key << 16 | std::uint64_t(nf.v[j]);
-      std::size_t slot = (key * 0x9E3779B97F4A7C15ull >> 20) & (capacity - 1);
+      std::size_t slot = std::size_t((key * 0x9E3779B97F4A7C15ull) >> shift);
       while (ridge_table[slot].stamp == ridge_stamp && ridge_table[slot].key != key) slot = (slot + 1) & (capacity - 1);
       Ridge& r = ridge_table[slot];
       if (r.stamp != ridge_stamp) {

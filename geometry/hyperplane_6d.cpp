@@ -101,7 +101,7 @@ T row_norm_product(const std::array<std::array<T, 6>, 5>& e) {
   T product = 1;
   for (const auto& row : e) {
     T n = 0;
-    for (const T& x : row) n += x < 0 ? -x : x;
+    for (const T& x : row) n += std::abs(x);
     product *= n;
   }
   return product;
