@@ -11,6 +11,7 @@ if(TARGET graspkit_test_support)
   graspkit_benchmark(bench_mesh_io mesh_io_bench.cpp)
   graspkit_benchmark(bench_split split_bench.cpp)
   target_link_libraries(bench_split PRIVATE CGAL::CGAL)  # the PMP::clip baseline
+  graspkit_benchmark(bench_paper_table1 paper_table1_bench.cpp)
   graspkit_benchmark(bench_quality quality_bench.cpp)
   target_link_libraries(bench_quality PRIVATE graspkit_qhull_reference)
 endif()

@@ -47,13 +47,16 @@ void reserve_fresh(std::vector<T>& v, std::size_t n) {
 
 double signed_offset(const Vec3& v, const Plane& plane) { return plane.normal.dot(v - plane.point); }
 
-// Where the edge (a, b), a and b strictly on opposite sides, crosses the plane; computed from the endpoint of
-// lower index so that the result does not depend on which triangle asks.
-Vec3 crossing(const Vec3& a, const Vec3& b, const Plane& plane) {
+// Where along the edge (a, b), a and b strictly on opposite sides, the plane crosses it: a + t (b − a).
+// Computed from the endpoint of lower index, so that it does not depend on which triangle asks.
+double crossing_parameter(const Vec3& a, const Vec3& b, const Plane& plane) {
   const double da = signed_offset(a, plane), db = signed_offset(b, plane);
-  const double t = std::clamp(da / (da - db), 0.0, 1.0);
-  return a + t * (b - a);
+  return std::clamp(da / (da - db), 0.0, 1.0);
 }
+
+// A crossing this close to an endpoint (as a fraction of the edge) is that endpoint: otherwise the crossings of
+// the endpoint's edges would lie within rounding of it and of each other, and the cap could not tell them apart.
+constexpr double kSnap = 1e-9;
 
 std::uint64_t edge_key(std::int32_t a, std::int32_t b) {
   return a < b ? std::uint64_t(a) << 32 | std::uint32_t(b) : std::uint64_t(b) << 32 | std::uint32_t(a);
@@ -131,7 +134,6 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
 
   Eigen::Index axis = 0;
   plane.normal.cwiseAbs().maxCoeff(&axis);
-  const int u = int(axis + 1) % 3, v = int(axis + 2) % 3;
   auto straddles = [&](const Triangle& t) {
     const int s0 = side[t[0]], s1 = side[t[1]], s2 = side[t[2]];
     return !(s0 == s1 && s1 == s2 && s0 != 0);
@@ -153,16 +155,12 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
       for (int k = 0; k < 3; ++k) {
         const std::int32_t a = std::min(t[k], t[(k + 1) % 3]), b = std::max(t[k], t[(k + 1) % 3]);
         if (side[a] * side[b] >= 0 || crossing_of.count(edge_key(a, b))) continue;
-        const Vec3 x = crossing(position[a], position[b], plane);
-        // The cap is triangulated in the projection that drops the dominant axis: a crossing that rounds onto
-        // an endpoint there (unless the edge runs along that axis) would coincide with the endpoint's other
-        // crossings.
-        const bool along_axis = position[a][u] == position[b][u] && position[a][v] == position[b][v];
-        const auto lands_on = [&](const Vec3& p) { return !along_axis && x[u] == p[u] && x[v] == p[v]; };
-        if (lands_on(position[a]) || lands_on(position[b])) {
-          side[lands_on(position[a]) ? a : b] = 0;
+        const double t = crossing_parameter(position[a], position[b], plane);
+        if (t <= kSnap || t >= 1 - kSnap) {
+          side[t <= kSnap ? a : b] = 0;
           snapped = true;
         }
+        const Vec3 x = position[a] + t * (position[b] - position[a]);
         crossing_of.emplace(edge_key(a, b), std::int32_t(crossings.size()));
         crossings.push_back(x);
       }

@@ -34,9 +34,9 @@ struct SplitResult {
 ///
 /// The side of every vertex is decided exactly (CGAL's Mpzf where doubles cannot tell). Vertices exactly on the
 /// plane belong to both sides, so a plane through vertices, edges or whole faces makes no slivers; an edge that
-/// crosses it gets one new vertex, shared by both sides, so their volumes add up to the input's. A computed
-/// crossing that rounds onto an endpoint (in the plane's projection) makes that endpoint an on-plane vertex
-/// instead. Faces lying in the plane go to the side their solid is on. Where a saddle vertex lies exactly on
+/// crosses it gets one new vertex, shared by both sides, so their volumes add up to the input's. A crossing
+/// within 1e-9 of the edge's length from an endpoint makes that endpoint an on-plane vertex instead (the cap
+/// passes through it, off the plane by as little). Faces lying in the plane go to the side their solid is on. Where a saddle vertex lies exactly on
 /// the plane, the wedges of one side truly meet at that point: the side keeps it as one vertex (closed and
 /// edge-manifold, but not vertex-manifold there). The cut polygons — several loops, nested ones included (an annulus)
 /// — are triangulated by a constrained Delaunay triangulation in the plane and added to both sides with

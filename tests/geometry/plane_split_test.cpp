@@ -159,6 +159,17 @@ TEST(Split, RandomPlanesThroughSolidsAndVertices) {
   }
 }
 
+TEST(Split, PlaneWithinRoundingOfAWholeMeridian) {
+  // Regression: the paper's bottle cut by its inertial plane y ≈ 0, which passes within 1e-18 of every vertex of
+  // two meridians and of both poles. Crossings that close to a vertex used to coincide in the cap's projection.
+  const TriangleMesh bottle = paper_bottle();
+  const auto mass = geometry::mass_properties(bottle);
+  const auto axes = geometry::principal_frame(mass.inertia).axes;
+  for (int k = 0; k < 3; ++k) expect_valid_split(bottle, {mass.center_of_mass, axes.col(k)}, true);
+  expect_valid_split(bottle, {{0, -1.1395981663397984e-18, 0.10345403452428749}, {0, 1.0000000000000002, 1.8214596497756474e-17}},
+                     true);
+}
+
 TEST(Split, FarFromTheOriginVolumesStillAddUp) {
   const TriangleMesh far = translated(uv_sphere(0.05, 24, 48), Vec3(1000, 1000, -1000));
   expect_valid_split(far, {{1000.01, 1000, -1000}, {1, 0.2, 0.1}});

@@ -107,6 +107,10 @@ std::string binary_stl(const TriangleMesh& mesh, const std::string& header_start
   return bytes;
 }
 
+TriangleMesh paper_bottle() {
+  return revolve({{0.035, 0.0}, {0.035, 0.16}, {0.03, 0.19}, {0.013, 0.22}, {0.013, 0.26}}, 8);
+}
+
 TriangleMesh translated(TriangleMesh mesh, const Vec3& t) {
   for (Vec3& v : mesh.vertices) v += t;
   return mesh;

@@ -24,6 +24,9 @@ TriangleMesh torus(double major, double minor, int rings, int segments);
 /// triangles.
 TriangleMesh glass(int segments, int rings);
 
+/// The paper's bottle of 80 facets (Table I): 8 segments around, 5 rings, 0.26 m tall.
+TriangleMesh paper_bottle();
+
 /// The bytes of a binary STL of the mesh (float coordinates, zero normals), its header starting as given.
 std::string binary_stl(const TriangleMesh& mesh, const std::string& header_start = "binary");
 
