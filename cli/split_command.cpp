@@ -35,11 +35,23 @@ nlohmann::json part_summary(const geometry::TriangleMesh& mesh, const std::strin
           {"genus", v.genus ? nlohmann::json(*v.genus) : nlohmann::json(nullptr)}};
 }
 
-// The input as split and decompose need it: without collapsed triangles and zero-volume fins, which a scan
-// leaves where it had coincident vertices and which would make every part non-manifold.
+// The input as split and decompose need it: a closed, manifold surface without zero-area triangles. A scan that is
+// not (coincident vertices leave collapsed triangles and zero-volume fins, exporters leave zero-area triangles)
+// is repaired first, and what changed is reported.
 geometry::TriangleMesh cleaned(geometry::TriangleMesh mesh, nlohmann::json& report) {
-  const geometry::DroppedFaces dropped = geometry::drop_collapsed_and_duplicate_faces(mesh);
-  report = {{"collapsed", dropped.collapsed}, {"duplicates", dropped.duplicates}};
+  geometry::ValidityOptions fast;
+  fast.check_self_intersections = false;
+  const geometry::ValidityReport v = geometry::check_validity(mesh, fast);
+  report = nullptr;
+  if (v.closed && v.manifold() && v.oriented && v.degenerate_faces == 0) return mesh;
+  geometry::RepairReport changes;
+  mesh = geometry::repair_mesh(std::move(mesh), {}, changes);
+  report = {{"collapsed_faces_removed", changes.collapsed_faces_removed},
+            {"duplicate_faces_removed", changes.duplicate_faces_removed},
+            {"degenerate_faces_removed", changes.degenerate_faces_removed},
+            {"non_manifold_vertices_split", changes.non_manifold_vertices_split},
+            {"holes_filled", changes.holes_filled},
+            {"reoriented", changes.reoriented}};
   return mesh;
 }
 
@@ -77,8 +89,8 @@ void add_split_command(CLI::App& app) {
   command->add_flag("--json", options->json, "print the result as JSON");
   command->callback([options, axis, plane] {
     if ((axis->count() > 0) == (plane->count() > 0)) throw CLI::ValidationError("split", "give exactly one of --axis or --plane");
-    nlohmann::json dropped;
-    const geometry::TriangleMesh mesh = cleaned(options->input.load().mesh, dropped);
+    nlohmann::json repaired;
+    const geometry::TriangleMesh mesh = cleaned(options->input.load().mesh, repaired);
     geometry::Plane cut_plane;
     if (options->axis >= 0) {
       cut_plane = decomposition::inertial_cut_plane(decomposition::whole_object(mesh), options->axis);
@@ -103,7 +115,7 @@ void add_split_command(CLI::App& app) {
       parts.push_back(part);
     }
     const nlohmann::json out = {{"input_volume", geometry::mass_properties(mesh).volume},
-                                {"dropped_faces", dropped},
+                                {"repaired", repaired},
                                 {"plane", {{"point", {cut_plane.point.x(), cut_plane.point.y(), cut_plane.point.z()}},
                                            {"normal", {cut_plane.normal.x(), cut_plane.normal.y(), cut_plane.normal.z()}}}},
                                 {"parts", parts},
@@ -138,8 +150,8 @@ void add_decompose_command(CLI::App& app) {
       ->capture_default_str();
   command->add_flag("--json", options->json, "print the result as JSON");
   command->callback([options] {
-    nlohmann::json dropped;
-    const geometry::TriangleMesh mesh = cleaned(options->input.load().mesh, dropped);
+    nlohmann::json repaired;
+    const geometry::TriangleMesh mesh = cleaned(options->input.load().mesh, repaired);
     decomposition::DecompositionOptions settings;
     settings.depth = options->depth;
     for (int k = 0; k < 3; ++k) settings.axis_order[k] = options->axes[k % options->axes.size()];
@@ -161,7 +173,7 @@ void add_decompose_command(CLI::App& app) {
       components.push_back(entry);
     }
     const nlohmann::json out = {{"input_volume", tree.nodes.front().mass.volume},
-                                {"dropped_faces", dropped},
+                                {"repaired", repaired},
                                 {"components", components},
                                 {"time_ms", time_ms}};
     text << components.size() << " components in " << time_ms << " ms\n";

@@ -36,8 +36,7 @@ struct DroppedFaces {
 /// Drops triangles with a repeated vertex; of triangles on the same three vertices keeps one, or none where as
 /// many face each way: a fin of no volume, which a scan leaves where two vertices coincide and welding merges
 /// them. The first of each set stays, in the orientation of the majority. O(F log F); the volume integrals of a
-/// mesh without same-orientation duplicates are unchanged. The first step of repair_mesh, and what split and
-/// decompose run on their input.
+/// mesh without same-orientation duplicates are unchanged. The first step of repair_mesh.
 DroppedFaces drop_collapsed_and_duplicate_faces(TriangleMesh& mesh);
 
 /// Runs, in order: weld by position; drop triangles with a repeated vertex; of triangles on the same three

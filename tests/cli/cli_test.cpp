@@ -106,14 +106,14 @@ TEST(Cli, SplitWritesClosedPartsWhoseVolumesAddUp) {
   EXPECT_NE(run_cli("split " + dir + "/glass.off --axis 0 --plane 0,0,0,0,0,1 -o " + dir + "/both").status, 0);
 }
 
-TEST(Cli, SplitOfAFlawedScanDropsItsFinsFirst) {
-  // The mug's coincident vertices leave collapsed triangles and zero-volume fins: dropped, the parts are manifold.
+TEST(Cli, SplitOfAFlawedScanRepairsItFirst) {
+  // The mug's coincident vertices leave collapsed triangles and zero-volume fins: repaired, the parts are manifold.
   const std::string dir = temp_dir("cli-split-scan");
   const CliRun r = run_cli("split " + data_path("ycb_025_mug.obj") + " --axis 1 -o " + dir + "/mug --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["dropped_faces"]["collapsed"], 6);
-  EXPECT_EQ(j["dropped_faces"]["duplicates"], 6);
+  EXPECT_EQ(j["repaired"]["collapsed_faces_removed"], 6);
+  EXPECT_EQ(j["repaired"]["duplicate_faces_removed"], 6);
   double sum = 0;
   for (const auto& part : j["parts"]) {
     EXPECT_TRUE(part["closed"].get<bool>());
