@@ -11,12 +11,14 @@ namespace {
 
 using nlohmann::json;
 
-json to_json(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
-json rows_to_json(const Eigen::Matrix3d& m) {
-  return json::array({to_json(m.row(0).transpose()), to_json(m.row(1).transpose()), to_json(m.row(2).transpose())});
+json json_rows(const Eigen::Matrix3d& m) {
+  return json::array(
+      {json_vector(m.row(0).transpose()), json_vector(m.row(1).transpose()), json_vector(m.row(2).transpose())});
 }
 
 }  // namespace
+
+json json_vector(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
 json mesh_report(const geometry::TriangleMesh& mesh) {
   const geometry::ValidityReport v = geometry::check_validity(mesh);
@@ -39,7 +41,7 @@ json mesh_report(const geometry::TriangleMesh& mesh) {
   j["euler_characteristic"] = v.euler_characteristic;
   j["genus"] = v.genus ? json(*v.genus) : json(nullptr);
   j["area"] = geometry::surface_area(mesh);
-  j["bbox"] = {{"min", to_json(box.min)}, {"max", to_json(box.max)}};
+  j["bbox"] = {{"min", json_vector(box.min)}, {"max", json_vector(box.max)}};
 
   json warnings = json::array();
   for (const char* key : {"volume", "center_of_mass", "inertia", "principal_moments", "principal_axes"})
@@ -61,10 +63,10 @@ json mesh_report(const geometry::TriangleMesh& mesh) {
     if (mp.volume > 0) {
       const geometry::PrincipalFrame frame = geometry::principal_frame(mp.inertia);
       j["volume"] = mp.volume;
-      j["center_of_mass"] = to_json(mp.center_of_mass);
-      j["inertia"] = rows_to_json(mp.inertia);
-      j["principal_moments"] = to_json(frame.moments);
-      j["principal_axes"] = rows_to_json(frame.axes.transpose());
+      j["center_of_mass"] = json_vector(mp.center_of_mass);
+      j["inertia"] = json_rows(mp.inertia);
+      j["principal_moments"] = json_vector(frame.moments);
+      j["principal_axes"] = json_rows(frame.axes.transpose());
     } else {
       warnings.push_back("the enclosed volume is zero");
     }

@@ -12,6 +12,9 @@
 
 namespace graspkit::cli {
 
+/// [x, y, z].
+nlohmann::json json_vector(const Eigen::Vector3d& v);
+
 /// Validity, mass properties and principal axes of a mesh as the JSON object of `inspect`. Mass properties are
 /// given only for closed meshes (null otherwise); `warnings` says when they need care.
 nlohmann::json mesh_report(const geometry::TriangleMesh& mesh);

@@ -116,8 +116,7 @@ void add_split_command(CLI::App& app) {
     }
     const nlohmann::json out = {{"input_volume", geometry::mass_properties(mesh).volume},
                                 {"repaired", repaired},
-                                {"plane", {{"point", {cut_plane.point.x(), cut_plane.point.y(), cut_plane.point.z()}},
-                                           {"normal", {cut_plane.normal.x(), cut_plane.normal.y(), cut_plane.normal.z()}}}},
+                                {"plane", {{"point", json_vector(cut_plane.point)}, {"normal", json_vector(cut_plane.normal)}}},
                                 {"parts", parts},
                                 {"cut_vertices", result.cut_vertices},
                                 {"time_ms", time_ms}};
@@ -167,7 +166,7 @@ void add_decompose_command(CLI::App& app) {
       io::write_mesh(file, c->mesh);
       nlohmann::json entry = part_summary(c->mesh, file);
       entry["path"] = c->path;
-      entry["center_of_mass"] = {c->mass.center_of_mass.x(), c->mass.center_of_mass.y(), c->mass.center_of_mass.z()};
+      entry["center_of_mass"] = json_vector(c->mass.center_of_mass);
       text << c->path << ": " << file << ", " << entry["triangles"] << " triangles, volume " << entry["volume"]
            << " m^3\n";
       components.push_back(entry);

@@ -123,8 +123,7 @@ struct ConvexHull6::Impl {
     Facet f;
     f.v = v;
     f.plane = detail::facet_hyperplane(corners(f));
-    f.sign = 1;
-    f.sign = -side(f, interior);  // never 0: the interior point is strictly inside
+    f.sign = -detail::orientation(corners(f), f.plane, interior, exact);  // never 0: the interior is strictly inside
     facets.push_back(f);
     return int(facets.size()) - 1;
   }

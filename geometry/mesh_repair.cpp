@@ -82,7 +82,7 @@ DroppedFaces drop_collapsed_and_duplicate_faces(TriangleMesh& mesh) {
   keyed.reserve(mesh.triangles.size());
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
     const Triangle& t = mesh.triangles[f];
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+    if (has_repeated_vertex(t)) {
       ++dropped.collapsed;
       continue;
     }

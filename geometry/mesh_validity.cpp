@@ -10,8 +10,6 @@
 namespace graspkit::geometry {
 namespace {
 
-bool has_repeated_index(const Triangle& t) { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; }
-
 // CGAL's exact tests are the arbiters: the components nest consistently (a cavity faces inward) and the
 // outermost faces outward (does_bound_a_volume alone also accepts an inside-out surface, bounding the space
 // outside it). They need a closed, manifold, oriented surface without self-intersections.
@@ -28,7 +26,7 @@ ValidityReport check_validity(const TriangleMesh& mesh, const ValidityOptions& o
   std::vector<Triangle> proper;  // triangles with three distinct indices
   proper.reserve(mesh.triangles.size());
   for (const Triangle& t : mesh.triangles) {
-    if (has_repeated_index(t)) {
+    if (has_repeated_vertex(t)) {
       ++report.degenerate_faces;
       continue;
     }

@@ -138,8 +138,8 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
     const int s0 = side[t[0]], s1 = side[t[1]], s2 = side[t[2]];
     return !(s0 == s1 && s1 == s2 && s0 != 0);
   };
-  // The band: triangles that touch or cross the plane. Crossings are computed once per edge; one that rounds
-  // onto an endpoint puts that endpoint on the plane instead, and the band is found again.
+  // The band: triangles that touch or cross the plane. Crossings are computed once per edge; one within kSnap
+  // of an endpoint puts that endpoint on the plane instead, and the band is found again.
   std::vector<std::int32_t> band;
   std::unordered_map<std::uint64_t, std::int32_t> crossing_of;
   std::vector<Vec3> crossings;

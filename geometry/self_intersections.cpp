@@ -55,7 +55,7 @@ std::size_t count_self_intersections(const TriangleMesh& mesh) {
   boxes.reserve(mesh.triangles.size());
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
     const Triangle& t = mesh.triangles[f];
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
+    if (has_repeated_vertex(t)) continue;
     if (CGAL::collinear(points[t[0]], points[t[1]], points[t[2]])) continue;
     boxes.emplace_back(points[t[0]].bbox() + points[t[1]].bbox() + points[t[2]].bbox(), f);
   }

@@ -25,6 +25,9 @@ struct TriangleMesh {
   bool empty() const { return triangles.empty(); }
 };
 
+/// A triangle with a repeated vertex index: it has no area and takes no part in the topology.
+inline bool has_repeated_vertex(const Triangle& t) { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; }
+
 struct BoundingBox {
   Vec3 min = Vec3::Constant(0.0);
   Vec3 max = Vec3::Constant(0.0);
