@@ -26,6 +26,8 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 find_package(assimp REQUIRED)
+find_package(NLopt REQUIRED CONFIG)
+find_package(nlohmann_json 3 REQUIRED)
 
 # Headers include each other relatively, so the installed tree (include/graspkit/...) and the source tree agree;
 # in the build tree <graspkit/...> resolves through a link to the source root, exactly as a consumer sees it.
@@ -53,6 +55,12 @@ set(GRASPKIT_PUBLIC_HEADERS
   io/units.h
   decomposition/inertial_decomposition.h
   grasp/wrench_space.h
+  geometry/surface_queries.h
+  grasp/hand_model.h
+  grasp/hand_collision.h
+  grasp/finger_contacts.h
+  grasp/grasp_planner.h
+  io/scene_writer.h
   io/mesh_reader.h
   io/mesh_writer.h
 )
@@ -71,6 +79,12 @@ set(GRASPKIT_SOURCES
   io/units.cpp
   decomposition/inertial_decomposition.cpp
   grasp/wrench_space.cpp
+  geometry/surface_queries.cpp
+  grasp/hand_model.cpp
+  grasp/hand_collision.cpp
+  grasp/finger_contacts.cpp
+  grasp/grasp_planner.cpp
+  io/scene_writer.cpp
   io/mesh_reader.cpp
   io/native_readers.cpp
   io/assimp_reader.cpp
@@ -84,7 +98,12 @@ target_include_directories(graspkit PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(graspkit
   PUBLIC Eigen3::Eigen
-  PRIVATE CGAL::CGAL assimp::assimp)
+  PRIVATE CGAL::CGAL assimp::assimp NLopt::nlopt nlohmann_json::nlohmann_json)
+include(GNUInstallDirs)
+# Shipped hands: found in the source tree when run from the build, in share/graspkit/hands when installed.
+target_compile_definitions(graspkit PRIVATE
+  GRASPKIT_HANDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/grasp/hands"
+  GRASPKIT_HANDS_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/graspkit/hands")
 target_compile_options(graspkit PRIVATE -Wall -Wextra -Wno-unused-parameter)
 set_target_properties(graspkit PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -111,6 +130,7 @@ foreach(header ${GRASPKIT_PUBLIC_HEADERS})
   get_filename_component(dir ${header} DIRECTORY)
   install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/graspkit/${dir})
 endforeach()
+install(DIRECTORY grasp/hands/ DESTINATION ${CMAKE_INSTALL_DATADIR}/graspkit/hands)
 install(EXPORT graspkitTargets NAMESPACE graspkit:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspkit)
 configure_package_config_file(cmake/graspkitConfig.cmake.in ${PROJECT_BINARY_DIR}/graspkitConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspkit)

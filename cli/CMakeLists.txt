@@ -8,6 +8,7 @@ add_executable(graspkit_cli
   repair_command.cpp
   split_command.cpp
   quality_command.cpp
+  plan_command.cpp
 )
 set_target_properties(graspkit_cli PROPERTIES OUTPUT_NAME graspkit)
 target_link_libraries(graspkit_cli PRIVATE graspkit::graspkit CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -10,5 +10,6 @@ void add_repair_command(CLI::App& app);
 void add_split_command(CLI::App& app);
 void add_decompose_command(CLI::App& app);
 void add_quality_command(CLI::App& app);
+void add_plan_command(CLI::App& app);
 
 }  // namespace graspkit::cli

@@ -1,6 +1,7 @@
 #include "mesh_report.h"
 
 #include <graspkit/geometry/mass_properties.h>
+#include <graspkit/geometry/mesh_repair.h>
 
 #include <cstdio>
 #include <iostream>
@@ -129,6 +130,23 @@ void print_result(const json& result, bool as_json, const std::string& text) {
     std::cout << result.dump(2) << "\n";
   else
     std::cout << text;
+}
+
+geometry::TriangleMesh cleaned_solid(geometry::TriangleMesh mesh, nlohmann::json& report) {
+  geometry::ValidityOptions fast;
+  fast.check_self_intersections = false;
+  const geometry::ValidityReport v = geometry::check_validity(mesh, fast);
+  report = nullptr;
+  if (v.closed && v.manifold() && v.oriented && v.degenerate_faces == 0) return mesh;
+  geometry::RepairReport changes;
+  mesh = geometry::repair_mesh(std::move(mesh), {}, changes);
+  report = {{"collapsed_faces_removed", changes.collapsed_faces_removed},
+            {"duplicate_faces_removed", changes.duplicate_faces_removed},
+            {"degenerate_faces_removed", changes.degenerate_faces_removed},
+            {"non_manifold_vertices_split", changes.non_manifold_vertices_split},
+            {"holes_filled", changes.holes_filled},
+            {"reoriented", changes.reoriented}};
+  return mesh;
 }
 
 }  // namespace graspkit::cli

@@ -30,6 +30,11 @@ struct MeshInput {
 };
 void add_mesh_input(CLI::App& command, MeshInput& input, const std::string& what = "mesh file");
 
+/// The input as split, decompose and plan need it: a closed, manifold surface without zero-area triangles. A
+/// scan that is not (coincident vertices leave collapsed triangles and zero-volume fins, exporters leave
+/// zero-area triangles) is repaired first; `report` says what changed (null when nothing did).
+geometry::TriangleMesh cleaned_solid(geometry::TriangleMesh mesh, nlohmann::json& report);
+
 /// Prints `result` as JSON (`json`) or through `text`.
 void print_result(const nlohmann::json& result, bool json, const std::string& text);
 

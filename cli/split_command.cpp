@@ -4,7 +4,6 @@
 #include <graspkit/common/error.h>
 #include <graspkit/decomposition/inertial_decomposition.h>
 #include <graspkit/geometry/mass_properties.h>
-#include <graspkit/geometry/mesh_repair.h>
 #include <graspkit/geometry/mesh_validity.h>
 #include <graspkit/geometry/plane_split.h>
 #include <graspkit/io/mesh_writer.h>
@@ -33,26 +32,6 @@ nlohmann::json part_summary(const geometry::TriangleMesh& mesh, const std::strin
           {"manifold", v.manifold()},
           {"components", v.components},
           {"genus", v.genus ? nlohmann::json(*v.genus) : nlohmann::json(nullptr)}};
-}
-
-// The input as split and decompose need it: a closed, manifold surface without zero-area triangles. A scan that is
-// not (coincident vertices leave collapsed triangles and zero-volume fins, exporters leave zero-area triangles)
-// is repaired first, and what changed is reported.
-geometry::TriangleMesh cleaned(geometry::TriangleMesh mesh, nlohmann::json& report) {
-  geometry::ValidityOptions fast;
-  fast.check_self_intersections = false;
-  const geometry::ValidityReport v = geometry::check_validity(mesh, fast);
-  report = nullptr;
-  if (v.closed && v.manifold() && v.oriented && v.degenerate_faces == 0) return mesh;
-  geometry::RepairReport changes;
-  mesh = geometry::repair_mesh(std::move(mesh), {}, changes);
-  report = {{"collapsed_faces_removed", changes.collapsed_faces_removed},
-            {"duplicate_faces_removed", changes.duplicate_faces_removed},
-            {"degenerate_faces_removed", changes.degenerate_faces_removed},
-            {"non_manifold_vertices_split", changes.non_manifold_vertices_split},
-            {"holes_filled", changes.holes_filled},
-            {"reoriented", changes.reoriented}};
-  return mesh;
 }
 
 geometry::Plane parse_plane(const std::vector<double>& values) {
@@ -90,7 +69,7 @@ void add_split_command(CLI::App& app) {
   command->callback([options, axis, plane] {
     if ((axis->count() > 0) == (plane->count() > 0)) throw CLI::ValidationError("split", "give exactly one of --axis or --plane");
     nlohmann::json repaired;
-    const geometry::TriangleMesh mesh = cleaned(options->input.load().mesh, repaired);
+    const geometry::TriangleMesh mesh = cleaned_solid(options->input.load().mesh, repaired);
     geometry::Plane cut_plane;
     if (options->axis >= 0) {
       cut_plane = decomposition::inertial_cut_plane(decomposition::whole_object(mesh), options->axis);
@@ -150,7 +129,7 @@ void add_decompose_command(CLI::App& app) {
   command->add_flag("--json", options->json, "print the result as JSON");
   command->callback([options] {
     nlohmann::json repaired;
-    const geometry::TriangleMesh mesh = cleaned(options->input.load().mesh, repaired);
+    const geometry::TriangleMesh mesh = cleaned_solid(options->input.load().mesh, repaired);
     decomposition::DecompositionOptions settings;
     settings.depth = options->depth;
     for (int k = 0; k < 3; ++k) settings.axis_order[k] = options->axes[k % options->axes.size()];

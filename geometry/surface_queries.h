@@ -1,0 +1,56 @@
+// Ray shooting, closest points and inside tests on a closed triangle mesh (CGAL AABB tree, exact predicates),
+// behind a CGAL-free interface: the grasp planner asks these millions of times.
+#pragma once
+
+#include "triangle_mesh.h"
+
+#include <memory>
+#include <optional>
+
+namespace graspkit::geometry {
+
+struct RayHit {
+  double t = 0;              // distance along the unit direction
+  Vec3 point = Vec3::Zero();
+  int triangle = -1;
+  Vec3 normal = Vec3::UnitZ();  // the triangle's unit outward normal
+};
+
+struct ClosestPoint {
+  Vec3 point = Vec3::Zero();
+  double distance = 0;
+  int triangle = -1;
+};
+
+/// Queries on one mesh. The tree is built once (O(n log n)); every query is thread-safe (const).
+class SurfaceQueries {
+ public:
+  /// Throws graspkit::Error for an empty mesh or non-finite vertices. `mesh` is copied.
+  explicit SurfaceQueries(TriangleMesh mesh);
+  ~SurfaceQueries();
+  SurfaceQueries(SurfaceQueries&&) noexcept;
+  SurfaceQueries& operator=(SurfaceQueries&&) noexcept;
+
+  const TriangleMesh& mesh() const;
+  /// Whether every edge has two triangles: only then do inside and outside mean anything.
+  bool closed() const;
+  /// Unit outward normal of triangle `t` (zero for a zero-area triangle).
+  const Vec3& normal(int t) const;
+
+  /// The first surface point on origin + t·direction with 0 < t ≤ max_t (direction need not be unit).
+  std::optional<RayHit> first_hit(const Vec3& origin, const Vec3& direction, double max_t) const;
+  /// Whether the segment [a, b] meets the surface.
+  bool segment_hits(const Vec3& a, const Vec3& b) const;
+  ClosestPoint closest(const Vec3& p) const;
+  /// Whether p is inside the closed surface or on it (exact ray parity with re-shooting on degeneracies);
+  /// false for every point when the surface is open.
+  bool contains(const Vec3& p) const;
+  /// Positive outside, negative inside.
+  double signed_distance(const Vec3& p) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace graspkit::geometry

@@ -1,0 +1,197 @@
+#include "grasp_planner.h"
+
+#include "../common/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace graspkit::grasp {
+namespace {
+
+// A grasp frame of Algorithm 1: where the approach line passes, along which axis direction, turned how far.
+struct GraspFrame {
+  Vec3 origin;
+  Vec3 approach;
+  Vec3 reference;  // the hand's x axis before turning
+  double turn;
+};
+
+std::vector<GraspFrame> grasp_frames(const HandModel& hand, const GraspTarget& target, const PlannerOptions& options) {
+  const bool gripper = hand.contact_model == ContactModel::gripper3;
+  const int rotations = options.rotations > 0 ? options.rotations : (gripper ? 16 : 8);
+  std::vector<double> fractions = options.displacements;
+  if (fractions.empty())
+    fractions = gripper ? std::vector<double>{-0.8, -0.5, -0.25, 0.25, 0.5, 0.8} : std::vector<double>{-0.4, -0.2, 0.2, 0.4};
+  std::mt19937_64 random(options.seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double phase = unit(random);  // the seed turns the whole rotation comb
+  const Eigen::Matrix3d& axes = target.frame.axes;
+  std::vector<GraspFrame> frames;
+  for (int k = 0; k < 3; ++k)
+    for (double sign : {1.0, -1.0}) {
+      const Vec3 approach = sign * axes.col(k);
+      const Vec3 reference = axes.col((k + 1) % 3);
+      std::vector<Vec3> origins{target.center_of_mass};  // the first frame at the centre of mass
+      for (int j = 0; j < 3; ++j) {
+        // The palm of an articulated hand slides along the approach line: moving along it changes nothing.
+        if (j == k && !gripper) continue;
+        for (double f : fractions) {
+          const double reach = f < 0 ? target.extent(j, 0) : target.extent(j, 1);
+          const double jitter = 1 + 0.1 * (unit(random) - 0.5);
+          origins.push_back(target.center_of_mass + f * jitter * reach * axes.col(j));
+        }
+      }
+      for (const Vec3& origin : origins)
+        for (int r = 0; r < rotations; ++r) frames.push_back({origin, approach, reference, 2 * M_PI * (r + phase) / rotations});
+    }
+  return frames;
+}
+
+Pose approach_pose(const GraspFrame& f, const Vec3& palm_origin) {
+  const Vec3 z = f.approach.normalized();
+  const Vec3 u = (f.reference - f.reference.dot(z) * z).normalized();
+  const Vec3 x = std::cos(f.turn) * u + std::sin(f.turn) * z.cross(u);
+  Pose p = Pose::Identity();
+  p.linear() << x, z.cross(x), z;
+  p.translation() = palm_origin;
+  return p;
+}
+
+// Every sphere of the links no finger moves (the palm, the Barrett knuckles) and, for gripper3, of all links.
+bool links_admitted(const HandModel& hand, const std::vector<Pose>& poses, const std::vector<bool>& checked,
+                    const CollisionWorld& world) {
+  for (std::size_t l = 0; l < hand.links.size(); ++l) {
+    if (checked[l]) continue;
+    for (const Sphere& s : hand.links[l].spheres)
+      if (!world.admits({poses[l] * s.center, s.radius})) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+GraspTarget GraspTarget::of(const geometry::SurfaceQueries& surface) {
+  GraspTarget t;
+  t.surface = &surface;
+  const geometry::MassProperties mass = geometry::mass_properties(surface.mesh());
+  if (!(mass.volume > 0)) throw Error("the object to grasp must be a closed, outward-oriented mesh with volume");
+  t.center_of_mass = mass.center_of_mass;
+  t.frame = geometry::principal_frame(mass.inertia);
+  t.extent.setZero();
+  for (const Vec3& v : surface.mesh().vertices) {
+    const Vec3 local = t.frame.axes.transpose() * (v - t.center_of_mass);
+    for (int k = 0; k < 3; ++k) {
+      t.extent(k, 0) = std::max(t.extent(k, 0), -local[k]);
+      t.extent(k, 1) = std::max(t.extent(k, 1), local[k]);
+    }
+  }
+  return t;
+}
+
+WrenchSpaceOptions default_wrench_options(const geometry::TriangleMesh& object, const Vec3& center_of_mass) {
+  WrenchSpaceOptions o;
+  o.center = center_of_mass;
+  o.torque_scale = 0;
+  for (const Vec3& v : object.vertices) o.torque_scale = std::max(o.torque_scale, (v - center_of_mass).norm());
+  if (!(o.torque_scale > 0)) o.torque_scale = 1;
+  return o;
+}
+
+PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const Obstacles& obstacles,
+                       const PlannerOptions& options) {
+  if (!target.surface) throw Error("plan_grasps: no target surface");
+  if (options.count < 1) throw Error("plan_grasps: count must be at least 1");
+  CollisionWorld world;
+  world.object = target.surface;
+  world.obstacles = obstacles;
+  world.object_tolerance = options.object_tolerance;
+  world.obstacle_tolerance = options.obstacle_tolerance;
+
+  const bool gripper = hand.contact_model == ContactModel::gripper3;
+  const double far = 2 * (target.extent.col(0) + target.extent.col(1)).norm() + 1.0;
+  std::vector<bool> moved_by_fingers(hand.links.size(), false);
+  if (!gripper)
+    for (const Finger& f : hand.fingers)
+      for (int l : f.links) moved_by_fingers[l] = true;
+
+  PlanResult result;
+  PlanStatistics& stats = result.statistics;
+  WrenchSpaceEvaluator evaluator;
+  std::vector<Contact> contacts;
+  const auto evaluate = [&](PlannedGrasp&& grasp) {
+    contacts.clear();
+    for (const FingerContact& c : grasp.contacts) contacts.push_back(c.contact);
+    grasp.quality = evaluator.evaluate(contacts, options.wrench);
+    if (!grasp.quality.force_closure) {
+      ++stats.not_force_closure;
+      return;
+    }
+    ++stats.force_closure;
+    result.grasps.push_back(std::move(grasp));
+  };
+
+  for (const GraspFrame& frame : grasp_frames(hand, target, options)) {
+    if (gripper) {
+      if (options.max_candidates && stats.candidates >= options.max_candidates) break;
+      ++stats.candidates;
+      const Vec3 closing = approach_pose(frame, Vec3::Zero()).linear().col(0);
+      auto placement = place_gripper3(hand, *target.surface, frame.origin, frame.approach, closing);
+      if (!placement) {
+        ++stats.kinematic_rejects;
+        continue;
+      }
+      const std::vector<Pose> poses = hand.link_poses(placement->palm, placement->values);
+      if (!links_admitted(hand, poses, moved_by_fingers, world)) {
+        ++stats.collision_rejects;
+        continue;
+      }
+      evaluate({{}, placement->palm, placement->values, std::move(placement->contacts), hand.postures.front().name,
+                frame.approach});
+      continue;
+    }
+    // Articulated hand: the palm approaches along the line until the surface, then stands off.
+    const auto surface = target.surface->first_hit(frame.origin - far * frame.approach, frame.approach, 2 * far);
+    for (const Posture& posture : hand.postures)
+      for (double standoff : hand.standoffs) {
+        if (options.max_candidates && stats.candidates >= options.max_candidates) break;
+        ++stats.candidates;
+        if (!surface) {
+          ++stats.kinematic_rejects;
+          continue;
+        }
+        const Pose palm = approach_pose(frame, surface->point - standoff * frame.approach) * hand.approach.inverse();
+        std::vector<double> values = hand.open_configuration(posture);
+        const std::vector<Pose> open_poses = hand.link_poses(palm, values);
+        if (!links_admitted(hand, open_poses, moved_by_fingers, world)) {
+          ++stats.collision_rejects;
+          continue;
+        }
+        PlannedGrasp grasp;
+        bool feasible = true;
+        for (std::size_t f = 0; f < hand.fingers.size() && feasible; ++f) {
+          const ClosingResult closing = close_finger(hand, posture, int(f), palm, values, world);
+          if (closing.outcome == FingerOutcome::blocked) feasible = false;
+          else if (hand.fingers[f].active && closing.outcome != FingerOutcome::touched) feasible = false;
+          else if (hand.fingers[f].active)
+            grasp.contacts.insert(grasp.contacts.end(), closing.contacts.begin(), closing.contacts.end());
+        }
+        if (!feasible) {
+          ++stats.kinematic_rejects;
+          continue;
+        }
+        grasp.hand_pose = palm;
+        grasp.joints = std::move(values);
+        grasp.posture = posture.name;
+        grasp.approach = frame.approach;
+        evaluate(std::move(grasp));
+      }
+  }
+  std::stable_sort(result.grasps.begin(), result.grasps.end(),
+                   [](const PlannedGrasp& a, const PlannedGrasp& b) { return a.quality.epsilon > b.quality.epsilon; });
+  if (result.grasps.size() > std::size_t(options.count)) result.grasps.resize(options.count);
+  return result;
+}
+
+}  // namespace graspkit::grasp

@@ -1,0 +1,71 @@
+// The grasp planner (paper Algorithm 1): grasp frames at the centre of mass and displaced along the inertial
+// axes, approaching along each of the six axis directions, turned about the approach, with each posture (Barrett
+// spreads, human τ) and palm standoff of the hand; contacts; filters, cheapest first (kinematics, collision with
+// the object beyond the contact tolerance and with the obstacles, force closure); ranked by ε.
+#pragma once
+
+#include "../geometry/mass_properties.h"
+#include "finger_contacts.h"
+#include "hand_collision.h"
+#include "hand_model.h"
+#include "wrench_space.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace graspkit::grasp {
+
+/// What is grasped: the object, or one component of its decomposition (then the wrench options still refer to
+/// the whole object's centre of mass). Frames come from the target's own mass properties.
+struct GraspTarget {
+  const geometry::SurfaceQueries* surface = nullptr;  // not owned; closed
+  Vec3 center_of_mass = Vec3::Zero();
+  geometry::PrincipalFrame frame;
+  Eigen::Matrix<double, 3, 2> extent;  // column 0: reach along −axis k, column 1: along +axis k (row k)
+
+  /// Mass properties and extents of `surface` (which must stay alive).
+  static GraspTarget of(const geometry::SurfaceQueries& surface);
+};
+
+struct PlannerOptions {
+  std::uint64_t seed = 1;
+  int count = 10;                     // grasps to return, best first
+  int rotations = 0;                  // about each approach axis; 0: 16 for gripper3, 8 otherwise
+  std::vector<double> displacements;  // fractions of the extent along each axis; empty: the defaults below
+  std::size_t max_candidates = 0;     // 0: every candidate the sampling makes
+  WrenchSpaceOptions wrench;          // centre and torque scale of the object held
+  double object_tolerance = 1e-3;     // how deep a link may enter the object
+  double obstacle_tolerance = 0.0;
+};
+
+struct PlannedGrasp {
+  GraspQuality quality;
+  Pose hand_pose = Pose::Identity();  // the palm link's frame in the world
+  std::vector<double> joints;         // every joint of the hand, as HandModel::joints
+  std::vector<FingerContact> contacts;
+  std::string posture;
+  Vec3 approach = Vec3::UnitZ();
+};
+
+struct PlanStatistics {
+  std::size_t candidates = 0;          // grasp candidates evaluated
+  std::size_t kinematic_rejects = 0;   // a ray or finger missed, an opening or joint limit, a finger blocked
+  std::size_t collision_rejects = 0;   // a link enters the object or an obstacle
+  std::size_t not_force_closure = 0;   // including degenerate contact sets
+  std::size_t force_closure = 0;
+};
+
+struct PlanResult {
+  std::vector<PlannedGrasp> grasps;  // best ε first
+  PlanStatistics statistics;
+};
+
+/// Plans grasps of `hand` on `target` amid `obstacles`. Deterministic for a seed.
+PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const Obstacles& obstacles,
+                       const PlannerOptions& options);
+
+/// The SPEC §4 defaults for an object: centre = centre of mass, torque scale = largest centre–vertex distance.
+WrenchSpaceOptions default_wrench_options(const geometry::TriangleMesh& object, const Vec3& center_of_mass);
+
+}  // namespace graspkit::grasp

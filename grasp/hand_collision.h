@@ -1,0 +1,31 @@
+// What a hand must not enter: the object (up to a contact tolerance), the environment's meshes and the spheres of
+// another posed hand. The hand is its links' covering spheres, so each test is one closest-point query per sphere.
+#pragma once
+
+#include "../geometry/surface_queries.h"
+#include "hand_model.h"
+
+#include <vector>
+
+namespace graspkit::grasp {
+
+struct Obstacles {
+  std::vector<const geometry::SurfaceQueries*> meshes;  // a table, a shelf (not owned)
+  std::vector<Sphere> spheres;                          // e.g. another hand: posed_spheres()
+};
+
+struct CollisionWorld {
+  const geometry::SurfaceQueries* object = nullptr;
+  Obstacles obstacles;
+  double object_tolerance = 1e-3;   // how deep a link may enter the object (the contact's compliance)
+  double obstacle_tolerance = 0.0;  // how deep into an obstacle
+
+  /// Clearance of a sphere from the object (negative: it enters that deep; the centre is assumed outside, which
+  /// holds for a connected hand approaching from outside) and from the obstacles.
+  double object_gap(const Sphere& s) const;
+  double obstacle_gap(const Sphere& s) const;
+  /// Whether the sphere respects both tolerances.
+  bool admits(const Sphere& s) const;
+};
+
+}  // namespace graspkit::grasp

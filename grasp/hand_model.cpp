@@ -1,0 +1,320 @@
+#include "hand_model.h"
+
+#include "../common/error.h"
+#include "../io/mesh_reader.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#ifndef GRASPKIT_HANDS_SOURCE_DIR
+#define GRASPKIT_HANDS_SOURCE_DIR ""
+#endif
+#ifndef GRASPKIT_HANDS_INSTALL_DIR
+#define GRASPKIT_HANDS_INSTALL_DIR ""
+#endif
+
+namespace graspkit::grasp {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const char* const kShippedHands[] = {"gripper3", "barrett", "human"};
+
+fs::path find_hand_file(const std::string& name_or_path) {
+  const fs::path given(name_or_path);
+  if (given.has_extension() || given.has_parent_path()) return given;
+  std::vector<fs::path> dirs;
+  if (const char* env = std::getenv("GRASPKIT_HANDS")) dirs.emplace_back(env);
+  dirs.emplace_back(GRASPKIT_HANDS_SOURCE_DIR);
+  dirs.emplace_back(GRASPKIT_HANDS_INSTALL_DIR);
+  for (const fs::path& dir : dirs) {
+    if (dir.empty()) continue;
+    const fs::path file = dir / (name_or_path + ".json");
+    if (fs::exists(file)) return file;
+  }
+  std::string known;
+  for (const char* h : kShippedHands) known += std::string(known.empty() ? "" : ", ") + h;
+  throw Error("hand \"" + name_or_path + "\": no such file or shipped hand (shipped: " + known + ")");
+}
+
+Vec3 vec3(const json& j, const std::string& what) {
+  if (!j.is_array() || j.size() != 3) throw Error(what + " must be three numbers");
+  Vec3 v(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
+  if (!v.allFinite()) throw Error(what + " is not finite");
+  return v;
+}
+
+Pose pose(const json& j, double scale, const std::string& what) {
+  Pose p = Pose::Identity();
+  if (j.contains("xyz")) p.translation() = scale * vec3(j["xyz"], what + ".xyz");
+  if (j.contains("rpy")) {  // URDF convention: R = Rz(yaw) Ry(pitch) Rx(roll)
+    const Vec3 rpy = vec3(j["rpy"], what + ".rpy");
+    p.linear() = (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
+                  Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
+                     .toRotationMatrix();
+  }
+  return p;
+}
+
+// Spheres every r/2 along the axis, of radius r·√(1 + 1/16): their union contains the capsule.
+void cover_with_spheres(HandLink& link) {
+  link.spheres.clear();
+  for (const Capsule& c : link.capsules) {
+    const double length = (c.b - c.a).norm();
+    const int steps = std::max(1, int(std::ceil(length / (0.5 * c.radius))));
+    const double spacing = length / steps;
+    const double radius = length > 0 ? std::sqrt(c.radius * c.radius + 0.25 * spacing * spacing) : c.radius;
+    for (int k = 0; k <= steps; ++k) {
+      const double t = double(k) / steps;
+      // The end spheres are the capsule's own caps: exact where fingertips touch.
+      link.spheres.push_back({c.a + t * (c.b - c.a), (k == 0 || k == steps) ? c.radius : radius});
+      if (length == 0) break;
+    }
+  }
+}
+
+HandLink parse_link(const json& j, const fs::path& dir, double scale, const std::string& where) {
+  HandLink link;
+  link.name = j.at("name").get<std::string>();
+  for (const json& c : j.value("capsules", json::array())) {
+    if (!c.is_array() || c.size() != 7) throw Error(where + ": a capsule is [ax, ay, az, bx, by, bz, radius]");
+    Capsule capsule;
+    capsule.a = scale * Vec3(c[0].get<double>(), c[1].get<double>(), c[2].get<double>());
+    capsule.b = scale * Vec3(c[3].get<double>(), c[4].get<double>(), c[5].get<double>());
+    capsule.radius = scale * c[6].get<double>();
+    if (!(capsule.radius > 0) || !capsule.a.allFinite() || !capsule.b.allFinite())
+      throw Error(where + ": capsule of link " + link.name + " needs finite ends and a positive radius");
+    link.capsules.push_back(capsule);
+  }
+  if (j.contains("mesh")) {
+    link.mesh = io::read_mesh((dir / j["mesh"].get<std::string>()).string()).mesh;
+    for (Vec3& v : link.mesh.vertices) v *= scale;
+  }
+  cover_with_spheres(link);
+  return link;
+}
+
+std::vector<std::pair<int, double>> joint_values(const json& j, const HandModel& hand, const std::string& where) {
+  std::vector<std::pair<int, double>> out;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const int k = hand.joint_index(it.key());
+    if (k < 0) throw Error(where + ": no joint named " + it.key());
+    out.emplace_back(k, it.value().get<double>());
+  }
+  return out;
+}
+
+HandModel parse_hand(const json& j, const fs::path& dir, double scale, const std::string& file) {
+  HandModel hand;
+  hand.name = j.at("name").get<std::string>();
+  const std::string model = j.value("contact_model", "closing_fingers");
+  if (model == "gripper3") hand.contact_model = ContactModel::gripper3;
+  else if (model != "closing_fingers") throw Error(file + ": unknown contact_model \"" + model + "\"");
+
+  for (const json& l : j.at("links")) hand.links.push_back(parse_link(l, dir, scale, file));
+  if (hand.links.empty()) throw Error(file + ": a hand needs links (the first is the palm)");
+  std::set<std::string> names;
+  for (const HandLink& l : hand.links)
+    if (!names.insert(l.name).second) throw Error(file + ": two links named " + l.name);
+
+  std::vector<bool> placed(hand.links.size(), false);
+  placed[0] = true;
+  for (const json& jj : j.value("joints", json::array())) {
+    HandJoint joint;
+    joint.name = jj.at("name").get<std::string>();
+    joint.parent = hand.link_index(jj.at("parent").get<std::string>());
+    joint.child = hand.link_index(jj.at("child").get<std::string>());
+    if (joint.parent < 0 || joint.child < 0) throw Error(file + ": joint " + joint.name + " names an unknown link");
+    if (!placed[joint.parent] || placed[joint.child])
+      throw Error(file + ": joint " + joint.name + " must come after its parent's joint and give its child one parent");
+    placed[joint.child] = true;
+    joint.origin = pose(jj, scale, file + ": joint " + joint.name);
+    joint.axis = vec3(jj.value("axis", json::array({0, 0, 1})), file + ": joint " + joint.name + ".axis");
+    if (!(joint.axis.norm() > 0)) throw Error(file + ": joint " + joint.name + " has a zero axis");
+    joint.axis.normalize();
+    const std::string type = jj.value("type", "revolute");
+    if (type == "prismatic") joint.type = JointType::prismatic;
+    else if (type != "revolute") throw Error(file + ": joint " + joint.name + ": unknown type " + type);
+    const double length_scale = joint.type == JointType::prismatic ? scale : 1.0;
+    joint.lower = length_scale * jj.at("lower").get<double>();
+    joint.upper = length_scale * jj.at("upper").get<double>();
+    if (!(joint.lower <= joint.upper)) throw Error(file + ": joint " + joint.name + " has lower > upper");
+    if (jj.contains("mimic")) {
+      const json& m = jj["mimic"];
+      joint.mimic = hand.joint_index(m.at("joint").get<std::string>());
+      if (joint.mimic < 0) throw Error(file + ": joint " + joint.name + " mimics an earlier joint that does not exist");
+      joint.multiplier = m.value("multiplier", 1.0);
+      joint.offset = length_scale * m.value("offset", 0.0);
+    }
+    hand.joints.push_back(joint);
+  }
+  for (std::size_t l = 0; l < placed.size(); ++l)
+    if (!placed[l]) throw Error(file + ": link " + hand.links[l].name + " is attached by no joint");
+
+  for (const json& f : j.value("fingers", json::array())) {
+    Finger finger;
+    finger.name = f.at("name").get<std::string>();
+    finger.joint = hand.joint_index(f.at("joint").get<std::string>());
+    if (finger.joint < 0) throw Error(file + ": finger " + finger.name + " names an unknown joint");
+    const HandJoint& drive = hand.joints[finger.joint];
+    finger.open = f.value("open", drive.lower);
+    finger.closed = f.value("closed", drive.upper);
+    finger.active = f.value("active", true);
+    finger.breakaway = f.value("breakaway", false);
+    // The links the driving joint moves: its child and every descendant (joints are ordered parents first).
+    finger.links.push_back(drive.child);
+    for (std::size_t k = finger.joint + 1; k < hand.joints.size(); ++k)
+      for (int l : finger.links)
+        if (hand.joints[k].parent == l) {
+          finger.links.push_back(hand.joints[k].child);
+          finger.tip_joint = int(k);
+          break;
+        }
+    if (finger.tip_joint < 0) finger.tip_joint = finger.joint;
+    if (hand.links[finger.links.back()].capsules.empty())
+      throw Error(file + ": finger " + finger.name + ": its last link needs a capsule (the fingertip)");
+    hand.fingers.push_back(finger);
+  }
+
+  for (const json& p : j.value("postures", json::array())) {
+    Posture posture;
+    posture.name = p.value("name", "posture " + std::to_string(hand.postures.size()));
+    posture.values = joint_values(p.value("values", json::object()), hand, file + ": posture " + posture.name);
+    posture.multipliers =
+        joint_values(p.value("multipliers", json::object()), hand, file + ": posture " + posture.name);
+    for (const auto& [k, m] : posture.multipliers)
+      if (hand.joints[k].mimic < 0) throw Error(file + ": posture " + posture.name + " sets the ratio of a joint that mimics none");
+    hand.postures.push_back(posture);
+  }
+  if (hand.postures.empty()) hand.postures.push_back({"default", {}, {}});
+
+  if (j.contains("approach")) hand.approach = pose(j["approach"], scale, file + ": approach");
+  for (const json& s : j.value("standoffs", json::array({0.01}))) hand.standoffs.push_back(scale * s.get<double>());
+  if (j.contains("gripper3")) {
+    const json& g = j["gripper3"];
+    Gripper3Geometry& geometry = hand.gripper3;
+    geometry.separation = scale * g.value("separation", geometry.separation);
+    geometry.tip_radius = scale * g.value("tip_radius", geometry.tip_radius);
+    geometry.min_opening = scale * g.value("min_opening", geometry.min_opening);
+    geometry.max_opening = scale * g.value("max_opening", geometry.max_opening);
+    geometry.finger_length = scale * g.value("finger_length", geometry.finger_length);
+  }
+  if (hand.contact_model == ContactModel::closing_fingers && hand.fingers.empty())
+    throw Error(file + ": a closing_fingers hand needs fingers");
+  return hand;
+}
+
+}  // namespace
+
+int HandModel::link_index(const std::string& name) const {
+  for (std::size_t k = 0; k < links.size(); ++k)
+    if (links[k].name == name) return int(k);
+  return -1;
+}
+
+int HandModel::joint_index(const std::string& name) const {
+  for (std::size_t k = 0; k < joints.size(); ++k)
+    if (joints[k].name == name) return int(k);
+  return -1;
+}
+
+void HandModel::apply_mimics(const Posture& posture, std::vector<double>& values) const {
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    const HandJoint& joint = joints[k];
+    if (joint.mimic < 0) continue;
+    double multiplier = joint.multiplier;
+    for (const auto& [index, m] : posture.multipliers)
+      if (index == int(k)) multiplier = m;
+    values[k] = multiplier * values[joint.mimic] + joint.offset;
+  }
+}
+
+std::vector<double> HandModel::open_configuration(const Posture& posture) const {
+  std::vector<double> values(joints.size(), 0.0);
+  for (std::size_t k = 0; k < joints.size(); ++k) values[k] = std::clamp(0.0, joints[k].lower, joints[k].upper);
+  for (const Finger& f : fingers) values[f.joint] = f.open;
+  for (const auto& [k, v] : posture.values) values[k] = v;
+  apply_mimics(posture, values);
+  return values;
+}
+
+std::vector<Pose> HandModel::link_poses(const Pose& palm, const std::vector<double>& values) const {
+  std::vector<Pose> poses(links.size(), palm);
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    const HandJoint& joint = joints[k];
+    Pose motion = Pose::Identity();
+    if (joint.type == JointType::revolute) motion.linear() = Eigen::AngleAxisd(values[k], joint.axis).toRotationMatrix();
+    else motion.translation() = values[k] * joint.axis;
+    poses[joint.child] = poses[joint.parent] * joint.origin * motion;
+  }
+  return poses;
+}
+
+HandModel load_hand(const std::string& name_or_path, double scale) {
+  if (!(scale > 0) || !std::isfinite(scale)) throw Error("hand scale must be a positive number");
+  const fs::path file = find_hand_file(name_or_path);
+  std::ifstream in(file);
+  if (!in) throw Error(file.string() + ": cannot open for reading");
+  try {
+    return parse_hand(json::parse(in), file.parent_path(), scale, file.string());
+  } catch (const json::exception& e) {
+    throw Error(file.string() + ": not a valid hand description (" + e.what() + ")");
+  }
+}
+
+std::vector<std::string> shipped_hands() { return {std::begin(kShippedHands), std::end(kShippedHands)}; }
+
+geometry::TriangleMesh posed_link_mesh(const HandLink& link, const Pose& pose) {
+  geometry::TriangleMesh mesh;
+  if (!link.mesh.empty()) {
+    mesh = link.mesh;
+  } else {
+    // Each capsule as a closed mesh: a UV sphere split at its equator and stretched along the axis.
+    constexpr int kSegments = 16, kRings = 8;  // kRings per hemisphere
+    for (const Capsule& c : link.capsules) {
+      const Vec3 axis = (c.b - c.a).norm() > 0 ? Vec3((c.b - c.a).normalized()) : Vec3::UnitZ();
+      const Vec3 u = axis.unitOrthogonal(), v = axis.cross(u);
+      const auto base = std::int32_t(mesh.vertices.size());
+      mesh.vertices.push_back(c.a - c.radius * axis);
+      for (int ring = 1; ring <= 2 * kRings - 1 + 1; ++ring) {
+        const int r = ring <= kRings ? ring : ring - 1;  // the equator ring appears twice: once per cap
+        const double polar = M_PI * r / (2 * kRings);
+        const Vec3 centre = ring <= kRings ? c.a : c.b;
+        for (int s = 0; s < kSegments; ++s) {
+          const double azimuth = 2 * M_PI * s / kSegments;
+          mesh.vertices.push_back(centre + c.radius * (-std::cos(polar) * axis +
+                                                       std::sin(polar) * (std::cos(azimuth) * u + std::sin(azimuth) * v)));
+        }
+      }
+      mesh.vertices.push_back(c.b + c.radius * axis);
+      const int rings = 2 * kRings;
+      const auto at = [&](int ring, int s) { return base + 1 + (ring - 1) * kSegments + (s % kSegments); };
+      const std::int32_t top = std::int32_t(mesh.vertices.size()) - 1;
+      for (int s = 0; s < kSegments; ++s) {
+        mesh.triangles.push_back({base, at(1, s + 1), at(1, s)});
+        mesh.triangles.push_back({top, at(rings, s), at(rings, s + 1)});
+        for (int ring = 1; ring < rings; ++ring) {
+          mesh.triangles.push_back({at(ring, s), at(ring, s + 1), at(ring + 1, s + 1)});
+          mesh.triangles.push_back({at(ring, s), at(ring + 1, s + 1), at(ring + 1, s)});
+        }
+      }
+    }
+  }
+  for (Vec3& p : mesh.vertices) p = pose * p;
+  return mesh;
+}
+
+std::vector<Sphere> posed_spheres(const HandModel& hand, const std::vector<Pose>& link_poses) {
+  std::vector<Sphere> out;
+  for (std::size_t l = 0; l < hand.links.size(); ++l)
+    for (const Sphere& s : hand.links[l].spheres) out.push_back({link_poses[l] * s.center, s.radius});
+  return out;
+}
+
+}  // namespace graspkit::grasp
