@@ -107,7 +107,7 @@ void add_plan_command(CLI::App& app) {
                 {"grasps", grasps},
                 {"candidates", s.candidates},
                 {"rejected", {{"kinematics", s.kinematic_rejects}, {"collision", s.collision_rejects},
-                              {"not_force_closure", s.not_force_closure}}},
+                              {"not_force_closure", s.not_force_closure}, {"bounded_below_best", s.pruned}}},
                 {"force_closure_candidates", s.force_closure},
                 {"time_ms", time_ms},
                 {"repaired", repaired}};

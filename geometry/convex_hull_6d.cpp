@@ -340,6 +340,18 @@ bool ConvexHull6::contains_origin_strictly() const {
   return true;
 }
 
+Point6 ConvexHull6::nearest_facet_direction() const {
+  Point6 best = Point6::Zero();
+  double depth = std::numeric_limits<double>::infinity();
+  for (int index : impl_->alive) {
+    const Facet& f = impl_->facets[index];
+    const Point6 u = (f.sign * f.plane.normal).normalized();
+    const double distance = u.dot(impl_->points[f.v[0]]);
+    if (distance < depth) depth = distance, best = u;
+  }
+  return best;
+}
+
 double ConvexHull6::origin_depth() const {
   if (!contains_origin_strictly()) return 0.0;
   double depth = std::numeric_limits<double>::infinity();

@@ -43,6 +43,9 @@ class ConvexHull6 {
   /// Distance from the origin to the nearest facet (when it is inside): the hyperplane distance where the facet's
   /// normal is well conditioned, else the distance to the facet simplex, which is robust for slivers.
   double origin_depth() const;
+  /// Unit outward normal of the facet nearest the origin by hyperplane distance (zero without a full hull):
+  /// every unit u bounds the depth from above by the largest u·p, so callers reuse it to prune.
+  Point6 nearest_facet_direction() const;
   double volume() const;
   std::size_t facet_count() const;
 

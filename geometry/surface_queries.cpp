@@ -6,6 +6,8 @@
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/Intersections_3/Bbox_3_Sphere_3.h>
+#include <CGAL/Intersections_3/Sphere_3_Triangle_3.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
@@ -91,6 +93,11 @@ ClosestPoint SurfaceQueries::closest(const Vec3& p) const {
   result.distance = (result.point - p).norm();
   result.triangle = int(face);
   return result;
+}
+
+bool SurfaceQueries::intersects_ball(const Vec3& center, double radius) const {
+  if (!(radius > 0)) return false;
+  return impl_->tree.do_intersect(Kernel::Sphere_3(detail::to_point(center), radius * radius));
 }
 
 bool SurfaceQueries::contains(const Vec3& p) const {

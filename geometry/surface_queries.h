@@ -42,6 +42,8 @@ class SurfaceQueries {
   /// Whether the segment [a, b] meets the surface.
   bool segment_hits(const Vec3& a, const Vec3& b) const;
   ClosestPoint closest(const Vec3& p) const;
+  /// Whether some triangle comes closer than `radius` to `center` (a boolean query: faster than closest()).
+  bool intersects_ball(const Vec3& center, double radius) const;
   /// Whether p is inside the closed surface or on it (exact ray parity with re-shooting on degeneracies);
   /// false for every point when the surface is open.
   bool contains(const Vec3& p) const;

@@ -62,6 +62,7 @@ Pose approach_pose(const GraspFrame& f, const Vec3& palm_origin) {
 // Every sphere of the links no finger moves (the palm, the Barrett knuckles) and, for gripper3, of all links.
 bool links_admitted(const HandModel& hand, const std::vector<Pose>& poses, const std::vector<bool>& checked,
                     const CollisionWorld& world) {
+  if (world.inside_obstacle(poses[0] * hand.links[0].spheres.front().center)) return false;
   for (std::size_t l = 0; l < hand.links.size(); ++l) {
     if (checked[l]) continue;
     for (const Sphere& s : hand.links[l].spheres)
@@ -120,15 +121,29 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
   PlanStatistics& stats = result.statistics;
   WrenchSpaceEvaluator evaluator;
   std::vector<Contact> contacts;
+  // Branch and bound: once `count` grasps are ranked, a candidate whose ε is bounded (along the weakest
+  // directions of the grasps seen so far) below the count-th best cannot enter the list, and needs no hull.
+  std::vector<Wrench> weak_directions;
+  std::vector<double> ranked;  // the best ε so far, ascending, at most `count`
+  const bool prune = options.wrench.norm == WrenchNorm::l1;
   const auto evaluate = [&](PlannedGrasp&& grasp) {
     contacts.clear();
     for (const FingerContact& c : grasp.contacts) contacts.push_back(c.contact);
+    if (prune && ranked.size() == std::size_t(options.count) &&
+        evaluator.epsilon_upper_bound(contacts, options.wrench, weak_directions) <= ranked.front()) {
+      ++stats.pruned;
+      return;
+    }
     grasp.quality = evaluator.evaluate(contacts, options.wrench);
     if (!grasp.quality.force_closure) {
       ++stats.not_force_closure;
       return;
     }
     ++stats.force_closure;
+    if (weak_directions.size() < 64) weak_directions.push_back(evaluator.weakest_direction());
+    else weak_directions[stats.force_closure % 64] = evaluator.weakest_direction();
+    ranked.insert(std::upper_bound(ranked.begin(), ranked.end(), grasp.quality.epsilon), grasp.quality.epsilon);
+    if (ranked.size() > std::size_t(options.count)) ranked.erase(ranked.begin());
     result.grasps.push_back(std::move(grasp));
   };
 

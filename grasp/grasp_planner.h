@@ -54,6 +54,7 @@ struct PlanStatistics {
   std::size_t collision_rejects = 0;   // a link enters the object or an obstacle
   std::size_t not_force_closure = 0;   // including degenerate contact sets
   std::size_t force_closure = 0;
+  std::size_t pruned = 0;              // ε bounded below the count-th best without a hull (branch and bound)
 };
 
 struct PlanResult {

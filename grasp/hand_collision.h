@@ -20,10 +20,13 @@ struct CollisionWorld {
   double object_tolerance = 1e-3;   // how deep a link may enter the object (the contact's compliance)
   double obstacle_tolerance = 0.0;  // how deep into an obstacle
 
-  /// Clearance of a sphere from the object (negative: it enters that deep; the centre is assumed outside, which
-  /// holds for a connected hand approaching from outside) and from the obstacles.
+  /// Clearance of a sphere from the object and from the obstacles (negative: it enters that deep). Distances are
+  /// unsigned: a sphere buried whole would pass, so callers test one point of the hand with inside_obstacle()
+  /// (and approach the object from outside). The hand's spheres overlap in a connected chain, so if one point is
+  /// outside and no sphere crosses a surface, all are outside.
   double object_gap(const Sphere& s) const;
   double obstacle_gap(const Sphere& s) const;
+  bool inside_obstacle(const Vec3& p) const;
   /// Whether the sphere respects both tolerances.
   bool admits(const Sphere& s) const;
 };

@@ -62,20 +62,17 @@ Pose pose(const json& j, double scale, const std::string& what) {
   return p;
 }
 
-// Spheres every r/2 along the axis, of radius r·√(1 + 1/16): their union contains the capsule.
+// Spheres along the axis, of radius r + b (b = min(0.5 mm, r/4)) and at most 2·√((r + b)² − r²) apart: their
+// union contains the capsule and stands out of it by at most b.
 void cover_with_spheres(HandLink& link) {
   link.spheres.clear();
   for (const Capsule& c : link.capsules) {
     const double length = (c.b - c.a).norm();
-    const int steps = std::max(1, int(std::ceil(length / (0.5 * c.radius))));
-    const double spacing = length / steps;
-    const double radius = length > 0 ? std::sqrt(c.radius * c.radius + 0.25 * spacing * spacing) : c.radius;
-    for (int k = 0; k <= steps; ++k) {
-      const double t = double(k) / steps;
-      // The end spheres are the capsule's own caps: exact where fingertips touch.
-      link.spheres.push_back({c.a + t * (c.b - c.a), (k == 0 || k == steps) ? c.radius : radius});
-      if (length == 0) break;
-    }
+    const double grown = c.radius + std::min(0.0005, 0.25 * c.radius);
+    const double longest = 2 * std::sqrt(grown * grown - c.radius * c.radius);
+    const int steps = length > 0 ? int(std::ceil(length / longest)) : 0;
+    for (int k = 0; k <= steps; ++k)
+      link.spheres.push_back({steps ? Vec3(c.a + (double(k) / steps) * (c.b - c.a)) : c.a, grown});
   }
 }
 

@@ -3,6 +3,7 @@
 #include "../common/error.h"
 
 #include <cmath>
+#include <limits>
 
 namespace graspkit::grasp {
 namespace {
@@ -93,6 +94,19 @@ GraspQuality WrenchSpaceEvaluator::evaluate(const std::vector<Contact>& contacts
   q.status = q.force_closure ? GraspStatus::ok : GraspStatus::not_force_closure;
   if (q.force_closure) q.epsilon = hull_.origin_depth();
   return q;
+}
+
+double WrenchSpaceEvaluator::epsilon_upper_bound(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options,
+                                                 const std::vector<Wrench>& directions) {
+  if (contacts.empty()) return 0.0;
+  contact_wrenches(contacts, options, wrenches_);
+  double bound = std::numeric_limits<double>::infinity();
+  for (const Wrench& u : directions) {
+    double support = -std::numeric_limits<double>::infinity();
+    for (const Wrench& w : wrenches_) support = std::max(support, u.dot(w));
+    bound = std::min(bound, support);
+  }
+  return bound;
 }
 
 GraspQuality grasp_quality(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options) {

@@ -55,6 +55,12 @@ void contact_wrenches(const std::vector<Contact>& contacts, const WrenchSpaceOpt
 class WrenchSpaceEvaluator {
  public:
   GraspQuality evaluate(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options);
+  /// An upper bound of ε, cheap (no hull): min over `directions` of the largest u·w over the contacts' edge
+  /// wrenches (each u a unit vector). Below zero along some u: certainly not force closure.
+  double epsilon_upper_bound(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options,
+                             const std::vector<Wrench>& directions);
+  /// After a force-closure evaluate(): the unit outward normal of the facet nearest the origin.
+  Wrench weakest_direction() const { return hull_.nearest_facet_direction(); }
 
  private:
   std::vector<Wrench> wrenches_, sums_;

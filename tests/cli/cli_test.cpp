@@ -161,6 +161,34 @@ TEST(Cli, QualityOfOneGraspAndOfABatch) {
   EXPECT_NE(bad.err.find("bad.json"), std::string::npos);
 }
 
+TEST(Cli, PlanReportsRankedForceClosureGraspsAndWritesTheScene) {
+  // The raw mustard scan (a fin and two collapsed triangles: repaired first) with the gripper.
+  const std::string dir = temp_dir("cli-plan");
+  const CliRun r = run_cli("plan " + data_path("ycb_006_mustard_bottle.obj") + " --hand gripper3 --count 3 --seed 2 --scene " +
+                           dir + "/scene.obj --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["grasps"].size(), 3u);
+  EXPECT_GT(j["candidates"].get<int>(), 100);
+  EXPECT_GT(j["time_ms"].get<double>(), 0);
+  double previous = 1e9;
+  for (const auto& g : j["grasps"]) {
+    EXPECT_TRUE(g["force_closure"].get<bool>());
+    EXPECT_LE(g["quality"].get<double>(), previous);
+    previous = g["quality"].get<double>();
+    EXPECT_EQ(g["hand_pose"].size(), 4u);
+    EXPECT_EQ(g["contacts"].size(), 3u);
+    for (const auto& c : g["contacts"]) EXPECT_TRUE(c.contains("finger"));
+  }
+  std::ifstream scene(dir + "/scene.obj");
+  const std::string text((std::istreambuf_iterator<char>(scene)), {});
+  EXPECT_NE(text.find("o object"), std::string::npos);
+  EXPECT_NE(text.find("o grasp2_finger_a"), std::string::npos);
+  const CliRun bad = run_cli("plan " + data_path("ycb_006_mustard_bottle.obj") + " --hand no_such_hand");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("no_such_hand"), std::string::npos);
+}
+
 TEST(Cli, OpenTriangleIsInspectedWithoutVolume) {
   const std::string path = temp_dir("cli-open") + "/one.obj";
   std::ofstream(path) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";

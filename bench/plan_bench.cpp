@@ -1,0 +1,88 @@
+// Grasp planning on the 16k-triangle mustard scan: candidates per second for each hand (Algorithm 1 with every
+// filter), one finger's contact solve, and, as the baseline in the same process, one closest-point query and one
+// 3-contact hull (the two operations a candidate is made of).
+#include <graspkit/geometry/surface_queries.h>
+#include <graspkit/grasp/grasp_planner.h>
+#include <graspkit/io/mesh_reader.h>
+
+#include "support/test_paths.h"
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+using namespace graspkit;
+using geometry::Vec3;
+
+struct Scene {
+  geometry::SurfaceQueries object;
+  grasp::GraspTarget target;
+  grasp::WrenchSpaceOptions wrench;
+  Scene() : object(io::read_mesh(testing::data_path("ycb_021_bleach_cleanser.obj")).mesh),
+            target(grasp::GraspTarget::of(object)),
+            wrench(grasp::default_wrench_options(object.mesh(), target.center_of_mass)) {}
+};
+
+const Scene& scene() {
+  static const Scene s;
+  return s;
+}
+
+void BM_PlanCandidates(benchmark::State& state, const char* hand_name) {
+  const grasp::HandModel hand = grasp::load_hand(hand_name);
+  grasp::PlannerOptions options;
+  options.count = 5;
+  options.wrench = scene().wrench;
+  std::size_t candidates = 0;
+  for (auto _ : state) {
+    const grasp::PlanResult r = grasp::plan_grasps(hand, scene().target, {}, options);
+    candidates += r.statistics.candidates;
+    benchmark::DoNotOptimize(r.grasps.data());
+  }
+  state.counters["candidates_per_s"] = benchmark::Counter(double(candidates), benchmark::Counter::kIsRate);
+}
+BENCHMARK_CAPTURE(BM_PlanCandidates, gripper3, "gripper3")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PlanCandidates, barrett, "barrett")->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_PlanCandidates, human, "human")->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// One Barrett finger closing onto the bottle from a palm 2 cm off its side.
+void BM_CloseFinger(benchmark::State& state) {
+  const grasp::HandModel hand = grasp::load_hand("barrett");
+  const auto& t = scene().target;
+  const Vec3 a = t.frame.axes.col(1);
+  const auto hit = scene().object.first_hit(t.center_of_mass - a, a, 2.0);
+  grasp::Pose approach = grasp::Pose::Identity();
+  approach.linear() << t.frame.axes.col(0), a.cross(t.frame.axes.col(0)), a;
+  approach.translation() = hit->point - 0.02 * a;
+  const grasp::Pose palm = approach * hand.approach.inverse();
+  grasp::CollisionWorld world;
+  world.object = &scene().object;
+  const std::vector<double> open = hand.open_configuration(hand.postures.front());
+  int touched = 0;
+  for (auto _ : state) {
+    std::vector<double> values = open;
+    touched += grasp::close_finger(hand, hand.postures.front(), 2, palm, values, world).outcome == grasp::FingerOutcome::touched;
+  }
+  state.counters["touched"] = double(touched) / double(state.iterations());
+}
+BENCHMARK(BM_CloseFinger)->Unit(benchmark::kMicrosecond);
+
+void BM_BaselineClosestPoint(benchmark::State& state) {
+  const Vec3 p = scene().target.center_of_mass + Vec3(0.05, 0.02, 0.01);
+  for (auto _ : state) benchmark::DoNotOptimize(scene().object.closest(p).distance);
+}
+BENCHMARK(BM_BaselineClosestPoint)->Unit(benchmark::kMicrosecond);
+
+void BM_BaselineHull3(benchmark::State& state) {
+  const auto& t = scene().target;
+  std::vector<grasp::Contact> contacts;
+  for (const Vec3& d : {Vec3(1, 0, 0), Vec3(-0.5, 0.87, 0), Vec3(-0.5, -0.87, 0)}) {
+    const auto hit = scene().object.first_hit(t.center_of_mass, t.frame.axes * d, 2.0);
+    contacts.push_back({hit->point, hit->normal});
+  }
+  grasp::WrenchSpaceEvaluator evaluator;
+  for (auto _ : state) benchmark::DoNotOptimize(evaluator.evaluate(contacts, scene().wrench).epsilon);
+}
+BENCHMARK(BM_BaselineHull3)->Unit(benchmark::kMicrosecond);
+
+}  // namespace

@@ -1,0 +1,202 @@
+// Hands, finger contacts and the planner: every returned grasp checked independently of the planner's filters.
+#include <graspkit/common/error.h>
+#include <graspkit/geometry/surface_queries.h>
+#include <graspkit/grasp/grasp_planner.h>
+#include <graspkit/io/scene_writer.h>
+
+#include "support/mesh_generators.h"
+#include "support/test_paths.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace graspkit {
+namespace {
+
+using geometry::Vec3;
+using grasp::HandModel;
+
+double segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 d = b - a;
+  const double t = d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+  return (p - (a + t * d)).norm();
+}
+
+TEST(HandModel, ShippedHandsLoadAndTheirCapsulesCoverTheMeshes) {
+  for (const std::string& name : grasp::shipped_hands()) {
+    const HandModel hand = grasp::load_hand(name);
+    EXPECT_EQ(hand.name, name);
+    EXPECT_FALSE(hand.fingers.empty()) << name;
+    for (const grasp::HandLink& link : hand.links) {
+      ASSERT_FALSE(link.spheres.empty()) << name << " " << link.name;
+      // The collision capsules contain every vertex of the visual mesh (else the check of a posed mesh could see
+      // a penetration the planner did not).
+      for (const Vec3& v : link.mesh.vertices) {
+        double inside = 1e9;
+        for (const grasp::Capsule& c : link.capsules) inside = std::min(inside, segment_distance(v, c.a, c.b) - c.radius);
+        ASSERT_LE(inside, 1e-9) << name << " " << link.name;
+      }
+      // And the spheres contain the capsules: sample each capsule's surface.
+      for (const grasp::Capsule& c : link.capsules) {
+        const Vec3 axis = (c.b - c.a).norm() > 0 ? Vec3((c.b - c.a).normalized()) : Vec3::UnitZ();
+        const Vec3 u = axis.unitOrthogonal(), w = axis.cross(u);
+        for (int i = 0; i <= 20; ++i)
+          for (int k = 0; k < 12; ++k) {
+            const Vec3 p = c.a + (i / 20.0) * (c.b - c.a) + c.radius * (std::cos(k * 0.5236) * u + std::sin(k * 0.5236) * w);
+            bool covered = false;
+            for (const grasp::Sphere& s : link.spheres) covered |= (p - s.center).norm() <= s.radius + 1e-12;
+            ASSERT_TRUE(covered) << name << " " << link.name;
+          }
+      }
+    }
+  }
+}
+
+TEST(HandModel, BarrettCouplingAndScale) {
+  const HandModel hand = grasp::load_hand("barrett");
+  const int j12 = hand.joint_index("j12"), j13 = hand.joint_index("j13"), j21 = hand.joint_index("j21");
+  std::vector<double> values = hand.open_configuration(hand.postures[1]);  // spread 30°
+  values[j12] = 1.22;
+  hand.apply_mimics(hand.postures[1], values);
+  EXPECT_NEAR(values[j13], 1.22 * 0.84 / 2.44, 1e-6);  // the URDF's mimic ratio
+  EXPECT_NEAR(values[j21], 0.5236, 1e-12);             // fingers 1 and 2 spread together
+  const HandModel doubled = grasp::load_hand("barrett", 2.0);
+  const auto a = hand.link_poses(grasp::Pose::Identity(), values);
+  const auto b = doubled.link_poses(grasp::Pose::Identity(), values);
+  for (std::size_t l = 0; l < a.size(); ++l) EXPECT_NEAR((2 * a[l].translation() - b[l].translation()).norm(), 0, 1e-12);
+}
+
+TEST(HandModel, BadDescriptionsAreClearErrors) {
+  EXPECT_THROW(grasp::load_hand("no_such_hand"), Error);
+  const std::string dir = testing::temp_dir("hand_errors");
+  const std::string file = dir + "/bad.json";
+  std::ofstream(file) << "{\"name\": \"x\", \"links\": [{\"name\": \"palm\"}], \"joints\": [{\"name\": \"j\", "
+                         "\"parent\": \"palm\", \"child\": \"nowhere\", \"lower\": 0, \"upper\": 1}]}";
+  try {
+    grasp::load_hand(file);
+    FAIL() << "accepted a joint to an unknown link";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos) << e.what();
+  }
+  std::ofstream(file) << "not json";
+  EXPECT_THROW(grasp::load_hand(file), Error);
+  EXPECT_THROW(grasp::load_hand("barrett", -1.0), Error);
+}
+
+struct Planned {
+  grasp::PlanResult result;
+  grasp::WrenchSpaceOptions wrench;
+};
+
+Planned plan_on(const geometry::SurfaceQueries& object, const HandModel& hand, const grasp::Obstacles& obstacles,
+                std::uint64_t seed = 1) {
+  const grasp::GraspTarget target = grasp::GraspTarget::of(object);
+  grasp::PlannerOptions options;
+  options.seed = seed;
+  options.count = 5;
+  options.rotations = 6;
+  options.displacements = {-0.5, 0.3};
+  options.wrench = grasp::default_wrench_options(object.mesh(), target.center_of_mass);
+  return {grasp::plan_grasps(hand, target, obstacles, options), options.wrench};
+}
+
+// A bottle-sized cylinder standing on a table, for every hand: force-closure grasps whose contacts lie on the
+// surface, whose ε a fresh evaluation reproduces, and whose posed spheres enter neither the object beyond the
+// tolerance nor the table.
+TEST(GraspPlanner, EveryHandGraspsACylinderOnATable) {
+  const geometry::TriangleMesh cylinder = testing::cylinder(0.03, 0.16, 48);
+  const geometry::SurfaceQueries object(cylinder);
+  const geometry::TriangleMesh table_mesh = testing::translated(testing::box(0.8, 0.8, 0.02), Vec3(-0.4, -0.4, -0.02));
+  const geometry::SurfaceQueries table(table_mesh);
+  grasp::Obstacles obstacles;
+  obstacles.meshes.push_back(&table);
+  for (const std::string& name : grasp::shipped_hands()) {
+    const HandModel hand = grasp::load_hand(name);
+    const Planned planned = plan_on(object, hand, obstacles);
+    ASSERT_FALSE(planned.result.grasps.empty()) << name;
+    EXPECT_GT(planned.result.statistics.candidates, planned.result.grasps.size());
+    double previous = 1e9;
+    for (const grasp::PlannedGrasp& g : planned.result.grasps) {
+      EXPECT_TRUE(g.quality.force_closure) << name;
+      EXPECT_LE(g.quality.epsilon, previous) << name << ": ranked best first";
+      previous = g.quality.epsilon;
+      std::vector<grasp::Contact> contacts;
+      for (const grasp::FingerContact& c : g.contacts) {
+        EXPECT_LE(object.closest(c.contact.position).distance, 1e-9) << name;
+        EXPECT_NEAR(c.contact.normal.norm(), 1.0, 1e-9);
+        contacts.push_back(c.contact);
+      }
+      EXPECT_NEAR(grasp::grasp_quality(contacts, planned.wrench).epsilon, g.quality.epsilon, 1e-12) << name;
+      for (std::size_t k = 0; k < hand.joints.size(); ++k) {
+        EXPECT_GE(g.joints[k], hand.joints[k].lower - 1e-9) << name << " " << hand.joints[k].name;
+        EXPECT_LE(g.joints[k], hand.joints[k].upper + 1e-9) << name << " " << hand.joints[k].name;
+      }
+      for (const grasp::Sphere& s : grasp::posed_spheres(hand, hand.link_poses(g.hand_pose, g.joints))) {
+        EXPECT_GE(object.closest(s.center).distance - s.radius, -1e-3 - 1e-9) << name;
+        EXPECT_FALSE(object.contains(s.center)) << name;
+        EXPECT_GE(s.center.z() - s.radius, -1e-9) << name << ": below the table top";
+      }
+    }
+  }
+}
+
+TEST(GraspPlanner, DeterministicForASeed) {
+  const geometry::TriangleMesh mesh = testing::box(0.05, 0.07, 0.12);
+  const geometry::SurfaceQueries object(mesh);
+  const HandModel hand = grasp::load_hand("gripper3");
+  const Planned a = plan_on(object, hand, {}, 7), b = plan_on(object, hand, {}, 7), c = plan_on(object, hand, {}, 8);
+  ASSERT_FALSE(a.result.grasps.empty());
+  ASSERT_EQ(a.result.grasps.size(), b.result.grasps.size());
+  for (std::size_t i = 0; i < a.result.grasps.size(); ++i) {
+    EXPECT_EQ(a.result.grasps[i].quality.epsilon, b.result.grasps[i].quality.epsilon);
+    EXPECT_TRUE(a.result.grasps[i].hand_pose.isApprox(b.result.grasps[i].hand_pose, 0));
+  }
+  EXPECT_FALSE(c.result.grasps.front().hand_pose.isApprox(a.result.grasps.front().hand_pose, 1e-12))
+      << "another seed samples other frames";
+}
+
+// Another hand's posed spheres are obstacles: the second plan keeps clear of the first grasp.
+TEST(GraspPlanner, PlansAroundAnotherHand) {
+  const geometry::TriangleMesh mesh = testing::cylinder(0.03, 0.3, 48);
+  const geometry::SurfaceQueries object(mesh);
+  const HandModel hand = grasp::load_hand("gripper3");
+  const Planned first = plan_on(object, hand, {});
+  ASSERT_FALSE(first.result.grasps.empty());
+  const grasp::PlannedGrasp& g = first.result.grasps.front();
+  grasp::Obstacles other;
+  other.spheres = grasp::posed_spheres(hand, hand.link_poses(g.hand_pose, g.joints));
+  const Planned second = plan_on(object, hand, other);
+  ASSERT_FALSE(second.result.grasps.empty());
+  for (const grasp::PlannedGrasp& h : second.result.grasps)
+    for (const grasp::Sphere& s : grasp::posed_spheres(hand, hand.link_poses(h.hand_pose, h.joints)))
+      for (const grasp::Sphere& o : other.spheres) ASSERT_GE((s.center - o.center).norm(), s.radius + o.radius - 1e-12);
+}
+
+TEST(GraspPlanner, ObjectWithoutVolumeIsAnError) {
+  EXPECT_THROW(geometry::SurfaceQueries{geometry::TriangleMesh{}}, Error);
+  const geometry::SurfaceQueries inverted(testing::inverted(testing::box(1, 1, 1)));
+  EXPECT_THROW(grasp::GraspTarget::of(inverted), Error);
+}
+
+TEST(SceneWriter, ObjGroupsAndGlbHeader) {
+  const std::string dir = testing::temp_dir("scene_writer");
+  const std::vector<io::SceneGroup> groups{{"object", testing::unit_cube()}, {"grasp0_palm", testing::box(1, 2, 3)}};
+  io::write_scene(dir + "/s.obj", groups);
+  std::ifstream obj(dir + "/s.obj");
+  std::stringstream text;
+  text << obj.rdbuf();
+  EXPECT_NE(text.str().find("o object\n"), std::string::npos);
+  EXPECT_NE(text.str().find("o grasp0_palm\n"), std::string::npos);
+  EXPECT_NE(text.str().find("f 9 "), std::string::npos) << "the second group's faces index past the first's vertices";
+  io::write_scene(dir + "/s.glb", groups);
+  std::ifstream glb(dir + "/s.glb", std::ios::binary);
+  char magic[4];
+  glb.read(magic, 4);
+  EXPECT_EQ(std::string(magic, 4), "glTF");
+  EXPECT_THROW(io::write_scene(dir + "/s.xyz", groups), Error);
+}
+
+}  // namespace
+}  // namespace graspkit
