@@ -80,6 +80,7 @@ set(GRASPKIT_SOURCES
   decomposition/inertial_decomposition.cpp
   grasp/wrench_space.cpp
   geometry/surface_queries.cpp
+  geometry/detail/triangle_bvh.cpp
   grasp/hand_model.cpp
   grasp/hand_collision.cpp
   grasp/finger_contacts.cpp

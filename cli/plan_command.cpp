@@ -50,6 +50,8 @@ void add_plan_command(CLI::App& app) {
     std::uint64_t seed = 1;
     int count = 10;
     std::size_t max_candidates = 0;
+    std::size_t patience = 300;
+    bool exhaustive = false;
     std::string scene;
     double mu = 0.5;
     int cone_edges = 8;
@@ -66,6 +68,10 @@ void add_plan_command(CLI::App& app) {
   command->add_option("--seed", options->seed, "sampling seed")->capture_default_str();
   command->add_option("--count", options->count, "grasps to report, best first")->capture_default_str()->check(CLI::PositiveNumber);
   command->add_option("--max-candidates", options->max_candidates, "stop after this many candidates (0: all)");
+  command->add_option("--patience", options->patience,
+                      "stop once the best --count grasps have not changed over this many candidates")
+      ->capture_default_str();
+  command->add_flag("--exhaustive", options->exhaustive, "evaluate every candidate of the sampling (no --patience)");
   command->add_option("--scene", options->scene, "write the object, environment and posed hands (.obj, .glb, .ply)");
   command->add_option("--mu", options->mu, "friction coefficient")->capture_default_str();
   command->add_option("--cone-edges", options->cone_edges, "friction cone edges")->capture_default_str();
@@ -93,6 +99,7 @@ void add_plan_command(CLI::App& app) {
     planner.seed = options->seed;
     planner.count = options->count;
     planner.max_candidates = options->max_candidates;
+    planner.patience = options->exhaustive ? 0 : options->patience;
     // SPEC §4 defaults from the mesh as read (repair drops only zero-volume pieces).
     planner.wrench = grasp::default_wrench_options(loaded.mesh, geometry::mass_properties(loaded.mesh).center_of_mass);
     planner.wrench.mu = options->mu;

@@ -25,14 +25,16 @@ struct ClosestPoint {
 /// Queries on one mesh. The tree is built once (O(n log n)); every query is thread-safe (const).
 class SurfaceQueries {
  public:
-  /// Throws graspkit::Error for an empty mesh or non-finite vertices. `mesh` is copied.
+  /// Throws graspkit::Error for an empty mesh, non-finite vertices or bad indices. `mesh` is copied. The exact
+  /// queries (contains, segment_hits) build CGAL's structures on first use and need a valid polygon mesh then.
   explicit SurfaceQueries(TriangleMesh mesh);
   ~SurfaceQueries();
   SurfaceQueries(SurfaceQueries&&) noexcept;
   SurfaceQueries& operator=(SurfaceQueries&&) noexcept;
 
   const TriangleMesh& mesh() const;
-  /// Whether every edge has two triangles: only then do inside and outside mean anything.
+  /// Whether every edge has two triangles: only then do inside and outside mean anything (builds CGAL's
+  /// structures, like contains()).
   bool closed() const;
   /// Unit outward normal of triangle `t` (zero for a zero-area triangle).
   const Vec3& normal(int t) const;
@@ -41,8 +43,9 @@ class SurfaceQueries {
   std::optional<RayHit> first_hit(const Vec3& origin, const Vec3& direction, double max_t) const;
   /// Whether the segment [a, b] meets the surface.
   bool segment_hits(const Vec3& a, const Vec3& b) const;
-  ClosestPoint closest(const Vec3& p) const;
-  /// Whether some triangle comes closer than `radius` to `center` (a boolean query: faster than closest()).
+  /// The nearest surface point; `hint`, a triangle near p (say, the answer for a point close by), speeds it up.
+  ClosestPoint closest(const Vec3& p, int hint = -1) const;
+  /// Whether some triangle comes strictly closer than `radius` to `center` (stops at the first one).
   bool intersects_ball(const Vec3& center, double radius) const;
   /// Whether p is inside the closed surface or on it (exact ray parity with re-shooting on degeneracies);
   /// false for every point when the surface is open.

@@ -12,35 +12,23 @@ namespace {
 constexpr double kTouch = 1e-6;  // a sphere this close to the surface touches it (then refined by eq. 7)
 constexpr int kMaxSteps = 400;
 
-// One collision sphere of a finger, and how fast it can move per unit of the driven joint.
+// A sphere moving with a finger link, and how fast it can move per unit of the driven joint: one of the link's
+// collision spheres, or (`whole`) the sphere around all of them, which stands for them while it is far.
 struct MovingSphere {
   int link = -1;
   Sphere local;  // in the link frame
   double speed = 0;
   double bound = 0;  // lower bound of its clearance at the current configuration
   bool fresh = false;
+  bool whole = false;
+  int hint = -1;  // the nearest triangle last time
 };
-
-// The joints between the palm and `link` along a finger (the finger's chain is serial).
-std::vector<int> chain_to(const HandModel& hand, int link) {
-  std::vector<int> chain;
-  for (int l = link; l != 0;) {
-    int j = -1;
-    for (std::size_t k = 0; k < hand.joints.size(); ++k)
-      if (hand.joints[k].child == l) j = int(k);
-    if (j < 0) break;
-    chain.push_back(j);
-    l = hand.joints[j].parent;
-  }
-  std::reverse(chain.begin(), chain.end());
-  return chain;
-}
 
 // Speed bound of a point fixed in `link` per unit change of the driven joint(s): Σ |rate_j| · lever_j, the lever of
 // a revolute joint bounded by the lengths of the chain from it to the point (true in every configuration).
 double speed_bound(const HandModel& hand, const std::vector<int>& chain, const std::vector<double>& rates,
-                   const Vec3& local) {
-  double speed = 0, lever = local.norm();
+                   const Sphere& local) {
+  double speed = 0, lever = local.center.norm() + local.radius;
   for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
     const HandJoint& joint = hand.joints[*it];
     speed += std::abs(rates[*it]) * (joint.type == JointType::revolute ? lever : 1.0);
@@ -51,7 +39,7 @@ double speed_bound(const HandModel& hand, const std::vector<int>& chain, const s
 
 struct Refinement {
   const HandModel* hand;
-  const std::vector<int>* chain;
+  const std::vector<int>* chain;  // the joints from the palm to the touching link
   const std::vector<double>* rates;
   std::vector<double> base;  // values at x = 0 of the drive
   double x0;
@@ -71,7 +59,8 @@ struct Refinement {
 double refinement_objective(unsigned, const double* x, double* gradient, void* data) {
   const Refinement& r = *static_cast<const Refinement*>(data);
   const std::vector<double> v = r.values(x[0]);
-  const std::vector<Pose> poses = r.hand->link_poses(r.palm, v);
+  std::vector<Pose> poses;
+  r.hand->chain_poses(r.palm, v, *r.chain, poses);
   const Vec3 c = poses[r.link] * r.local;
   const double g = r.normal.dot(c - r.on_plane) - r.radius;
   if (gradient) {
@@ -100,75 +89,77 @@ FingerContact contact_of(const CollisionWorld& world, const Vec3& centre, int fi
 
 // Drives the joints with `rates` from values[drive] to `end` until a sphere of `links` touches something.
 // Returns the touching sphere, or -1 when the limit is reached; `blocked` when an obstacle is touched first or a
-// sphere starts too deep.
+// sphere is (or starts) deeper than the tolerances. Conservative advancement: each step is the smallest
+// clearance-over-speed of all spheres, so nothing passes through a surface; a clearance is queried only when its
+// sphere becomes the one that limits the step, and a link's spheres only once its enclosing sphere comes near.
 int advance(const HandModel& hand, const Pose& palm, const std::vector<int>& links, int drive, double end,
             const std::vector<double>& rates, std::vector<double>& values, const CollisionWorld& world,
-            std::vector<MovingSphere>& spheres, bool& blocked, bool& touched_obstacle) {
+            std::vector<MovingSphere>& spheres, bool& blocked, bool& obstructed) {
+  // The joints that place these links, parents first.
+  std::vector<int> joints;
+  for (int l : links)
+    for (int j : hand.chain_to(l))
+      if (std::find(joints.begin(), joints.end(), j) == joints.end()) joints.push_back(j);
+  std::sort(joints.begin(), joints.end());
   spheres.clear();
-  for (int l : links) {
-    const std::vector<int> chain = chain_to(hand, l);
-    for (const Sphere& s : hand.links[l].spheres)
-      spheres.push_back({l, s, speed_bound(hand, chain, rates, s.center) + 1e-300, 0, false});
-  }
-  blocked = touched_obstacle = false;
-  std::vector<Pose> poses = hand.link_poses(palm, values);
-  const auto query = [&](MovingSphere& s, bool& obstacle) {
-    const Sphere world_sphere{poses[s.link] * s.local.center, s.local.radius};
-    const double object = world.object_gap(world_sphere);
-    const double other = world.obstacle_gap(world_sphere);
-    obstacle = other < object;
-    s.bound = std::min(object, other);
-    s.fresh = true;
-    return std::pair(object, other);
-  };
-  for (MovingSphere& s : spheres) {
-    bool obstacle = false;
-    const auto [object, other] = query(s, obstacle);
-    if (object < -world.object_tolerance || other < -world.obstacle_tolerance) {
-      blocked = true;
-      return -1;
-    }
-  }
+  for (int l : links)
+    if (!hand.links[l].spheres.empty())
+      spheres.push_back({l, hand.links[l].bound, speed_bound(hand, hand.chain_to(l), rates, hand.links[l].bound) + 1e-300,
+                         -std::numeric_limits<double>::infinity(), false, true});
+  blocked = obstructed = false;
+  std::vector<Pose> poses;
+  hand.chain_poses(palm, values, joints, poses);
+  bool at_limit = false;
   const double direction = end >= values[drive] ? 1.0 : -1.0;
   for (int step = 0; step < kMaxSteps; ++step) {
     int best = -1;
-    double best_time = std::numeric_limits<double>::infinity();
+    double best_key = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < spheres.size(); ++i) {
-      const double t = spheres[i].bound / spheres[i].speed;
-      if (t < best_time) best_time = t, best = int(i);
+      const double key = at_limit ? spheres[i].bound : spheres[i].bound / spheres[i].speed;
+      if (key < best_key) best_key = key, best = int(i);
     }
+    if (best < 0) return -1;
     MovingSphere& s = spheres[best];
     if (!s.fresh) {
-      bool obstacle = false;
-      query(s, obstacle);
+      const Sphere posed{poses[s.link] * s.local.center, s.local.radius};
+      const double object = world.object_gap(posed, s.hint), other = world.obstacle_gap(posed);
+      if (!s.whole && (object < -world.object_tolerance || other < -world.obstacle_tolerance)) {
+        blocked = true;
+        return -1;
+      }
+      s.bound = std::min(object, other);
+      s.fresh = true;
+      if (!s.whole && s.bound <= kTouch && other < object) {
+        obstructed = true;  // an obstacle stops the finger before the object does
+        return -1;
+      }
       continue;
     }
-    if (s.bound <= kTouch) {
-      bool obstacle = false;
-      query(s, obstacle);
-      if (obstacle) touched_obstacle = blocked = true;
-      return blocked ? -1 : best;
-    }
-    double delta = best_time;
-    const double remaining = std::abs(end - values[drive]);
-    const bool last = delta >= remaining;
-    if (last) delta = remaining;
-    for (std::size_t k = 0; k < values.size(); ++k) values[k] += direction * delta * rates[k];
-    if (last) values[drive] = end;
-    poses = hand.link_poses(palm, values);
-    for (MovingSphere& m : spheres) m.bound -= m.speed * delta, m.fresh = false;
-    if (last) {
-      int touching = -1;
-      for (std::size_t i = 0; i < spheres.size(); ++i) {
-        bool obstacle = false;
-        query(spheres[i], obstacle);
-        if (spheres[i].bound <= kTouch) {
-          if (obstacle) blocked = touched_obstacle = true;
-          touching = int(i);
-        }
+    if (s.whole && s.bound < s.local.radius) {
+      // Near: the link's own spheres take over from the enclosing one, each starting from the clearance that
+      // the enclosing sphere guarantees it.
+      const MovingSphere whole = s;
+      const std::vector<int> chain = hand.chain_to(whole.link);
+      spheres.erase(spheres.begin() + best);
+      for (const Sphere& member : hand.links[whole.link].spheres) {
+        const double margin = whole.local.radius - (member.center - whole.local.center).norm() - member.radius;
+        spheres.push_back({whole.link, member, speed_bound(hand, chain, rates, member) + 1e-300,
+                           whole.bound + std::max(0.0, margin), false, false, whole.hint});
       }
-      return blocked ? -1 : touching;
+      continue;
     }
+    if (s.bound <= kTouch) return best;
+    if (at_limit) return -1;  // every clearance is positive at the limit: the finger missed
+    double delta = best_key;
+    const double remaining = std::abs(end - values[drive]);
+    if (delta >= remaining) {
+      delta = remaining;
+      at_limit = true;
+    }
+    for (std::size_t k = 0; k < values.size(); ++k) values[k] += direction * delta * rates[k];
+    if (at_limit) values[drive] = end;
+    hand.chain_poses(palm, values, joints, poses);
+    for (MovingSphere& m : spheres) m.bound -= m.speed * delta, m.fresh = false;
   }
   return -1;  // did not converge: treated as a miss, never as a contact
 }
@@ -226,16 +217,16 @@ ClosingResult close_finger(const HandModel& hand, const Posture& posture, int fi
   if (direction * (end - values[finger.joint]) < 0) end = values[finger.joint];
 
   std::vector<MovingSphere> spheres;
-  bool blocked = false, obstacle = false;
-  const int touching = advance(hand, palm, finger.links, finger.joint, end, rates, values, world, spheres,
-                               blocked, obstacle);
-  if (blocked) {
-    result.outcome = FingerOutcome::blocked;
+  bool blocked = false, obstructed = false;
+  const int touching =
+      advance(hand, palm, finger.links, finger.joint, end, rates, values, world, spheres, blocked, obstructed);
+  if (blocked || obstructed) {
+    result.outcome = blocked ? FingerOutcome::blocked : FingerOutcome::obstructed;
     return result;
   }
   if (touching < 0) return result;  // missed
   const MovingSphere s = spheres[touching];
-  refine(hand, palm, chain_to(hand, s.link), rates, finger.joint, end, s, values, world);
+  refine(hand, palm, hand.chain_to(s.link), rates, finger.joint, end, s, values, world);
   result.outcome = FingerOutcome::touched;
   result.contacts.push_back(contact_of(world, hand.link_poses(palm, values)[s.link] * s.local.center, finger_index, s.link));
 
@@ -245,10 +236,10 @@ ClosingResult close_finger(const HandModel& hand, const Posture& posture, int fi
   const HandJoint& tip_joint = hand.joints[finger.tip_joint];
   std::vector<double> tip_rates(values.size(), 0.0);
   tip_rates[finger.tip_joint] = 1;
-  const int tip_touch = advance(hand, palm, {tip}, finger.tip_joint, tip_joint.upper, tip_rates, values, world,
-                                spheres, blocked, obstacle);
-  if (blocked || tip_touch < 0) return result;  // the inner link's contact stands alone
-  refine(hand, palm, chain_to(hand, tip), tip_rates, finger.tip_joint, tip_joint.upper, spheres[tip_touch], values,
+  const int tip_touch =
+      advance(hand, palm, {tip}, finger.tip_joint, tip_joint.upper, tip_rates, values, world, spheres, blocked, obstructed);
+  if (blocked || obstructed || tip_touch < 0) return result;  // the inner link's contact stands alone
+  refine(hand, palm, hand.chain_to(tip), tip_rates, finger.tip_joint, tip_joint.upper, spheres[tip_touch], values,
          world);
   result.contacts.push_back(
       contact_of(world, hand.link_poses(palm, values)[tip] * spheres[tip_touch].local.center, finger_index, tip));
@@ -262,14 +253,19 @@ std::optional<Gripper3Placement> place_gripper3(const HandModel& hand, const geo
   const auto p1 = object.first_hit(origin, d, std::numeric_limits<double>::infinity());
   if (!p1 || p1->normal.dot(d) <= 0) return std::nullopt;  // the ray must leave the object at P1
 
-  // P2: walk the circle from outside the surface (P1 + s·d) to inside (P1 − s·d), chord by chord.
+  // P2: walk the circle chord by chord, from just outside P1's tangent plane into the object (P1 − s·d), then
+  // from there back out towards P1 + s·d: on a convex patch the first chord across the tangent meets the surface.
   const Vec3 e = a.cross(d).normalized();
   const auto circle = [&](double phi) { return Vec3(p1->point + g.separation * (std::cos(phi) * e - std::sin(phi) * d)); };
-  constexpr int kChords = 12;
+  constexpr double kChord = M_PI / 12;
+  const double tangent = std::atan2(p1->normal.dot(e), p1->normal.dot(d));
+  std::vector<std::pair<double, double>> chords;
+  for (double phi = tangent - kChord; phi < M_PI / 2; phi += kChord) chords.emplace_back(phi, std::min(phi + kChord, M_PI / 2));
+  for (double phi = tangent - kChord; phi > -M_PI / 2; phi -= kChord) chords.emplace_back(std::max(phi - kChord, -M_PI / 2), phi);
   std::optional<Vec3> p2;
   Vec3 n2 = Vec3::Zero();
-  for (int k = 0; k < kChords && !p2; ++k) {
-    const double phi0 = -M_PI / 2 + M_PI * k / kChords, phi1 = phi0 + M_PI / kChords;
+  for (const auto& [phi0, phi1] : chords) {
+    if (p2) break;
     const Vec3 from = circle(phi0), to = circle(phi1);
     const auto hit = object.first_hit(from, to - from, (to - from).norm());
     if (!hit) continue;

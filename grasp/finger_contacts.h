@@ -27,8 +27,9 @@ struct FingerContact {
 
 enum class FingerOutcome {
   touched,  // a link touches the object
-  missed,   // the finger closed to its limit without touching
-  blocked,  // it starts inside the object or an obstacle, or an obstacle stops it first
+  missed,      // the finger closed to its limit without touching
+  obstructed,  // an obstacle stopped it before the object did
+  blocked,     // it starts (or would end) deeper in the object or an obstacle than the tolerances allow
 };
 
 struct ClosingResult {

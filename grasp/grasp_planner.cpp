@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 
 namespace graspkit::grasp {
@@ -20,10 +21,8 @@ struct GraspFrame {
 
 std::vector<GraspFrame> grasp_frames(const HandModel& hand, const GraspTarget& target, const PlannerOptions& options) {
   const bool gripper = hand.contact_model == ContactModel::gripper3;
-  const int rotations = options.rotations > 0 ? options.rotations : (gripper ? 16 : 8);
-  std::vector<double> fractions = options.displacements;
-  if (fractions.empty())
-    fractions = gripper ? std::vector<double>{-0.8, -0.5, -0.25, 0.25, 0.5, 0.8} : std::vector<double>{-0.4, -0.2, 0.2, 0.4};
+  const int rotations = options.rotations > 0 ? options.rotations : hand.rotations;
+  const std::vector<double>& fractions = options.displacements.empty() ? hand.displacements : options.displacements;
   std::mt19937_64 random(options.seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double phase = unit(random);  // the seed turns the whole rotation comb
@@ -49,6 +48,23 @@ std::vector<GraspFrame> grasp_frames(const HandModel& hand, const GraspTarget& t
   return frames;
 }
 
+// Directions of pure force and of pure torque, 48 each on a Fibonacci sphere: a projection of the wrench hull
+// onto either subspace still holds the ball of radius ε, so the smallest support over them bounds ε from above,
+// and tighter than single directions would.
+constexpr std::size_t kFixedDirections = 96;
+std::vector<Wrench> subspace_directions() {
+  std::vector<Wrench> out;
+  const double golden = M_PI * (3 - std::sqrt(5.0));
+  for (int block = 0; block < 2; ++block)
+    for (int i = 0; i < 48; ++i) {
+      const double z = 1 - (2 * i + 1) / 48.0, r = std::sqrt(1 - z * z);
+      Wrench u = Wrench::Zero();
+      u.segment<3>(3 * block) = Vec3(r * std::cos(golden * i), r * std::sin(golden * i), z);
+      out.push_back(u);
+    }
+  return out;
+}
+
 Pose approach_pose(const GraspFrame& f, const Vec3& palm_origin) {
   const Vec3 z = f.approach.normalized();
   const Vec3 u = (f.reference - f.reference.dot(z) * z).normalized();
@@ -64,7 +80,8 @@ bool links_admitted(const HandModel& hand, const std::vector<Pose>& poses, const
                     const CollisionWorld& world) {
   if (world.inside_obstacle(poses[0] * hand.links[0].spheres.front().center)) return false;
   for (std::size_t l = 0; l < hand.links.size(); ++l) {
-    if (checked[l]) continue;
+    if (checked[l] || hand.links[l].spheres.empty()) continue;
+    if (world.admits({poses[l] * hand.links[l].bound.center, hand.links[l].bound.radius})) continue;  // all clear
     for (const Sphere& s : hand.links[l].spheres)
       if (!world.admits({poses[l] * s.center, s.radius})) return false;
   }
@@ -123,34 +140,57 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
   std::vector<Contact> contacts;
   // Branch and bound: once `count` grasps are ranked, a candidate whose ε is bounded (along the weakest
   // directions of the grasps seen so far) below the count-th best cannot enter the list, and needs no hull.
-  std::vector<Wrench> weak_directions;
+  std::vector<Wrench> weak_directions = subspace_directions();
   std::vector<double> ranked;  // the best ε so far, ascending, at most `count`
   const bool prune = options.wrench.norm == WrenchNorm::l1;
+  // Returns whether the grasp entered the best `count`.
   const auto evaluate = [&](PlannedGrasp&& grasp) {
     contacts.clear();
     for (const FingerContact& c : grasp.contacts) contacts.push_back(c.contact);
-    if (prune && ranked.size() == std::size_t(options.count) &&
-        evaluator.epsilon_upper_bound(contacts, options.wrench, weak_directions) <= ranked.front()) {
+    const bool full = ranked.size() == std::size_t(options.count);
+    if (prune && full && evaluator.epsilon_upper_bound(contacts, options.wrench, weak_directions) <= ranked.front()) {
       ++stats.pruned;
-      return;
+      return false;
     }
     grasp.quality = evaluator.evaluate(contacts, options.wrench);
     if (!grasp.quality.force_closure) {
       ++stats.not_force_closure;
-      return;
+      return false;
     }
+    const bool entered = !full || grasp.quality.epsilon > ranked.front();
     ++stats.force_closure;
-    if (weak_directions.size() < 64) weak_directions.push_back(evaluator.weakest_direction());
-    else weak_directions[stats.force_closure % 64] = evaluator.weakest_direction();
+    // The weakest direction of each ranked grasp joins the fixed ones (a ring of the last 64).
+    if (weak_directions.size() < kFixedDirections + 64) weak_directions.push_back(evaluator.weakest_direction());
+    else weak_directions[kFixedDirections + stats.force_closure % 64] = evaluator.weakest_direction();
     ranked.insert(std::upper_bound(ranked.begin(), ranked.end(), grasp.quality.epsilon), grasp.quality.epsilon);
     if (ranked.size() > std::size_t(options.count)) ranked.erase(ranked.begin());
     result.grasps.push_back(std::move(grasp));
+    return entered;
   };
 
-  for (const GraspFrame& frame : grasp_frames(hand, target, options)) {
+  // Every candidate of the sampling (frame × posture × standoff), visited in a seeded random order: the ranking
+  // fills with good grasps early (so the bound prunes more) and a stopped plan has still looked everywhere.
+  const std::vector<GraspFrame> frames = grasp_frames(hand, target, options);
+  struct Candidate {
+    int frame, posture, standoff;
+  };
+  std::vector<Candidate> candidates;
+  const int postures = gripper ? 1 : int(hand.postures.size()), standoffs = gripper ? 1 : int(hand.standoffs.size());
+  for (int f = 0; f < int(frames.size()); ++f)
+    for (int p = 0; p < postures; ++p)
+      for (int s = 0; s < standoffs; ++s) candidates.push_back({f, p, s});
+  std::shuffle(candidates.begin(), candidates.end(), std::mt19937_64(options.seed ^ 0x9E3779B97F4A7C15ull));
+  std::vector<std::optional<geometry::RayHit>> approach_hits(frames.size());
+  std::vector<bool> approach_known(frames.size(), false);
+
+  std::size_t unchanged = 0;  // candidates since the ranking last changed
+  for (const Candidate& candidate : candidates) {
+    if (options.max_candidates && stats.candidates >= options.max_candidates) break;
+    if (options.patience && ranked.size() == std::size_t(options.count) && unchanged >= options.patience) break;
+    ++stats.candidates;
+    ++unchanged;
+    const GraspFrame& frame = frames[candidate.frame];
     if (gripper) {
-      if (options.max_candidates && stats.candidates >= options.max_candidates) break;
-      ++stats.candidates;
       const Vec3 closing = approach_pose(frame, Vec3::Zero()).linear().col(0);
       auto placement = place_gripper3(hand, *target.surface, frame.origin, frame.approach, closing);
       if (!placement) {
@@ -162,46 +202,50 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
         ++stats.collision_rejects;
         continue;
       }
-      evaluate({{}, placement->palm, placement->values, std::move(placement->contacts), hand.postures.front().name,
-                frame.approach});
+      if (evaluate({{}, placement->palm, placement->values, std::move(placement->contacts), hand.postures.front().name,
+                    frame.approach}))
+        unchanged = 0;
       continue;
     }
     // Articulated hand: the palm approaches along the line until the surface, then stands off.
-    const auto surface = target.surface->first_hit(frame.origin - far * frame.approach, frame.approach, 2 * far);
-    for (const Posture& posture : hand.postures)
-      for (double standoff : hand.standoffs) {
-        if (options.max_candidates && stats.candidates >= options.max_candidates) break;
-        ++stats.candidates;
-        if (!surface) {
-          ++stats.kinematic_rejects;
-          continue;
-        }
-        const Pose palm = approach_pose(frame, surface->point - standoff * frame.approach) * hand.approach.inverse();
-        std::vector<double> values = hand.open_configuration(posture);
-        const std::vector<Pose> open_poses = hand.link_poses(palm, values);
-        if (!links_admitted(hand, open_poses, moved_by_fingers, world)) {
-          ++stats.collision_rejects;
-          continue;
-        }
-        PlannedGrasp grasp;
-        bool feasible = true;
-        for (std::size_t f = 0; f < hand.fingers.size() && feasible; ++f) {
-          const ClosingResult closing = close_finger(hand, posture, int(f), palm, values, world);
-          if (closing.outcome == FingerOutcome::blocked) feasible = false;
-          else if (hand.fingers[f].active && closing.outcome != FingerOutcome::touched) feasible = false;
-          else if (hand.fingers[f].active)
-            grasp.contacts.insert(grasp.contacts.end(), closing.contacts.begin(), closing.contacts.end());
-        }
-        if (!feasible) {
-          ++stats.kinematic_rejects;
-          continue;
-        }
-        grasp.hand_pose = palm;
-        grasp.joints = std::move(values);
-        grasp.posture = posture.name;
-        grasp.approach = frame.approach;
-        evaluate(std::move(grasp));
-      }
+    if (!approach_known[candidate.frame]) {
+      approach_hits[candidate.frame] =
+          target.surface->first_hit(frame.origin - far * frame.approach, frame.approach, 2 * far);
+      approach_known[candidate.frame] = true;
+    }
+    const auto& surface = approach_hits[candidate.frame];
+    if (!surface) {
+      ++stats.kinematic_rejects;
+      continue;
+    }
+    const Posture& posture = hand.postures[candidate.posture];
+    const double standoff = hand.standoffs[candidate.standoff];
+    const Pose palm = approach_pose(frame, surface->point - standoff * frame.approach) * hand.approach.inverse();
+    std::vector<double> values = hand.open_configuration(posture);
+    const std::vector<Pose> open_poses = hand.link_poses(palm, values);
+    if (!links_admitted(hand, open_poses, moved_by_fingers, world)) {
+      ++stats.collision_rejects;
+      continue;
+    }
+    PlannedGrasp grasp;
+    bool feasible = true;
+    for (std::size_t f = 0; f < hand.fingers.size() && feasible; ++f) {
+      const ClosingResult closing = close_finger(hand, posture, int(f), palm, values, world);
+      // A passive finger may come to rest on an obstacle (the table); an active one must reach the object.
+      if (closing.outcome == FingerOutcome::blocked) feasible = false;
+      else if (hand.fingers[f].active && closing.outcome != FingerOutcome::touched) feasible = false;
+      else if (hand.fingers[f].active)
+        grasp.contacts.insert(grasp.contacts.end(), closing.contacts.begin(), closing.contacts.end());
+    }
+    if (!feasible) {
+      ++stats.kinematic_rejects;
+      continue;
+    }
+    grasp.hand_pose = palm;
+    grasp.joints = std::move(values);
+    grasp.posture = posture.name;
+    grasp.approach = frame.approach;
+    if (evaluate(std::move(grasp))) unchanged = 0;
   }
   std::stable_sort(result.grasps.begin(), result.grasps.end(),
                    [](const PlannedGrasp& a, const PlannedGrasp& b) { return a.quality.epsilon > b.quality.epsilon; });

@@ -31,9 +31,12 @@ struct GraspTarget {
 struct PlannerOptions {
   std::uint64_t seed = 1;
   int count = 10;                     // grasps to return, best first
-  int rotations = 0;                  // about each approach axis; 0: 16 for gripper3, 8 otherwise
-  std::vector<double> displacements;  // fractions of the extent along each axis; empty: the defaults below
+  int rotations = 0;                  // about each approach axis; 0: the hand's sampling
+  std::vector<double> displacements;  // fractions of the extent along each axis; empty: the hand's sampling
   std::size_t max_candidates = 0;     // 0: every candidate the sampling makes
+  /// Stop once the best `count` have not changed over this many candidates (0: evaluate every candidate).
+  /// Candidates are visited in a seeded random order, so a stopped plan has sampled the whole grid evenly.
+  std::size_t patience = 0;
   WrenchSpaceOptions wrench;          // centre and torque scale of the object held
   double object_tolerance = 1e-3;     // how deep a link may enter the object
   double obstacle_tolerance = 0.0;

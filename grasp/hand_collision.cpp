@@ -8,6 +8,12 @@ double CollisionWorld::object_gap(const Sphere& s) const {
   return object->closest(s.center).distance - s.radius;
 }
 
+double CollisionWorld::object_gap(const Sphere& s, int& hint) const {
+  const geometry::ClosestPoint p = object->closest(s.center, hint);
+  hint = p.triangle;
+  return p.distance - s.radius;
+}
+
 double CollisionWorld::obstacle_gap(const Sphere& s) const {
   double gap = std::numeric_limits<double>::infinity();
   for (const geometry::SurfaceQueries* mesh : obstacles.meshes) {

@@ -25,6 +25,8 @@ struct CollisionWorld {
   /// (and approach the object from outside). The hand's spheres overlap in a connected chain, so if one point is
   /// outside and no sphere crosses a surface, all are outside.
   double object_gap(const Sphere& s) const;
+  /// The same, `hint` the nearest triangle of a nearby earlier query (updated).
+  double object_gap(const Sphere& s, int& hint) const;
   double obstacle_gap(const Sphere& s) const;
   bool inside_obstacle(const Vec3& p) const;
   /// Whether the sphere respects both tolerances.

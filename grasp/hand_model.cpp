@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -74,6 +75,12 @@ void cover_with_spheres(HandLink& link) {
     for (int k = 0; k <= steps; ++k)
       link.spheres.push_back({steps ? Vec3(c.a + (double(k) / steps) * (c.b - c.a)) : c.a, grown});
   }
+  if (link.spheres.empty()) return;
+  Eigen::AlignedBox3d box;
+  for (const Sphere& s : link.spheres) box.extend(s.center);
+  link.bound = {box.center(), 0.0};
+  for (const Sphere& s : link.spheres)
+    link.bound.radius = std::max(link.bound.radius, (s.center - link.bound.center).norm() + s.radius);
 }
 
 HandLink parse_link(const json& j, const fs::path& dir, double scale, const std::string& where) {
@@ -193,6 +200,12 @@ HandModel parse_hand(const json& j, const fs::path& dir, double scale, const std
 
   if (j.contains("approach")) hand.approach = pose(j["approach"], scale, file + ": approach");
   for (const json& s : j.value("standoffs", json::array({0.01}))) hand.standoffs.push_back(scale * s.get<double>());
+  if (j.contains("sampling")) {
+    const json& sampling = j["sampling"];
+    hand.rotations = sampling.value("rotations", hand.rotations);
+    if (hand.rotations < 1) throw Error(file + ": sampling.rotations must be at least 1");
+    if (sampling.contains("displacements")) hand.displacements = sampling["displacements"].get<std::vector<double>>();
+  }
   if (j.contains("gripper3")) {
     const json& g = j["gripper3"];
     Gripper3Geometry& geometry = hand.gripper3;
@@ -242,15 +255,40 @@ std::vector<double> HandModel::open_configuration(const Posture& posture) const 
 }
 
 std::vector<Pose> HandModel::link_poses(const Pose& palm, const std::vector<double>& values) const {
-  std::vector<Pose> poses(links.size(), palm);
-  for (std::size_t k = 0; k < joints.size(); ++k) {
+  std::vector<Pose> poses;
+  link_poses(palm, values, poses);
+  return poses;
+}
+
+std::vector<int> HandModel::chain_to(int link) const {
+  std::vector<int> chain;
+  for (int k = int(joints.size()) - 1; k >= 0; --k)  // parents come before children
+    if (joints[k].child == link) {
+      chain.push_back(k);
+      link = joints[k].parent;
+    }
+  std::reverse(chain.begin(), chain.end());
+  return chain;
+}
+
+void HandModel::link_poses(const Pose& palm, const std::vector<double>& values, std::vector<Pose>& poses) const {
+  poses.assign(links.size(), palm);
+  std::vector<int> all(joints.size());
+  for (std::size_t k = 0; k < joints.size(); ++k) all[k] = int(k);
+  chain_poses(palm, values, all, poses);
+}
+
+void HandModel::chain_poses(const Pose& palm, const std::vector<double>& values, const std::vector<int>& chain,
+                            std::vector<Pose>& poses) const {
+  poses.resize(links.size(), palm);
+  poses[0] = palm;
+  for (int k : chain) {
     const HandJoint& joint = joints[k];
     Pose motion = Pose::Identity();
     if (joint.type == JointType::revolute) motion.linear() = Eigen::AngleAxisd(values[k], joint.axis).toRotationMatrix();
     else motion.translation() = values[k] * joint.axis;
     poses[joint.child] = poses[joint.parent] * joint.origin * motion;
   }
-  return poses;
 }
 
 HandModel load_hand(const std::string& name_or_path, double scale) {

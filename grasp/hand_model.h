@@ -30,6 +30,7 @@ struct HandLink {
   std::vector<Capsule> capsules;  // the collision geometry; it contains the mesh when there is one
   geometry::TriangleMesh mesh;    // what a viewer shows (link frame); empty: the capsules, tessellated
   std::vector<Sphere> spheres;    // cover the capsules (planner's proxies); made by the loader
+  Sphere bound;                   // contains all of `spheres`
 };
 
 enum class JointType { revolute, prismatic };
@@ -85,6 +86,8 @@ struct HandModel {
   /// The approach frame in the palm frame: origin at the middle of the palm face, z out of the palm.
   Pose approach = Pose::Identity();
   std::vector<double> standoffs;  // palm face to object along the approach (closing_fingers)
+  int rotations = 8;                // grasp frames about each approach axis (the planner's default)
+  std::vector<double> displacements{-0.25, 0.25};  // frame offsets along the axes, fractions of the extent
   Gripper3Geometry gripper3;
 
   int link_index(const std::string& name) const;  // -1 if absent
@@ -95,6 +98,13 @@ struct HandModel {
   void apply_mimics(const Posture& posture, std::vector<double>& values) const;
   /// Every link's pose in the world, the palm at `palm`.
   std::vector<Pose> link_poses(const Pose& palm, const std::vector<double>& values) const;
+  void link_poses(const Pose& palm, const std::vector<double>& values, std::vector<Pose>& poses) const;
+  /// Updates only the children of `joints` (parents first, as chain_to gives them) in `poses`, which holds the
+  /// palm pose (or older poses) elsewhere: what one finger's motion needs.
+  void chain_poses(const Pose& palm, const std::vector<double>& values, const std::vector<int>& joints,
+                   std::vector<Pose>& poses) const;
+  /// The joints from the palm to `link`, palm first.
+  std::vector<int> chain_to(int link) const;
 };
 
 /// Reads a hand description. `name_or_path` is a file, or the name of a shipped hand (gripper3, barrett, human)

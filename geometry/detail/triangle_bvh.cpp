@@ -1,0 +1,205 @@
+#include "triangle_bvh.h"
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+
+namespace graspkit::geometry::detail {
+namespace {
+
+constexpr int kLeafSize = 4;
+
+// Ericson, Real-Time Collision Detection §5.1.5: the point of triangle abc nearest p, by Voronoi regions.
+Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + (d1 / (d1 - d3)) * ab;
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  const double denom = 1 / (va + vb + vc);
+  if (!std::isfinite(denom)) return a;  // a collapsed triangle: its corners and edges were tried above
+  return a + (vb * denom) * ab + (vc * denom) * ac;
+}
+
+double box_distance2(const Vec3& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).squaredNorm();
+}
+
+}  // namespace
+
+void TriangleBvh::build(const TriangleMesh& mesh) {
+  const int n = int(mesh.triangles.size());
+  std::vector<Vec3> centroids(n);
+  for (int t = 0; t < n; ++t) {
+    const Triangle& tri = mesh.triangles[t];
+    centroids[t] = (mesh.vertices[tri[0]] + mesh.vertices[tri[1]] + mesh.vertices[tri[2]]) / 3.0;
+  }
+  order_.resize(n);
+  std::iota(order_.begin(), order_.end(), 0);
+  nodes_.clear();
+  nodes_.reserve(2 * (n / kLeafSize + 1));
+  triangles_.clear();
+  triangles_.reserve(n);
+  // Corners first by mesh index; rearranged into leaf order once the tree is built.
+  for (const Triangle& tri : mesh.triangles)
+    triangles_.push_back({mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]});
+  build_node(0, n, centroids);
+  std::vector<Corners> ordered(n);
+  position_.resize(n);
+  for (int k = 0; k < n; ++k) {
+    ordered[k] = triangles_[order_[k]];
+    position_[order_[k]] = k;
+  }
+  triangles_.swap(ordered);
+}
+
+int TriangleBvh::build_node(int first, int count, std::vector<Vec3>& centroids) {
+  const int index = int(nodes_.size());
+  nodes_.push_back({});
+  Eigen::AlignedBox3d box, centres;
+  for (int k = first; k < first + count; ++k) {
+    const Corners& t = triangles_[order_[k]];
+    box.extend(t.a), box.extend(t.b), box.extend(t.c);
+    centres.extend(centroids[order_[k]]);
+  }
+  nodes_[index].lo = box.min();
+  nodes_[index].hi = box.max();
+  if (count <= kLeafSize) {
+    nodes_[index].first = first;
+    nodes_[index].count = count;
+    return index;
+  }
+  int axis = 0;
+  centres.sizes().maxCoeff(&axis);
+  const int half = count / 2;
+  std::nth_element(order_.begin() + first, order_.begin() + first + half, order_.begin() + first + count,
+                   [&](int a, int b) { return centroids[a][axis] < centroids[b][axis]; });
+  build_node(first, half, centroids);
+  const int right = build_node(first + half, count - half, centroids);
+  nodes_[index].right = right;
+  return index;
+}
+
+ClosestPoint TriangleBvh::closest(const Vec3& p, int hint) const {
+  ClosestPoint best;
+  double best2 = std::numeric_limits<double>::infinity();
+  const auto visit = [&](int k) {
+    const Corners& t = triangles_[k];
+    const Vec3 q = closest_on_triangle(p, t.a, t.b, t.c);
+    const double d2 = (q - p).squaredNorm();
+    if (d2 < best2) best2 = d2, best.point = q, best.triangle = order_[k];
+  };
+  if (hint >= 0) visit(position_[hint]);
+  int stack[64], top = 0;
+  stack[top++] = 0;
+  while (top) {
+    const Node& node = nodes_[stack[--top]];
+    if (box_distance2(p, node.lo, node.hi) >= best2) continue;
+    if (node.count) {
+      for (int k = node.first; k < node.first + node.count; ++k) visit(k);
+      continue;
+    }
+    const int near = int(&node - nodes_.data()) + 1, far = node.right;
+    // Push the farther child first so the nearer one is searched first and shrinks the radius.
+    if (box_distance2(p, nodes_[near].lo, nodes_[near].hi) <= box_distance2(p, nodes_[far].lo, nodes_[far].hi)) {
+      stack[top++] = far;
+      stack[top++] = near;
+    } else {
+      stack[top++] = near;
+      stack[top++] = far;
+    }
+  }
+  best.distance = std::sqrt(best2);
+  return best;
+}
+
+bool TriangleBvh::any_within(const Vec3& p, double radius) const {
+  if (!(radius > 0)) return false;
+  const double r2 = radius * radius;
+  int stack[64], top = 0;
+  stack[top++] = 0;
+  while (top) {
+    const Node& node = nodes_[stack[--top]];
+    if (box_distance2(p, node.lo, node.hi) >= r2) continue;
+    if (node.count) {
+      for (int k = node.first; k < node.first + node.count; ++k) {
+        const Corners& t = triangles_[k];
+        if ((closest_on_triangle(p, t.a, t.b, t.c) - p).squaredNorm() < r2) return true;
+      }
+      continue;
+    }
+    stack[top++] = node.right;
+    stack[top++] = int(&node - nodes_.data()) + 1;
+  }
+  return false;
+}
+
+std::pair<int, double> TriangleBvh::first_hit(const Vec3& origin, const Vec3& unit, double max_t) const {
+  const Vec3 inverse = unit.cwiseInverse();
+  // Slab test of a box against the ray; returns the entry distance (infinity when missed or beyond `limit`).
+  const auto enter = [&](const Node& node, double limit) {
+    double t0 = 0, t1 = limit;
+    for (int k = 0; k < 3; ++k) {
+      double a = (node.lo[k] - origin[k]) * inverse[k], b = (node.hi[k] - origin[k]) * inverse[k];
+      if (a > b) std::swap(a, b);
+      if (!(a <= t1 && b >= t0)) {
+        if (std::isnan(a) || std::isnan(b)) {  // a zero direction component on the slab's boundary plane
+          if (origin[k] < node.lo[k] || origin[k] > node.hi[k]) return std::numeric_limits<double>::infinity();
+          continue;
+        }
+        return std::numeric_limits<double>::infinity();
+      }
+      t0 = std::max(t0, a), t1 = std::min(t1, b);
+    }
+    return t0;
+  };
+  int best = -1;
+  // A missed box enters at infinity: the ray's length must stay finite for that to exclude it.
+  double best_t = std::min(max_t, std::numeric_limits<double>::max());
+  // Front to back: the nearer child first, so that the first hits found shorten the ray for the rest.
+  std::pair<int, double> stack[64];
+  int top = 0;
+  if (enter(nodes_[0], best_t) <= best_t) stack[top++] = {0, 0.0};
+  while (top) {
+    const auto [index, entry] = stack[--top];
+    if (entry > best_t) continue;
+    const Node& node = nodes_[index];
+    if (node.count) {
+      for (int k = node.first; k < node.first + node.count; ++k) {
+        const Corners& tri = triangles_[k];
+        const Vec3 e1 = tri.b - tri.a, e2 = tri.c - tri.a, p = unit.cross(e2);
+        const double det = e1.dot(p);
+        if (det == 0) continue;  // parallel to the triangle's plane
+        const double inv = 1 / det;
+        const Vec3 s = origin - tri.a;
+        const double u = s.dot(p) * inv;
+        if (u < -1e-12 || u > 1 + 1e-12) continue;
+        const Vec3 q = s.cross(e1);
+        const double v = unit.dot(q) * inv;
+        if (v < -1e-12 || u + v > 1 + 1e-12) continue;
+        const double t = e2.dot(q) * inv;
+        if (t > 0 && t <= best_t) best_t = t, best = order_[k];
+      }
+      continue;
+    }
+    const double near_t = enter(nodes_[index + 1], best_t), far_t = enter(nodes_[node.right], best_t);
+    const bool left_first = near_t <= far_t;
+    const std::pair<int, double> first{left_first ? index + 1 : node.right, left_first ? near_t : far_t};
+    const std::pair<int, double> second{left_first ? node.right : index + 1, left_first ? far_t : near_t};
+    if (second.second <= best_t) stack[top++] = second;
+    if (first.second <= best_t) stack[top++] = first;
+  }
+  return {best, best < 0 ? 0.0 : best_t};
+}
+
+}  // namespace graspkit::geometry::detail
