@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <queue>
 
 namespace graspkit::geometry {
 namespace {
@@ -91,7 +92,8 @@ struct ConvexHull6::Impl {
   bool exact = false;         // predicates: filtered only, or exact (the fallback when the first run is inconsistent)
   bool consistent = true;     // the horizon ridges of every step paired up
   // Work arrays kept between calls.
-  std::vector<int> next;  // outside-set lists: the point after each point, -1 at the end
+  std::vector<int> next;   // outside-set lists: the point after each point, -1 at the end
+  std::vector<int> owner;  // the facet whose outside set holds each point, -1 for none
   std::vector<int> visible, visit, pool, created;
   int epoch = 0;
   struct Horizon {
@@ -118,6 +120,26 @@ struct ConvexHull6::Impl {
   double approximate_height(const Facet& f, const Point6& p) const {
     return f.sign * f.plane.normal.dot(p - points[f.v[0]]);
   }
+  // The origin's distance below the facet's hyperplane, when the rounding of the normal leaves it accurate to
+  // 1e-13 (see hyperplane_6d.cpp); false for a sliver.
+  bool accurate_distance(const Facet& f, double& distance) const {
+    const Point6 normal = f.sign * f.plane.normal;
+    const Point6& v0 = points[f.v[0]];
+    const double norm = normal.norm();
+    distance = normal.dot(v0) / norm;
+    const double error = 40 * std::numeric_limits<double>::epsilon() * f.plane.magnitude / norm *
+                         (v0.norm() / std::max(distance, 1e-300) + 1);
+    return error <= 1e-13;
+  }
+  // For any unit u, every point x of the simplex has |x| >= u·x >= min over its vertices of u·v: with the
+  // facet's own (if inaccurate) normal, a lower bound of a sliver's distance to the origin.
+  double sliver_bound(const Facet& f) const {
+    const Point6 u = (f.sign * f.plane.normal).normalized();
+    double bound = std::numeric_limits<double>::infinity();
+    for (int v : f.v) bound = std::min(bound, u.dot(points[v]));
+    return bound;
+  }
+  bool complete = true;  // false when compute_around_origin stopped early
   // A facet on the given vertices, oriented so that the interior point is below it.
   int add_facet(const std::array<int, 6>& v) {
     Facet f;
@@ -128,11 +150,13 @@ struct ConvexHull6::Impl {
     return int(facets.size()) - 1;
   }
   void assign(int point, const std::vector<int>& candidates) {
+    owner[point] = -1;  // inside, unless some candidate sees it
     for (int c : candidates) {
       Facet& f = facets[c];
       if (side(f, points[point]) <= 0) continue;
       next[point] = f.outside;
       f.outside = point;
+      owner[point] = c;
       const double h = approximate_height(f, points[point]);
       if (f.furthest < 0 || h > f.furthest_distance) {
         f.furthest = point;
@@ -144,8 +168,11 @@ struct ConvexHull6::Impl {
 
   bool initial_simplex(std::array<int, 7>& simplex);
   void add_point(int facet_index);
-  HullStatus run();
-  HullStatus compute(const std::vector<Point6>& input, bool exact_predicates);
+  void expand_all();
+  void expand_towards_origin();
+  int point_above(const Facet& f) const;
+  HullStatus run(bool around_origin);
+  HullStatus compute(const std::vector<Point6>& input, bool exact_predicates, bool around_origin);
 };
 
 // Seven points far from each other's affine hulls (Gram–Schmidt, greedy). None when the points are flat.
@@ -185,6 +212,7 @@ bool ConvexHull6::Impl::initial_simplex(std::array<int, 7>& simplex) {
 
 void ConvexHull6::Impl::add_point(int start) {
   const int apex = facets[start].furthest;
+  owner[apex] = -1;
   // The facets that see the apex, found by walking from one that does. visit[f] is 2·epoch when f sees it,
   // 2·epoch + 1 when it does not, anything smaller when not yet asked.
   ++epoch;
@@ -262,7 +290,77 @@ void ConvexHull6::Impl::add_point(int start) {
   for (int q : pool) assign(q, created);
 }
 
-HullStatus ConvexHull6::Impl::compute(const std::vector<Point6>& input, bool exact_predicates) {
+void ConvexHull6::Impl::expand_all() {
+  for (std::size_t f = 0; f < facets.size() && consistent; ++f)
+    if (facets[f].alive && facets[f].outside >= 0) add_point(int(f));
+}
+
+// A point still to be processed that lies strictly above f (so f is not yet a facet of the hull), or -1.
+int ConvexHull6::Impl::point_above(const Facet& f) const {
+  if (f.outside >= 0) return f.outside;
+  for (int q = 0; q < int(points.size()); ++q)
+    if (owner[q] >= 0 && side(f, points[q]) > 0) return q;
+  return -1;
+}
+
+// Quickhull steered to the origin (the idea of Zheng's 2013 quality algorithm): the facet nearest the origin is
+// refined first, and the hull is left unfinished once that facet is certain to be one of the hull's, no point
+// lying above it. Whatever is built later lies outside the current polytope, so the origin's depth can only
+// grow: the nearest facet's distance is the depth already, and the origin inside or outside is decided.
+void ConvexHull6::Impl::expand_towards_origin() {
+  struct Entry {
+    double key;
+    int facet;
+    bool settled;  // key is the facet's distance as origin_depth measures it, not a lower bound
+    bool operator>(const Entry& o) const { return key > o.key; }
+  };
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  const Point6 origin = Point6::Zero();
+  int origin_above = 0;  // live facets with the origin on or above them, by the exact predicate
+  std::vector<int> above(facets.size(), 0);
+  const auto enqueue = [&](int f) {
+    if (int(above.size()) <= f) above.resize(facets.size(), 0);
+    above[f] = side(facets[f], origin) >= 0;
+    origin_above += above[f];
+    double distance = 0;
+    if (above[f]) queue.push({-1.0, f, true});  // first: such a facet decides or must go
+    else if (accurate_distance(facets[f], distance)) queue.push({distance, f, true});
+    else queue.push({sliver_bound(facets[f]), f, false});
+  };
+  for (std::size_t f = 0; f < facets.size(); ++f)
+    if (facets[f].alive) enqueue(int(f));
+  while (!queue.empty() && consistent) {
+    Entry e = queue.top();
+    queue.pop();
+    Facet& f = facets[e.facet];
+    if (!f.alive) continue;
+    if (!e.settled) {  // a sliver: its distance to the simplex, exactly as origin_depth takes it
+      queue.push({distance_to_simplex(corners(f)), e.facet, true});
+      continue;
+    }
+    const int q = point_above(f);
+    if (q < 0) {
+      // A facet of the hull, and the nearest: decided, unless the exact predicate sees the origin on or above
+      // some other live facet that the rounded distances put farther (then finish the hull, to be safe).
+      if (above[e.facet] || origin_above == 0) {
+        complete = false;
+        return;
+      }
+      break;
+    }
+    // Process the facet whose outside set holds that point; e.facet comes back if it survives.
+    const std::size_t before = facets.size();  // facets only grow: the new ones are [before, size)
+    add_point(owner[q]);
+    if (!consistent) return;
+    for (int g : visible)  // the facets the step removed
+      if (above[g]) above[g] = 0, --origin_above;
+    for (std::size_t g = before; g < facets.size(); ++g) enqueue(int(g));
+    if (facets[e.facet].alive) queue.push(e);
+  }
+  expand_all();  // not decided early: the whole hull
+}
+
+HullStatus ConvexHull6::Impl::compute(const std::vector<Point6>& input, bool exact_predicates, bool around_origin) {
   // Exact duplicates carry nothing: keep one of each.
   points = input;
   std::sort(points.begin(), points.end(), [](const Point6& a, const Point6& b) {
@@ -271,15 +369,16 @@ HullStatus ConvexHull6::Impl::compute(const std::vector<Point6>& input, bool exa
   points.erase(std::unique(points.begin(), points.end()), points.end());
   if (points.size() > 65535) throw Error("a 6D hull of more than 65535 distinct points");  // ridge keys: 16 bits a vertex
   exact = exact_predicates;
-  if (run() == HullStatus::full && !consistent) {
+  if (run(around_origin) == HullStatus::full && !consistent) {
     exact = true;
-    run();
+    run(around_origin);
   }
   return status;
 }
 
-HullStatus ConvexHull6::Impl::run() {
+HullStatus ConvexHull6::Impl::run(bool around_origin) {
   consistent = true;
+  complete = true;
   facets.clear();
   facets.reserve(64 * points.size());
   alive.clear();
@@ -309,12 +408,13 @@ HullStatus ConvexHull6::Impl::run() {
     for (int j = 0, k = 0; j < 7; ++j)
       if (j != i) facets[i].neighbor[k++] = j;
   next.assign(points.size(), -1);
+  owner.assign(points.size(), -1);
   std::vector<int> first_seven(7);
   std::iota(first_seven.begin(), first_seven.end(), 0);
   for (int q = 0; q < int(points.size()); ++q)
     if (std::find(simplex.begin(), simplex.end(), q) == simplex.end()) assign(q, first_seven);
-  for (std::size_t f = 0; f < facets.size() && consistent; ++f)
-    if (facets[f].alive && facets[f].outside >= 0) add_point(int(f));
+  if (around_origin) expand_towards_origin();
+  else expand_all();
   for (std::size_t f = 0; f < facets.size(); ++f)
     if (facets[f].alive) alive.push_back(int(f));
   status = HullStatus::full;
@@ -327,8 +427,14 @@ ConvexHull6::ConvexHull6(ConvexHull6&&) noexcept = default;
 ConvexHull6& ConvexHull6::operator=(ConvexHull6&&) noexcept = default;
 
 HullStatus ConvexHull6::compute(const std::vector<Point6>& points, bool exact_predicates) {
-  return impl_->compute(points, exact_predicates);
+  return impl_->compute(points, exact_predicates, false);
 }
+
+HullStatus ConvexHull6::compute_around_origin(const std::vector<Point6>& points) {
+  return impl_->compute(points, false, true);
+}
+
+bool ConvexHull6::complete() const { return impl_->complete; }
 
 std::size_t ConvexHull6::facet_count() const { return impl_->alive.size(); }
 
@@ -357,33 +463,20 @@ double ConvexHull6::origin_depth() const {
   double depth = std::numeric_limits<double>::infinity();
   std::vector<int> slivers;
   for (int index : impl_->alive) {
-    const Facet& f = impl_->facets[index];
-    const Point6 normal = f.sign * f.plane.normal;
-    const Point6& v0 = impl_->points[f.v[0]];
-    const double norm = normal.norm();
-    const double distance = normal.dot(v0) / norm;
-    // Relative error of the distance from the rounding of the normal (see hyperplane_6d.cpp).
-    const double error = 40 * std::numeric_limits<double>::epsilon() * f.plane.magnitude / norm *
-                         (v0.norm() / std::max(distance, 1e-300) + 1);
-    if (error <= 1e-13)
-      depth = std::min(depth, distance);
-    else
-      slivers.push_back(index);
+    double distance = 0;
+    if (impl_->accurate_distance(impl_->facets[index], distance)) depth = std::min(depth, distance);
+    else slivers.push_back(index);
   }
   for (int index : slivers) {
-    // For any unit u, every point x of the simplex has |x| >= u·x >= min over its vertices of u·v: with the
-    // facet's own (if inaccurate) normal, a bound that spares the exact distance of most slivers.
     const Facet& f = impl_->facets[index];
-    const Point6 u = (f.sign * f.plane.normal).normalized();
-    double bound = std::numeric_limits<double>::infinity();
-    for (int v : f.v) bound = std::min(bound, u.dot(impl_->points[v]));
-    if (bound * (1 - 1e-12) >= depth) continue;
+    if (impl_->sliver_bound(f) * (1 - 1e-12) >= depth) continue;
     depth = std::min(depth, distance_to_simplex(impl_->corners(f)));
   }
   return depth;
 }
 
 double ConvexHull6::volume() const {
+  if (!impl_->complete) throw Error("the volume of a hull that compute_around_origin left unfinished");
   double sum = 0;
   for (int index : impl_->alive) {
     const Facet& f = impl_->facets[index];

@@ -36,6 +36,12 @@ class ConvexHull6 {
   HullStatus compute(const std::vector<Point6>& points) { return compute(points, false); }
   /// The same with exact predicates from the start (slower; for tests and for callers who want no filter).
   HullStatus compute(const std::vector<Point6>& points, bool exact_predicates);
+  /// Only as much of the hull as decides the origin: the facet nearest it is refined first, and the work stops
+  /// once that facet is certain to be a facet of the hull. contains_origin_strictly, origin_depth and
+  /// nearest_facet_direction then answer exactly as after compute(); volume throws and facet_count counts the
+  /// unfinished polytope's facets (complete() is false) unless the hull had to be finished anyway.
+  HullStatus compute_around_origin(const std::vector<Point6>& points);
+  bool complete() const;
 
   /// Is the origin strictly inside, certainly? False for a flat hull, and where the origin lies on a facet's
   /// hyperplane to within the filter's bound.
@@ -46,6 +52,7 @@ class ConvexHull6 {
   /// Unit outward normal of the facet nearest the origin by hyperplane distance (zero without a full hull):
   /// every unit u bounds the depth from above by the largest u·p, so callers reuse it to prune.
   Point6 nearest_facet_direction() const;
+  /// Throws graspkit::Error when the hull is not complete().
   double volume() const;
   std::size_t facet_count() const;
 

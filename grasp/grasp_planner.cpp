@@ -152,7 +152,7 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
       ++stats.pruned;
       return false;
     }
-    grasp.quality = evaluator.evaluate(contacts, options.wrench);
+    grasp.quality = evaluator.evaluate(contacts, options.wrench, false);
     if (!grasp.quality.force_closure) {
       ++stats.not_force_closure;
       return false;
@@ -250,6 +250,11 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
   std::stable_sort(result.grasps.begin(), result.grasps.end(),
                    [](const PlannedGrasp& a, const PlannedGrasp& b) { return a.quality.epsilon > b.quality.epsilon; });
   if (result.grasps.size() > std::size_t(options.count)) result.grasps.resize(options.count);
+  for (PlannedGrasp& g : result.grasps) {  // the returned few with their whole hull (its volume too)
+    contacts.clear();
+    for (const FingerContact& c : g.contacts) contacts.push_back(c.contact);
+    g.quality = evaluator.evaluate(contacts, options.wrench);
+  }
   return result;
 }
 

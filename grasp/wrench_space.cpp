@@ -67,7 +67,8 @@ void contact_wrenches(const std::vector<Contact>& contacts, const WrenchSpaceOpt
   }
 }
 
-GraspQuality WrenchSpaceEvaluator::evaluate(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options) {
+GraspQuality WrenchSpaceEvaluator::evaluate(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options,
+                                            bool volume) {
   GraspQuality q;
   if (contacts.empty()) return q;
   contact_wrenches(contacts, options, wrenches_);
@@ -85,11 +86,12 @@ GraspQuality WrenchSpaceEvaluator::evaluate(const std::vector<Contact>& contacts
     }
     wrenches_.swap(sums_);
   }
-  if (hull_.compute(wrenches_) == geometry::HullStatus::flat) {
+  const geometry::HullStatus hull = volume ? hull_.compute(wrenches_) : hull_.compute_around_origin(wrenches_);
+  if (hull == geometry::HullStatus::flat) {
     q.status = GraspStatus::degenerate;
     return q;
   }
-  q.volume = hull_.volume();
+  if (volume) q.volume = hull_.volume();
   q.force_closure = hull_.contains_origin_strictly();
   q.status = q.force_closure ? GraspStatus::ok : GraspStatus::not_force_closure;
   if (q.force_closure) q.epsilon = hull_.origin_depth();

@@ -54,7 +54,10 @@ void contact_wrenches(const std::vector<Contact>& contacts, const WrenchSpaceOpt
 /// No global state: one evaluator per thread.
 class WrenchSpaceEvaluator {
  public:
-  GraspQuality evaluate(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options);
+  /// Status, ε and hull volume. Without `volume` only as much of the hull is built as decides the origin and ε
+  /// (ConvexHull6::compute_around_origin), and GraspQuality::volume is left 0: what a planner ranking
+  /// thousands of candidates needs.
+  GraspQuality evaluate(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options, bool volume = true);
   /// An upper bound of ε, cheap (no hull): min over `directions` of the largest u·w over the contacts' edge
   /// wrenches (each u a unit vector). Below zero along some u: certainly not force closure.
   double epsilon_upper_bound(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options,

@@ -20,7 +20,8 @@ graspkit_test_suite(geometry_tests
   geometry/mass_properties_test.cpp
   geometry/validity_test.cpp
   geometry/repair_test.cpp
-  geometry/plane_split_test.cpp)
+  geometry/plane_split_test.cpp
+  geometry/surface_queries_test.cpp)
 graspkit_test_suite(decomposition_tests decomposition/inertial_decomposition_test.cpp)
 
 # qhull is the test oracle of the wrench space (what GraspIt, Simox, OpenRAVE and Dex-Net use); not a dependency.

@@ -66,27 +66,35 @@ void TriangleBvh::build(const TriangleMesh& mesh) {
 int TriangleBvh::build_node(int first, int count, std::vector<Vec3>& centroids) {
   const int index = int(nodes_.size());
   nodes_.push_back({});
-  Eigen::AlignedBox3d box, centres;
-  for (int k = first; k < first + count; ++k) {
-    const Corners& t = triangles_[order_[k]];
-    box.extend(t.a), box.extend(t.b), box.extend(t.c);
-    centres.extend(centroids[order_[k]]);
-  }
-  nodes_[index].lo = box.min();
-  nodes_[index].hi = box.max();
   if (count <= kLeafSize) {
+    Eigen::AlignedBox3d box;
+    for (int k = first; k < first + count; ++k) {
+      const Corners& t = triangles_[order_[k]];
+      box.extend(t.a), box.extend(t.b), box.extend(t.c);
+    }
+    nodes_[index].lo = box.min();
+    nodes_[index].hi = box.max();
     nodes_[index].first = first;
     nodes_[index].count = count;
     return index;
   }
+  // Split at the median centroid along the axis where the centroids spread most; the box is the children's.
+  Vec3 lo = centroids[order_[first]], hi = lo;
+  for (int k = first + 1; k < first + count; ++k) {
+    lo = lo.cwiseMin(centroids[order_[k]]);
+    hi = hi.cwiseMax(centroids[order_[k]]);
+  }
   int axis = 0;
-  centres.sizes().maxCoeff(&axis);
+  (hi - lo).maxCoeff(&axis);
   const int half = count / 2;
   std::nth_element(order_.begin() + first, order_.begin() + first + half, order_.begin() + first + count,
                    [&](int a, int b) { return centroids[a][axis] < centroids[b][axis]; });
   build_node(first, half, centroids);
   const int right = build_node(first + half, count - half, centroids);
-  nodes_[index].right = right;
+  Node& node = nodes_[index];
+  node.right = right;
+  node.lo = nodes_[index + 1].lo.cwiseMin(nodes_[right].lo);
+  node.hi = nodes_[index + 1].hi.cwiseMax(nodes_[right].hi);
   return index;
 }
 

@@ -1,4 +1,5 @@
 // The 6D hull on polytopes with known answers, in both predicate modes, and against qhull.
+#include <graspkit/common/error.h>
 #include <graspkit/geometry/convex_hull_6d.h>
 
 #include "support/qhull_reference.h"
@@ -61,6 +62,31 @@ TEST_P(BothModes, RandomCloudsMatchQhull) {
     EXPECT_EQ(hull.contains_origin_strictly(), reference.status == "ok");
     if (reference.status == "ok") EXPECT_NEAR(hull.origin_depth(), reference.epsilon, 1e-9 * reference.epsilon);
   }
+}
+
+// Random clouds, some around the origin and some beside it: the hull steered to the origin stops early and
+// still decides the origin and its depth as qhull does.
+TEST(ConvexHull6, AroundTheOriginDecidesAsTheWholeHull) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> gauss;
+  ConvexHull6 hull;
+  int early = 0, inside = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    std::vector<Point6> points(12 + trial);
+    for (auto& p : points)
+      for (int k = 0; k < 6; ++k) p[k] = gauss(rng) + (trial % 4 == 0 ? 1.2 : 0.0);
+    ASSERT_EQ(hull.compute_around_origin(points), HullStatus::full);
+    early += !hull.complete();
+    const auto reference = qhull_epsilon(points);
+    ASSERT_EQ(hull.contains_origin_strictly(), reference.status == "ok") << trial;
+    if (reference.status == "ok") {
+      ++inside;
+      EXPECT_NEAR(hull.origin_depth(), reference.epsilon, 1e-9 * reference.epsilon) << trial;
+    }
+    if (!hull.complete()) EXPECT_THROW(hull.volume(), Error);
+  }
+  EXPECT_GT(early, 40) << "it should stop early on most clouds";
+  EXPECT_GT(inside, 20);
 }
 
 INSTANTIATE_TEST_SUITE_P(Predicates, BothModes, ::testing::Values(false, true),

@@ -148,6 +148,11 @@ TEST(WrenchSpace, AgreesWithQhullOnRandomGrasps) {
     if (trial % 7 == 0) contacts.push_back(contacts.front());
     WrenchSpaceOptions o = options(mus[rng() % 6], edges[rng() % 4], 0.12);
     const auto ours = evaluator.evaluate(contacts, o);
+    // The hull steered to the origin and left unfinished decides exactly as the whole one.
+    const auto steered = evaluator.evaluate(contacts, o, false);
+    EXPECT_EQ(steered.status, ours.status) << "trial " << trial;
+    EXPECT_NEAR(steered.epsilon, ours.epsilon, 1e-12 * ours.epsilon) << "trial " << trial;
+    EXPECT_EQ(steered.volume, 0.0);
     const auto reference = qhull_epsilon(grasp::contact_wrenches(contacts, o));
     if (reference.status == "ok" && reference.epsilon > 1e-9) {
       ++compared;

@@ -1,0 +1,81 @@
+// Nearest points, ball tests and rays of SurfaceQueries against exact answers on boxes and spheres.
+#include <graspkit/common/error.h>
+#include <graspkit/geometry/surface_queries.h>
+
+#include "support/mesh_generators.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <random>
+
+namespace graspkit::testing {
+namespace {
+
+// Distance from p to the surface of the box [0,a]x[0,b]x[0,c], inside or out.
+double box_distance(const Vec3& p, const Vec3& size) {
+  const Vec3 outside = (-p).cwiseMax(p - size).cwiseMax(0.0);
+  if (outside.squaredNorm() > 0) return outside.norm();
+  return std::min({p.x(), p.y(), p.z(), size.x() - p.x(), size.y() - p.y(), size.z() - p.z()});
+}
+
+TEST(SurfaceQueries, NearestPointsOfABoxAreExact) {
+  const Vec3 size(0.3, 0.5, 0.7);
+  const geometry::SurfaceQueries box(testing::box(size.x(), size.y(), size.z()));
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> u(-0.5, 1.2);
+  for (int i = 0; i < 2000; ++i) {
+    const Vec3 p(u(random), u(random), u(random));
+    const geometry::ClosestPoint c = box.closest(p);
+    ASSERT_NEAR(c.distance, box_distance(p, size), 1e-15) << p.transpose();
+    ASSERT_NEAR((c.point - p).norm(), c.distance, 1e-15);
+    // A hint (any triangle) changes nothing but the speed.
+    ASSERT_EQ(box.closest(p, i % 12).distance, c.distance);
+    // The ball test agrees with the distance on both sides of it.
+    ASSERT_TRUE(box.intersects_ball(p, c.distance * (1 + 1e-9) + 1e-12));
+    ASSERT_FALSE(box.intersects_ball(p, c.distance * (1 - 1e-9)));
+  }
+}
+
+TEST(SurfaceQueries, RaysHitWhereTheyMust) {
+  const geometry::SurfaceQueries box(testing::box(1, 1, 1));
+  // From inside to the exit face, with an unbounded and a bounded length alike.
+  for (double max_t : {std::numeric_limits<double>::infinity(), 10.0}) {
+    const auto hit = box.first_hit(Vec3(0.25, 0.5, 0.5), Vec3(1, 0, 0), max_t);
+    ASSERT_TRUE(hit);
+    EXPECT_DOUBLE_EQ(hit->t, 0.75);
+    EXPECT_DOUBLE_EQ(hit->point.x(), 1.0);
+    EXPECT_NEAR((hit->normal - Vec3(1, 0, 0)).norm(), 0, 1e-15);
+  }
+  EXPECT_FALSE(box.first_hit(Vec3(0.25, 0.5, 0.5), Vec3(1, 0, 0), 0.7));  // too short
+  EXPECT_FALSE(box.first_hit(Vec3(2, 0.5, 0.5), Vec3(1, 0, 0), 10));    // pointing away
+  // Through the diagonal edge that two triangles of a face share: no ray slips between them.
+  for (int i = 1; i < 100; ++i) {
+    const double s = i / 100.0;
+    ASSERT_TRUE(box.first_hit(Vec3(s, s, 2), Vec3(0, 0, -1), 10)) << s;
+    ASSERT_TRUE(box.first_hit(Vec3(s, 1 - s, 2), Vec3(0, 0, -1), 10)) << s;
+  }
+}
+
+TEST(SurfaceQueries, SphereDistancesAndInsideTests) {
+  const geometry::SurfaceQueries sphere(testing::uv_sphere(1.0, 64, 128));
+  EXPECT_TRUE(sphere.closed());
+  std::mt19937 random(5);
+  std::normal_distribution<double> n;
+  for (int i = 0; i < 500; ++i) {
+    const Vec3 d = Vec3(n(random), n(random), n(random)).normalized();
+    for (double r : {0.3, 0.9, 1.5}) {
+      // The polyhedron lies within the chord sag (~1.2e-3 here) inside the unit sphere.
+      EXPECT_NEAR(sphere.closest(r * d).distance, std::abs(1 - r), 1.3e-3);
+      EXPECT_EQ(sphere.contains(r * d), r < 1);
+      EXPECT_EQ(sphere.signed_distance(r * d) < 0, r < 1);
+    }
+  }
+  EXPECT_THROW(geometry::SurfaceQueries(geometry::TriangleMesh{}), Error);
+  geometry::TriangleMesh bad = testing::box(1, 1, 1);
+  bad.triangles[0][0] = 99;
+  EXPECT_THROW(geometry::SurfaceQueries{bad}, Error);
+}
+
+}  // namespace
+}  // namespace graspkit::testing
