@@ -157,6 +157,30 @@ TEST(GraspPlanner, DeterministicForASeed) {
       << "another seed samples other frames";
 }
 
+// The patience stop: fewer candidates than the whole sampling, the same answer for the same seed, and every
+// grasp it returns as good as the exhaustive plan's of the same rank or worse (it saw a subset).
+TEST(GraspPlanner, PatienceStopsEarlyAndDeterministically) {
+  const geometry::TriangleMesh mesh = testing::cylinder(0.035, 0.2, 64);
+  const geometry::SurfaceQueries object(mesh);
+  const HandModel hand = grasp::load_hand("gripper3");
+  const grasp::GraspTarget target = grasp::GraspTarget::of(object);
+  grasp::PlannerOptions options;
+  options.count = 3;
+  options.wrench = grasp::default_wrench_options(mesh, target.center_of_mass);
+  const grasp::PlanResult all = grasp::plan_grasps(hand, target, {}, options);
+  options.patience = 50;
+  const grasp::PlanResult a = grasp::plan_grasps(hand, target, {}, options);
+  const grasp::PlanResult b = grasp::plan_grasps(hand, target, {}, options);
+  ASSERT_EQ(a.grasps.size(), 3u);
+  EXPECT_LT(a.statistics.candidates, all.statistics.candidates);
+  EXPECT_EQ(a.statistics.candidates, b.statistics.candidates);
+  for (std::size_t i = 0; i < a.grasps.size(); ++i) {
+    EXPECT_EQ(a.grasps[i].quality.epsilon, b.grasps[i].quality.epsilon);
+    EXPECT_LE(a.grasps[i].quality.epsilon, all.grasps[i].quality.epsilon);
+    EXPECT_GT(a.grasps[i].quality.volume, 0) << "returned grasps carry their whole hull";
+  }
+}
+
 // Another hand's posed spheres are obstacles: the second plan keeps clear of the first grasp.
 TEST(GraspPlanner, PlansAroundAnotherHand) {
   const geometry::TriangleMesh mesh = testing::cylinder(0.03, 0.3, 48);
