@@ -1,10 +1,12 @@
-// Grasp planning on the 16k-triangle mustard scan: candidates per second for each hand (Algorithm 1 with every
-// filter), one finger's contact solve, and, as the baseline in the same process, one closest-point query and one
-// 3-contact hull (the two operations a candidate is made of).
+// Grasp planning on a 16k-triangle scan (the bleach bottle) on a table: candidates per second for each hand
+// (Algorithm 1 with every filter, every candidate of the sampling; the queries' structures built once), one
+// finger's contact solve, and, as the baseline in the same process, one closest-point query and one 3-contact
+// hull (the two operations a candidate is made of).
 #include <graspkit/geometry/surface_queries.h>
 #include <graspkit/grasp/grasp_planner.h>
 #include <graspkit/io/mesh_reader.h>
 
+#include "support/mesh_generators.h"
 #include "support/test_paths.h"
 
 #include <benchmark/benchmark.h>
@@ -14,13 +16,25 @@ namespace {
 using namespace graspkit;
 using geometry::Vec3;
 
+// The bottle standing on a table 2 cm thick reaching 0.3 m beyond it, as the acceptance check sets it up.
+geometry::TriangleMesh table_under(const geometry::TriangleMesh& object) {
+  const geometry::BoundingBox box = geometry::bounding_box(object);
+  const Vec3 size = box.max - box.min + Vec3(0.6, 0.6, 0);
+  return testing::translated(testing::box(size.x(), size.y(), 0.02), Vec3(box.min.x() - 0.3, box.min.y() - 0.3, box.min.z() - 0.02));
+}
+
 struct Scene {
   geometry::SurfaceQueries object;
+  geometry::SurfaceQueries table;
   grasp::GraspTarget target;
   grasp::WrenchSpaceOptions wrench;
+  grasp::Obstacles obstacles;
   Scene() : object(io::read_mesh(testing::data_path("ycb_021_bleach_cleanser.obj")).mesh),
+            table(table_under(object.mesh())),
             target(grasp::GraspTarget::of(object)),
-            wrench(grasp::default_wrench_options(object.mesh(), target.center_of_mass)) {}
+            wrench(grasp::default_wrench_options(object.mesh(), target.center_of_mass)) {
+    obstacles.meshes.push_back(&table);
+  }
 };
 
 const Scene& scene() {
@@ -35,7 +49,7 @@ void BM_PlanCandidates(benchmark::State& state, const char* hand_name) {
   options.wrench = scene().wrench;
   std::size_t candidates = 0;
   for (auto _ : state) {
-    const grasp::PlanResult r = grasp::plan_grasps(hand, scene().target, {}, options);
+    const grasp::PlanResult r = grasp::plan_grasps(hand, scene().target, scene().obstacles, options);
     candidates += r.statistics.candidates;
     benchmark::DoNotOptimize(r.grasps.data());
   }

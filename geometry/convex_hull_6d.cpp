@@ -334,11 +334,11 @@ void ConvexHull6::Impl::expand_towards_origin() {
     queue.pop();
     Facet& f = facets[e.facet];
     if (!f.alive) continue;
-    if (!e.settled) {  // a sliver: its distance to the simplex, exactly as origin_depth takes it
+    const int q = point_above(f);
+    if (q < 0 && !e.settled) {  // a final sliver: its distance to the simplex, exactly as origin_depth takes it
       queue.push({distance_to_simplex(corners(f)), e.facet, true});
       continue;
     }
-    const int q = point_above(f);
     if (q < 0) {
       // A facet of the hull, and the nearest: decided, unless the exact predicate sees the origin on or above
       // some other live facet that the rounded distances put farther (then finish the hull, to be safe).
