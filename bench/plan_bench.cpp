@@ -46,6 +46,7 @@ void BM_PlanCandidates(benchmark::State& state, const char* hand_name) {
   const grasp::HandModel hand = grasp::load_hand(hand_name);
   grasp::PlannerOptions options;
   options.count = 5;
+  options.patience = 0;  // every candidate
   options.wrench = scene().wrench;
   std::size_t candidates = 0;
   for (auto _ : state) {

@@ -8,6 +8,7 @@
 #include <graspkit/io/scene_writer.h>
 
 #include <chrono>
+#include <optional>
 #include <memory>
 #include <sstream>
 
@@ -50,7 +51,7 @@ void add_plan_command(CLI::App& app) {
     std::uint64_t seed = 1;
     int count = 10;
     std::size_t max_candidates = 0;
-    std::size_t patience = 300;
+    std::optional<std::size_t> patience;
     bool exhaustive = false;
     std::string scene;
     double mu = 0.5;
@@ -69,8 +70,8 @@ void add_plan_command(CLI::App& app) {
   command->add_option("--count", options->count, "grasps to report, best first")->capture_default_str()->check(CLI::PositiveNumber);
   command->add_option("--max-candidates", options->max_candidates, "stop after this many candidates (0: all)");
   command->add_option("--patience", options->patience,
-                      "stop once the best --count grasps have not changed over this many candidates")
-      ->capture_default_str();
+                      "stop once the best --count grasps have not changed over this many candidates (default: the "
+                      "hand's, 300; gripper3 evaluates all)");
   command->add_flag("--exhaustive", options->exhaustive, "evaluate every candidate of the sampling (no --patience)");
   command->add_option("--scene", options->scene, "write the object, environment and posed hands (.obj, .glb, .ply)");
   command->add_option("--mu", options->mu, "friction coefficient")->capture_default_str();
@@ -80,7 +81,7 @@ void add_plan_command(CLI::App& app) {
     const grasp::HandModel hand = grasp::load_hand(options->hand, options->hand_scale);
     const io::LoadedMesh loaded = options->input.load();
     json repaired;
-    geometry::TriangleMesh object = cleaned_solid(loaded.mesh, repaired);
+    geometry::TriangleMesh object = cleaned_solid(loaded.mesh, repaired);  // moved into the queries below
     std::vector<geometry::TriangleMesh> env;
     for (const std::string& path : options->env) {
       MeshInput input{path, options->input.units};
@@ -89,7 +90,7 @@ void add_plan_command(CLI::App& app) {
     }
 
     const auto start = std::chrono::steady_clock::now();
-    const geometry::SurfaceQueries surface(object);
+    const geometry::SurfaceQueries surface(std::move(object));
     std::vector<geometry::SurfaceQueries> env_surfaces;
     for (const auto& mesh : env) env_surfaces.emplace_back(mesh);
     grasp::Obstacles obstacles;
@@ -99,7 +100,7 @@ void add_plan_command(CLI::App& app) {
     planner.seed = options->seed;
     planner.count = options->count;
     planner.max_candidates = options->max_candidates;
-    planner.patience = options->exhaustive ? 0 : options->patience;
+    planner.patience = options->exhaustive ? std::optional<std::size_t>(0) : options->patience;
     // SPEC §4 defaults from the mesh as read (repair drops only zero-volume pieces).
     planner.wrench = grasp::default_wrench_options(loaded.mesh, geometry::mass_properties(loaded.mesh).center_of_mass);
     planner.wrench.mu = options->mu;
@@ -120,7 +121,7 @@ void add_plan_command(CLI::App& app) {
                 {"repaired", repaired}};
 
     if (!options->scene.empty()) {
-      std::vector<io::SceneGroup> groups{{"object", object, {0.8f, 0.6f, 0.3f}}};
+      std::vector<io::SceneGroup> groups{{"object", surface.mesh(), {0.8f, 0.6f, 0.3f}}};
       for (std::size_t k = 0; k < env.size(); ++k) groups.push_back({"env" + std::to_string(k), env[k], {0.5f, 0.5f, 0.5f}});
       for (std::size_t i = 0; i < result.grasps.size(); ++i) {
         const auto poses = hand.link_poses(result.grasps[i].hand_pose, result.grasps[i].joints);

@@ -29,6 +29,7 @@ struct SurfaceQueries::Impl {
   TriangleMesh mesh;
   std::vector<Vec3> normals;
   detail::TriangleBvh bvh;  // nearest points, balls and rays (see triangle_bvh.h for why not the CGAL tree)
+  BoundingBox box;
   // CGAL's tree and exact inside test, built on first use: most planners never ask whether a point is inside.
   std::once_flag cgal_once;
   SurfaceMesh surface;
@@ -62,6 +63,7 @@ SurfaceQueries::SurfaceQueries(TriangleMesh mesh) : impl_(std::make_unique<Impl>
     impl_->normals.push_back(length > 0 ? Vec3(n / length) : Vec3::Zero());
   }
   impl_->bvh.build(impl_->mesh);
+  impl_->box = bounding_box(impl_->mesh);
 }
 
 SurfaceQueries::~SurfaceQueries() = default;
@@ -101,6 +103,8 @@ bool SurfaceQueries::intersects_ball(const Vec3& center, double radius) const {
 }
 
 bool SurfaceQueries::contains(const Vec3& p) const {
+  // Outside the vertices' box is outside the surface: no ray needed (most asks, for a table under a hand).
+  if ((p.array() < impl_->box.min.array()).any() || (p.array() > impl_->box.max.array()).any()) return false;
   impl_->build_cgal();
   if (!impl_->closed) return false;
   return impl_->side && (*impl_->side)(detail::to_point(p)) != CGAL::ON_UNBOUNDED_SIDE;

@@ -184,9 +184,10 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
   std::vector<bool> approach_known(frames.size(), false);
 
   std::size_t unchanged = 0;  // candidates since the ranking last changed
+  const std::size_t patience = options.patience ? *options.patience : hand.patience;
   for (const Candidate& candidate : candidates) {
     if (options.max_candidates && stats.candidates >= options.max_candidates) break;
-    if (options.patience && ranked.size() == std::size_t(options.count) && unchanged >= options.patience) break;
+    if (patience && ranked.size() == std::size_t(options.count) && unchanged >= patience) break;
     ++stats.candidates;
     ++unchanged;
     const GraspFrame& frame = frames[candidate.frame];

@@ -11,6 +11,7 @@
 #include "wrench_space.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,9 +35,10 @@ struct PlannerOptions {
   int rotations = 0;                  // about each approach axis; 0: the hand's sampling
   std::vector<double> displacements;  // fractions of the extent along each axis; empty: the hand's sampling
   std::size_t max_candidates = 0;     // 0: every candidate the sampling makes
-  /// Stop once the best `count` have not changed over this many candidates (0: evaluate every candidate).
-  /// Candidates are visited in a seeded random order, so a stopped plan has sampled the whole grid evenly.
-  std::size_t patience = 0;
+  /// Stop once the best `count` have not changed over this many candidates (0: evaluate every candidate;
+  /// unset: the hand's sampling.patience). Candidates are visited in a seeded random order, so a stopped plan
+  /// has sampled the whole grid evenly.
+  std::optional<std::size_t> patience;
   WrenchSpaceOptions wrench;          // centre and torque scale of the object held
   double object_tolerance = 1e-3;     // how deep a link may enter the object
   double obstacle_tolerance = 0.0;

@@ -205,6 +205,7 @@ HandModel parse_hand(const json& j, const fs::path& dir, double scale, const std
     hand.rotations = sampling.value("rotations", hand.rotations);
     if (hand.rotations < 1) throw Error(file + ": sampling.rotations must be at least 1");
     if (sampling.contains("displacements")) hand.displacements = sampling["displacements"].get<std::vector<double>>();
+    hand.patience = sampling.value("patience", hand.patience);
   }
   if (j.contains("gripper3")) {
     const json& g = j["gripper3"];

@@ -88,6 +88,7 @@ struct HandModel {
   std::vector<double> standoffs;  // palm face to object along the approach (closing_fingers)
   int rotations = 8;                // grasp frames about each approach axis (the planner's default)
   std::vector<double> displacements{-0.25, 0.25};  // frame offsets along the axes, fractions of the extent
+  std::size_t patience = 300;  // the planner's default stop (PlannerOptions::patience); 0: every candidate
   Gripper3Geometry gripper3;
 
   int link_index(const std::string& name) const;  // -1 if absent

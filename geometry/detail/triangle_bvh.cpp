@@ -39,7 +39,7 @@ double box_distance2(const Vec3& p, const Eigen::Vector3d& lo, const Eigen::Vect
 
 void TriangleBvh::build(const TriangleMesh& mesh) {
   const int n = int(mesh.triangles.size());
-  std::vector<Vec3> centroids(n);
+  Array<Vec3> centroids(n);
   for (int t = 0; t < n; ++t) {
     const Triangle& tri = mesh.triangles[t];
     centroids[t] = (mesh.vertices[tri[0]] + mesh.vertices[tri[1]] + mesh.vertices[tri[2]]) / 3.0;
@@ -54,7 +54,7 @@ void TriangleBvh::build(const TriangleMesh& mesh) {
   for (const Triangle& tri : mesh.triangles)
     triangles_.push_back({mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]});
   build_node(0, n, centroids);
-  std::vector<Corners> ordered(n);
+  Array<Corners> ordered(n);
   position_.resize(n);
   for (int k = 0; k < n; ++k) {
     ordered[k] = triangles_[order_[k]];
@@ -63,7 +63,7 @@ void TriangleBvh::build(const TriangleMesh& mesh) {
   triangles_.swap(ordered);
 }
 
-int TriangleBvh::build_node(int first, int count, std::vector<Vec3>& centroids) {
+int TriangleBvh::build_node(int first, int count, const Array<Vec3>& centroids) {
   const int index = int(nodes_.size());
   nodes_.push_back({});
   if (count <= kLeafSize) {

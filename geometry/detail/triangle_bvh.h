@@ -5,6 +5,7 @@
 #pragma once
 
 #include "../surface_queries.h"
+#include "huge_pages.h"
 
 #include <vector>
 
@@ -23,19 +24,21 @@ class TriangleBvh {
 
  private:
   struct Node {
-    Eigen::Vector3d lo, hi;
+    Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
     int first = 0, count = 0;  // a leaf's triangles in order_[first, first + count); count 0: children
     int right = 0;             // an inner node's second child (the first follows it)
   };
   struct Corners {
     Vec3 a, b, c;
   };
-  std::vector<Node> nodes_;
-  std::vector<Corners> triangles_;  // in leaf order
+  template <typename T>
+  using Array = std::vector<T, HugePageAllocator<T>>;
+  Array<Node> nodes_;
+  Array<Corners> triangles_;  // in leaf order
   std::vector<int> order_;          // leaf order -> mesh triangle
   std::vector<int> position_;       // mesh triangle -> leaf order
 
-  int build_node(int first, int count, std::vector<Vec3>& centroids);
+  int build_node(int first, int count, const Array<Vec3>& centroids);
 };
 
 }  // namespace graspkit::geometry::detail
