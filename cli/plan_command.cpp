@@ -67,7 +67,7 @@ void add_plan_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--env", options->env, "environment meshes the hand must not enter (a table, a shelf)");
   command->add_option("--seed", options->seed, "sampling seed")->capture_default_str();
-  command->add_option("--count", options->count, "grasps to report, best first")->capture_default_str()->check(CLI::PositiveNumber);
+  command->add_option("--count", options->count, "grasps to report, best first")->capture_default_str()->check(CLI::Range(1, 1000000));
   command->add_option("--max-candidates", options->max_candidates, "stop after this many candidates (0: all)");
   command->add_option("--patience", options->patience,
                       "stop once the best --count grasps have not changed over this many candidates (default: the "
@@ -95,7 +95,12 @@ void add_plan_command(CLI::App& app) {
     for (const auto& mesh : env) env_surfaces.emplace_back(mesh);
     grasp::Obstacles obstacles;
     for (const auto& s : env_surfaces) obstacles.meshes.push_back(&s);
-    const grasp::GraspTarget target = grasp::GraspTarget::of(surface);
+    grasp::GraspTarget target;
+    try {
+      target = grasp::GraspTarget::of(surface);
+    } catch (const Error& e) {
+      throw Error(options->input.path + ": " + e.what());
+    }
     grasp::PlannerOptions planner;
     planner.seed = options->seed;
     planner.count = options->count;

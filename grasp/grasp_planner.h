@@ -23,7 +23,8 @@ struct GraspTarget {
   const geometry::SurfaceQueries* surface = nullptr;  // not owned; closed
   Vec3 center_of_mass = Vec3::Zero();
   geometry::PrincipalFrame frame;
-  Eigen::Matrix<double, 3, 2> extent;  // column 0: reach along −axis k, column 1: along +axis k (row k)
+  // Column 0: reach along −axis k, column 1: along +axis k (row k).
+  Eigen::Matrix<double, 3, 2> extent = Eigen::Matrix<double, 3, 2>::Zero();
 
   /// Mass properties and extents of `surface` (which must stay alive).
   static GraspTarget of(const geometry::SurfaceQueries& surface);

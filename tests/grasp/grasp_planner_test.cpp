@@ -1,5 +1,6 @@
 // Hands, finger contacts and the planner: every returned grasp checked independently of the planner's filters.
 #include <graspkit/common/error.h>
+#include <graspkit/decomposition/inertial_decomposition.h>
 #include <graspkit/geometry/surface_queries.h>
 #include <graspkit/grasp/grasp_planner.h>
 #include <graspkit/io/scene_writer.h>
@@ -196,6 +197,33 @@ TEST(GraspPlanner, PlansAroundAnotherHand) {
   for (const grasp::PlannedGrasp& h : second.result.grasps)
     for (const grasp::Sphere& s : grasp::posed_spheres(hand, hand.link_poses(h.hand_pose, h.joints)))
       for (const grasp::Sphere& o : other.spheres) ASSERT_GE((s.center - o.center).norm(), s.radius + o.radius - 1e-12);
+}
+
+// The way the interactive planner calls it: one hand on each part of a decomposed bar, the torque reference the
+// whole bar's centre of mass, the second hand avoiding the first one's posed links.
+TEST(GraspPlanner, TwoHandsOnTheTwoPartsOfADecomposition) {
+  const geometry::TriangleMesh bar = testing::cylinder(0.03, 0.4, 48);
+  decomposition::DecompositionOptions split;
+  split.depth = 1;
+  const decomposition::Decomposition parts = decomposition::decompose(bar, split);
+  const auto leaves = parts.leaves();
+  ASSERT_EQ(leaves.size(), 2u);
+  const HandModel hand = grasp::load_hand("barrett");
+  grasp::PlannerOptions options;
+  options.count = 3;
+  options.wrench = grasp::default_wrench_options(bar, parts.nodes.front().mass.center_of_mass);
+  grasp::Obstacles obstacles;
+  for (const decomposition::Component* leaf : leaves) {
+    const geometry::SurfaceQueries part(leaf->mesh);
+    const grasp::PlanResult plan = grasp::plan_grasps(hand, grasp::GraspTarget::of(part), obstacles, options);
+    ASSERT_FALSE(plan.grasps.empty()) << leaf->path;
+    const grasp::PlannedGrasp& g = plan.grasps.front();
+    for (const grasp::FingerContact& c : g.contacts) EXPECT_LE(part.closest(c.contact.position).distance, 1e-9);
+    const auto spheres = grasp::posed_spheres(hand, hand.link_poses(g.hand_pose, g.joints));
+    for (const grasp::Sphere& s : spheres)
+      for (const grasp::Sphere& o : obstacles.spheres) ASSERT_GE((s.center - o.center).norm(), s.radius + o.radius - 1e-12);
+    obstacles.spheres.insert(obstacles.spheres.end(), spheres.begin(), spheres.end());
+  }
 }
 
 TEST(GraspPlanner, ObjectWithoutVolumeIsAnError) {
