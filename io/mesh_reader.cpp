@@ -1,10 +1,9 @@
 #include "mesh_reader.h"
 
 #include "../common/error.h"
+#include "detail/file_names.h"
 #include "detail/native_readers.h"
 
-#include <algorithm>
-#include <cctype>
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
@@ -12,15 +11,6 @@
 
 namespace graspkit::io {
 namespace {
-
-std::string lower_extension(const std::string& path) {
-  const std::size_t dot = path.find_last_of('.');
-  const std::size_t slash = path.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  std::string ext = path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
 
 bool is_native(const std::string& format) {
   return format == "obj" || format == "off" || format == "ply" || format == "stl";
@@ -101,7 +91,7 @@ LoadedMesh read_mesh(const std::string& path, const ReadOptions& options) {
     struct stat info;
     if (stat(path.c_str(), &info) != 0) throw Error("no such file");
     if (S_ISDIR(info.st_mode)) throw Error("is a directory");
-    const std::string format = lower_extension(path);
+    const std::string format = detail::lower_extension(path);
     if (!is_native(format)) return finish(detail::read_with_assimp(path), "assimp:" + format, options);
     if (info.st_size == 0) throw Error("empty file");
     const MappedFile file(path, std::size_t(info.st_size));

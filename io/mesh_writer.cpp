@@ -1,9 +1,8 @@
 #include "mesh_writer.h"
 
 #include "../common/error.h"
+#include "detail/file_names.h"
 
-#include <algorithm>
-#include <cctype>
 #include <charconv>
 #include <fstream>
 
@@ -80,9 +79,7 @@ std::string format_mesh(const geometry::TriangleMesh& mesh, const std::string& f
 
 void write_mesh(const std::string& path, const geometry::TriangleMesh& mesh) {
   try {
-    std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.') + 1);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    const std::string text = format_mesh(mesh, ext);
+    const std::string text = format_mesh(mesh, detail::lower_extension(path));
     std::ofstream file(path, std::ios::binary);
     if (!file) throw Error("cannot open for writing");
     file.write(text.data(), std::streamsize(text.size()));

@@ -1,13 +1,11 @@
 #include "scene_writer.h"
 
 #include "../common/error.h"
+#include "detail/file_names.h"
 #include "mesh_writer.h"
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
-#include <cctype>
-#include <cstring>
 #include <fstream>
 
 namespace graspkit::io {
@@ -20,27 +18,30 @@ void write_file(const std::string& path, const std::string& bytes) {
   if (!file) throw Error(path + ": write failed");
 }
 
-std::string obj_scene(const std::vector<SceneGroup>& groups) {
-  std::string out = "# graspkit scene\n";
-  std::size_t base = 0;
+// Every group in one mesh, each group's vertices and triangles after the earlier groups'; `ends[g]` is where
+// group g's triangles end.
+geometry::TriangleMesh merged(const std::vector<SceneGroup>& groups, std::vector<std::size_t>& ends) {
+  geometry::TriangleMesh all;
   for (const SceneGroup& g : groups) {
-    // Each group's vertices and faces through the mesh writer, its face indices shifted past earlier groups.
-    out += "o " + g.name + "\n";
-    const std::string text = format_mesh(g.mesh, "obj");
-    std::size_t start = 0;
-    while (start < text.size()) {
-      const std::size_t end = text.find('\n', start);
-      const std::string line = text.substr(start, end - start);
-      start = end + 1;
-      if (line.rfind("f ", 0) != 0) {
-        out += line + "\n";
-        continue;
-      }
-      long a = 0, b = 0, c = 0;
-      std::sscanf(line.c_str(), "f %ld %ld %ld", &a, &b, &c);
-      out += "f " + std::to_string(a + base) + " " + std::to_string(b + base) + " " + std::to_string(c + base) + "\n";
-    }
-    base += g.mesh.vertices.size();
+    const auto base = std::int32_t(all.vertices.size());
+    all.vertices.insert(all.vertices.end(), g.mesh.vertices.begin(), g.mesh.vertices.end());
+    for (geometry::Triangle t : g.mesh.triangles) all.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+    ends.push_back(all.triangles.size());
+  }
+  return all;
+}
+
+// Through the mesh writer: all vertices first, then each group's faces under its `o` line.
+std::string obj_scene(const std::vector<SceneGroup>& groups) {
+  std::vector<std::size_t> ends;
+  const geometry::TriangleMesh all = merged(groups, ends);
+  geometry::TriangleMesh part;  // the vertices alone, then each group's faces alone
+  part.vertices = all.vertices;
+  std::string out = "# graspkit scene\n" + format_mesh(part, "obj");
+  part.vertices.clear();
+  for (std::size_t g = 0, first = 0; g < groups.size(); first = ends[g++]) {
+    part.triangles.assign(all.triangles.begin() + std::ptrdiff_t(first), all.triangles.begin() + std::ptrdiff_t(ends[g]));
+    out += "o " + groups[g].name + "\n" + format_mesh(part, "obj");
   }
   return out;
 }
@@ -116,18 +117,12 @@ std::string glb_scene(const std::vector<SceneGroup>& groups) {
 }  // namespace
 
 void write_scene(const std::string& path, const std::vector<SceneGroup>& groups) {
-  std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.') + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string ext = detail::lower_extension(path);
   if (ext == "obj") return write_file(path, obj_scene(groups));
   if (ext == "glb") return write_file(path, glb_scene(groups));
   if (ext == "ply") {
-    geometry::TriangleMesh merged;
-    for (const SceneGroup& g : groups) {
-      const auto base = std::int32_t(merged.vertices.size());
-      merged.vertices.insert(merged.vertices.end(), g.mesh.vertices.begin(), g.mesh.vertices.end());
-      for (geometry::Triangle t : g.mesh.triangles) merged.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
-    }
-    return write_mesh(path, merged);
+    std::vector<std::size_t> ends;
+    return write_mesh(path, merged(groups, ends));
   }
   throw Error(path + ": cannot write a scene as '" + ext + "' (use .obj, .glb or .ply)");
 }
