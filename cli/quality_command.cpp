@@ -103,10 +103,9 @@ void add_quality_command(CLI::App& app) {
       const io::LoadedMesh loaded = options->mesh.load();
       const geometry::MassProperties mass = geometry::mass_properties(loaded.mesh);
       defaults.from_mesh = true;
-      defaults.options.center = mass.center_of_mass;
-      defaults.options.torque_scale = 0;
-      for (const auto& v : loaded.mesh.vertices)
-        defaults.options.torque_scale = std::max(defaults.options.torque_scale, (v - mass.center_of_mass).norm());
+      const grasp::WrenchSpaceOptions from_mesh = grasp::default_wrench_options(loaded.mesh, mass.center_of_mass);
+      defaults.options.center = from_mesh.center;
+      defaults.options.torque_scale = from_mesh.torque_scale;
     }
     const bool batch = input.is_array();
     const json items = batch ? input : json::array({input});

@@ -91,11 +91,6 @@ std::optional<RayHit> SurfaceQueries::first_hit(const Vec3& origin, const Vec3& 
   return result;
 }
 
-bool SurfaceQueries::segment_hits(const Vec3& a, const Vec3& b) const {
-  impl_->build_cgal();
-  return impl_->tree.do_intersect(Kernel::Segment_3(detail::to_point(a), detail::to_point(b)));
-}
-
 ClosestPoint SurfaceQueries::closest(const Vec3& p, int hint) const { return impl_->bvh.closest(p, hint); }
 
 bool SurfaceQueries::intersects_ball(const Vec3& center, double radius) const {
@@ -106,8 +101,7 @@ bool SurfaceQueries::contains(const Vec3& p) const {
   // Outside the vertices' box is outside the surface: no ray needed (most asks, for a table under a hand).
   if ((p.array() < impl_->box.min.array()).any() || (p.array() > impl_->box.max.array()).any()) return false;
   impl_->build_cgal();
-  if (!impl_->closed) return false;
-  return impl_->side && (*impl_->side)(detail::to_point(p)) != CGAL::ON_UNBOUNDED_SIDE;
+  return impl_->side && (*impl_->side)(detail::to_point(p)) != CGAL::ON_UNBOUNDED_SIDE;  // none when open
 }
 
 double SurfaceQueries::signed_distance(const Vec3& p) const {

@@ -1,5 +1,6 @@
-// Ray shooting, closest points and inside tests on a closed triangle mesh (CGAL AABB tree, exact predicates),
-// behind a CGAL-free interface: the grasp planner asks these millions of times.
+// Ray shooting, nearest points, ball tests and inside tests on a triangle mesh, behind a CGAL-free interface:
+// the grasp planner asks these millions of times. The first three go through graspkit's own bounding-volume
+// hierarchy (detail/triangle_bvh.h); the inside test is CGAL's, exact.
 #pragma once
 
 #include "triangle_mesh.h"
@@ -22,11 +23,11 @@ struct ClosestPoint {
   int triangle = -1;
 };
 
-/// Queries on one mesh. The tree is built once (O(n log n)); every query is thread-safe (const).
+/// Queries on one mesh. The hierarchy is built once (O(n log n)); every query is thread-safe (const).
 class SurfaceQueries {
  public:
-  /// Throws graspkit::Error for an empty mesh, non-finite vertices or bad indices. `mesh` is copied. The exact
-  /// queries (contains, segment_hits) build CGAL's structures on first use and need a valid polygon mesh then.
+  /// Throws graspkit::Error for an empty mesh, non-finite vertices or bad indices. The exact inside test
+  /// (contains, closed) builds CGAL's structures on first use and needs a valid polygon mesh then.
   explicit SurfaceQueries(TriangleMesh mesh);
   ~SurfaceQueries();
   SurfaceQueries(SurfaceQueries&&) noexcept;
@@ -41,8 +42,6 @@ class SurfaceQueries {
 
   /// The first surface point on origin + t·direction with 0 < t ≤ max_t (direction need not be unit).
   std::optional<RayHit> first_hit(const Vec3& origin, const Vec3& direction, double max_t) const;
-  /// Whether the segment [a, b] meets the surface.
-  bool segment_hits(const Vec3& a, const Vec3& b) const;
   /// The nearest surface point; `hint`, a triangle near p (say, the answer for a point close by), speeds it up.
   ClosestPoint closest(const Vec3& p, int hint = -1) const;
   /// Whether some triangle comes strictly closer than `radius` to `center` (stops at the first one).

@@ -87,24 +87,27 @@ FingerContact contact_of(const CollisionWorld& world, const Vec3& centre, int fi
   return fc;
 }
 
-// Drives the joints with `rates` from values[drive] to `end` until a sphere of `links` touches something.
-// Returns the touching sphere, or -1 when the limit is reached; `blocked` when an obstacle is touched first or a
-// sphere is (or starts) deeper than the tolerances. Conservative advancement: each step is the smallest
+// Drives the joints with `rates` from values[drive] to `end` until a sphere of `links` touches the object.
+// Returns the touching sphere, or -1: at the limit, when `obstructed` (an obstacle touched first) or `blocked`
+// (a sphere is, or starts, deeper than the tolerances). Conservative advancement: each step is the smallest
 // clearance-over-speed of all spheres, so nothing passes through a surface; a clearance is queried only when its
 // sphere becomes the one that limits the step, and a link's spheres only once its enclosing sphere comes near.
 int advance(const HandModel& hand, const Pose& palm, const std::vector<int>& links, int drive, double end,
             const std::vector<double>& rates, std::vector<double>& values, const CollisionWorld& world,
             std::vector<MovingSphere>& spheres, bool& blocked, bool& obstructed) {
-  // The joints that place these links, parents first.
+  // Each link's chain from the palm, and the joints that place any of them, parents first.
+  std::vector<std::vector<int>> chains(hand.links.size());
   std::vector<int> joints;
-  for (int l : links)
-    for (int j : hand.chain_to(l))
+  for (int l : links) {
+    chains[l] = hand.chain_to(l);
+    for (int j : chains[l])
       if (std::find(joints.begin(), joints.end(), j) == joints.end()) joints.push_back(j);
+  }
   std::sort(joints.begin(), joints.end());
   spheres.clear();
   for (int l : links)
     if (!hand.links[l].spheres.empty())
-      spheres.push_back({l, hand.links[l].bound, speed_bound(hand, hand.chain_to(l), rates, hand.links[l].bound) + 1e-300,
+      spheres.push_back({l, hand.links[l].bound, speed_bound(hand, chains[l], rates, hand.links[l].bound) + 1e-300,
                          -std::numeric_limits<double>::infinity(), false, true});
   blocked = obstructed = false;
   std::vector<Pose> poses;
@@ -139,11 +142,10 @@ int advance(const HandModel& hand, const Pose& palm, const std::vector<int>& lin
       // Near: the link's own spheres take over from the enclosing one, each starting from the clearance that
       // the enclosing sphere guarantees it.
       const MovingSphere whole = s;
-      const std::vector<int> chain = hand.chain_to(whole.link);
       spheres.erase(spheres.begin() + best);
       for (const Sphere& member : hand.links[whole.link].spheres) {
         const double margin = whole.local.radius - (member.center - whole.local.center).norm() - member.radius;
-        spheres.push_back({whole.link, member, speed_bound(hand, chain, rates, member) + 1e-300,
+        spheres.push_back({whole.link, member, speed_bound(hand, chains[whole.link], rates, member) + 1e-300,
                            whole.bound + std::max(0.0, margin), false, false, whole.hint});
       }
       continue;
@@ -207,14 +209,14 @@ ClosingResult close_finger(const HandModel& hand, const Posture& posture, int fi
   for (std::size_t k = 0; k < values.size(); ++k) rates[k] = one[k] - zero[k];
 
   // The drive stops where it, or a joint that follows it, reaches a limit.
-  double end = finger.closed;
   const double direction = finger.closed >= values[finger.joint] ? 1.0 : -1.0;
+  double room = std::abs(finger.closed - values[finger.joint]);
   for (std::size_t k = 0; k < values.size(); ++k) {
     const double rate = direction * rates[k];
-    if (rate > 0) end = values[finger.joint] + direction * std::min(direction * (end - values[finger.joint]), (hand.joints[k].upper - values[k]) / rate);
-    if (rate < 0) end = values[finger.joint] + direction * std::min(direction * (end - values[finger.joint]), (hand.joints[k].lower - values[k]) / rate);
+    if (rate > 0) room = std::min(room, (hand.joints[k].upper - values[k]) / rate);
+    if (rate < 0) room = std::min(room, (hand.joints[k].lower - values[k]) / rate);
   }
-  if (direction * (end - values[finger.joint]) < 0) end = values[finger.joint];
+  const double end = values[finger.joint] + direction * std::max(room, 0.0);
 
   std::vector<MovingSphere> spheres;
   bool blocked = false, obstructed = false;

@@ -108,15 +108,6 @@ GraspTarget GraspTarget::of(const geometry::SurfaceQueries& surface) {
   return t;
 }
 
-WrenchSpaceOptions default_wrench_options(const geometry::TriangleMesh& object, const Vec3& center_of_mass) {
-  WrenchSpaceOptions o;
-  o.center = center_of_mass;
-  o.torque_scale = 0;
-  for (const Vec3& v : object.vertices) o.torque_scale = std::max(o.torque_scale, (v - center_of_mass).norm());
-  if (!(o.torque_scale > 0)) o.torque_scale = 1;
-  return o;
-}
-
 PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const Obstacles& obstacles,
                        const PlannerOptions& options) {
   if (!target.surface) throw Error("plan_grasps: no target surface");
@@ -137,7 +128,12 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
   PlanResult result;
   PlanStatistics& stats = result.statistics;
   WrenchSpaceEvaluator evaluator;
-  std::vector<Contact> contacts;
+  std::vector<Contact> contacts;  // of the grasp being evaluated (memory kept)
+  const auto contacts_of = [&contacts](const PlannedGrasp& grasp) -> const std::vector<Contact>& {
+    contacts.clear();
+    for (const FingerContact& c : grasp.contacts) contacts.push_back(c.contact);
+    return contacts;
+  };
   // Branch and bound: once `count` grasps are ranked, a candidate whose ε is bounded (along the weakest
   // directions of the grasps seen so far) below the count-th best cannot enter the list, and needs no hull.
   std::vector<Wrench> weak_directions = subspace_directions();
@@ -145,8 +141,7 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
   const bool prune = options.wrench.norm == WrenchNorm::l1;
   // Returns whether the grasp entered the best `count`.
   const auto evaluate = [&](PlannedGrasp&& grasp) {
-    contacts.clear();
-    for (const FingerContact& c : grasp.contacts) contacts.push_back(c.contact);
+    contacts_of(grasp);
     const bool full = ranked.size() == std::size_t(options.count);
     if (prune && full && evaluator.epsilon_upper_bound(contacts, options.wrench, weak_directions) <= ranked.front()) {
       ++stats.pruned;
@@ -251,11 +246,8 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
   std::stable_sort(result.grasps.begin(), result.grasps.end(),
                    [](const PlannedGrasp& a, const PlannedGrasp& b) { return a.quality.epsilon > b.quality.epsilon; });
   if (result.grasps.size() > std::size_t(options.count)) result.grasps.resize(options.count);
-  for (PlannedGrasp& g : result.grasps) {  // the returned few with their whole hull (its volume too)
-    contacts.clear();
-    for (const FingerContact& c : g.contacts) contacts.push_back(c.contact);
-    g.quality = evaluator.evaluate(contacts, options.wrench);
-  }
+  for (PlannedGrasp& g : result.grasps)  // the returned few with their whole hull (its volume too)
+    g.quality = evaluator.evaluate(contacts_of(g), options.wrench);
   return result;
 }
 

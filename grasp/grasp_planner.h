@@ -72,7 +72,4 @@ struct PlanResult {
 PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const Obstacles& obstacles,
                        const PlannerOptions& options);
 
-/// The SPEC §4 defaults for an object: centre = centre of mass, torque scale = largest centre–vertex distance.
-WrenchSpaceOptions default_wrench_options(const geometry::TriangleMesh& object, const Vec3& center_of_mass);
-
 }  // namespace graspkit::grasp

@@ -4,10 +4,6 @@
 
 namespace graspkit::grasp {
 
-double CollisionWorld::object_gap(const Sphere& s) const {
-  return object->closest(s.center).distance - s.radius;
-}
-
 double CollisionWorld::object_gap(const Sphere& s, int& hint) const {
   const geometry::ClosestPoint p = object->closest(s.center, hint);
   hint = p.triangle;
@@ -16,9 +12,8 @@ double CollisionWorld::object_gap(const Sphere& s, int& hint) const {
 
 double CollisionWorld::obstacle_gap(const Sphere& s) const {
   double gap = std::numeric_limits<double>::infinity();
-  for (const geometry::SurfaceQueries* mesh : obstacles.meshes) {
+  for (const geometry::SurfaceQueries* mesh : obstacles.meshes)
     gap = std::min(gap, mesh->closest(s.center).distance - s.radius);
-  }
   for (const Sphere& o : obstacles.spheres) gap = std::min(gap, (s.center - o.center).norm() - s.radius - o.radius);
   return gap;
 }

@@ -24,8 +24,7 @@ struct CollisionWorld {
   /// unsigned: a sphere buried whole would pass, so callers test one point of the hand with inside_obstacle()
   /// (and approach the object from outside). The hand's spheres overlap in a connected chain, so if one point is
   /// outside and no sphere crosses a surface, all are outside.
-  double object_gap(const Sphere& s) const;
-  /// The same, `hint` the nearest triangle of a nearby earlier query (updated).
+  /// `hint`: the nearest triangle of a nearby earlier query (-1 if none), updated to this one's.
   double object_gap(const Sphere& s, int& hint) const;
   double obstacle_gap(const Sphere& s) const;
   bool inside_obstacle(const Vec3& p) const;

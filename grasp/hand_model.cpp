@@ -114,6 +114,14 @@ std::vector<std::pair<int, double>> joint_values(const json& j, const HandModel&
   return out;
 }
 
+// A joint's child link, from its parent's pose and the joint's value.
+void place_child(const HandJoint& joint, double value, std::vector<Pose>& poses) {
+  Pose motion = Pose::Identity();
+  if (joint.type == JointType::revolute) motion.linear() = Eigen::AngleAxisd(value, joint.axis).toRotationMatrix();
+  else motion.translation() = value * joint.axis;
+  poses[joint.child] = poses[joint.parent] * joint.origin * motion;
+}
+
 HandModel parse_hand(const json& j, const fs::path& dir, double scale, const std::string& file) {
   HandModel hand;
   hand.name = j.at("name").get<std::string>();
@@ -174,12 +182,10 @@ HandModel parse_hand(const json& j, const fs::path& dir, double scale, const std
     // The links the driving joint moves: its child and every descendant (joints are ordered parents first).
     finger.links.push_back(drive.child);
     for (std::size_t k = finger.joint + 1; k < hand.joints.size(); ++k)
-      for (int l : finger.links)
-        if (hand.joints[k].parent == l) {
-          finger.links.push_back(hand.joints[k].child);
-          finger.tip_joint = int(k);
-          break;
-        }
+      if (std::find(finger.links.begin(), finger.links.end(), hand.joints[k].parent) != finger.links.end()) {
+        finger.links.push_back(hand.joints[k].child);
+        finger.tip_joint = int(k);
+      }
     if (finger.tip_joint < 0) finger.tip_joint = finger.joint;
     if (hand.links[finger.links.back()].capsules.empty())
       throw Error(file + ": finger " + finger.name + ": its last link needs a capsule (the fingertip)");
@@ -274,22 +280,14 @@ std::vector<int> HandModel::chain_to(int link) const {
 
 void HandModel::link_poses(const Pose& palm, const std::vector<double>& values, std::vector<Pose>& poses) const {
   poses.assign(links.size(), palm);
-  std::vector<int> all(joints.size());
-  for (std::size_t k = 0; k < joints.size(); ++k) all[k] = int(k);
-  chain_poses(palm, values, all, poses);
+  for (std::size_t k = 0; k < joints.size(); ++k) place_child(joints[k], values[k], poses);
 }
 
 void HandModel::chain_poses(const Pose& palm, const std::vector<double>& values, const std::vector<int>& chain,
                             std::vector<Pose>& poses) const {
   poses.resize(links.size(), palm);
   poses[0] = palm;
-  for (int k : chain) {
-    const HandJoint& joint = joints[k];
-    Pose motion = Pose::Identity();
-    if (joint.type == JointType::revolute) motion.linear() = Eigen::AngleAxisd(values[k], joint.axis).toRotationMatrix();
-    else motion.translation() = values[k] * joint.axis;
-    poses[joint.child] = poses[joint.parent] * joint.origin * motion;
-  }
+  for (int k : chain) place_child(joints[k], values[k], poses);
 }
 
 HandModel load_hand(const std::string& name_or_path, double scale) {
@@ -318,7 +316,7 @@ geometry::TriangleMesh posed_link_mesh(const HandLink& link, const Pose& pose) {
       const Vec3 u = axis.unitOrthogonal(), v = axis.cross(u);
       const auto base = std::int32_t(mesh.vertices.size());
       mesh.vertices.push_back(c.a - c.radius * axis);
-      for (int ring = 1; ring <= 2 * kRings - 1 + 1; ++ring) {
+      for (int ring = 1; ring <= 2 * kRings; ++ring) {
         const int r = ring <= kRings ? ring : ring - 1;  // the equator ring appears twice: once per cap
         const double polar = M_PI * r / (2 * kRings);
         const Vec3 centre = ring <= kRings ? c.a : c.b;

@@ -111,6 +111,14 @@ double WrenchSpaceEvaluator::epsilon_upper_bound(const std::vector<Contact>& con
   return bound;
 }
 
+WrenchSpaceOptions default_wrench_options(const geometry::TriangleMesh& object, const Vec3& center_of_mass) {
+  WrenchSpaceOptions o;
+  o.center = center_of_mass;
+  o.torque_scale = 0;
+  for (const Vec3& v : object.vertices) o.torque_scale = std::max(o.torque_scale, (v - center_of_mass).norm());
+  return o;
+}
+
 GraspQuality grasp_quality(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options) {
   WrenchSpaceEvaluator evaluator;
   return evaluator.evaluate(contacts, options);

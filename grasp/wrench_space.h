@@ -44,6 +44,10 @@ struct GraspQuality {
   double volume = 0.0;   // of the grasp wrench space (0 when degenerate)
 };
 
+/// The SPEC §4 defaults for an object: centre = its centre of mass, torque scale = the largest distance from it
+/// to a vertex.
+WrenchSpaceOptions default_wrench_options(const geometry::TriangleMesh& object, const Vec3& center_of_mass);
+
 /// The edge wrenches of every contact: f_j = n + μ (cos θ_j t1 + sin θ_j t2), θ_j = 2πj/m, n the unit inward
 /// normal, w = [f, (p − c) × f / ρ]. Throws graspkit::Error for a zero or non-finite normal or bad options.
 std::vector<Wrench> contact_wrenches(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options);
