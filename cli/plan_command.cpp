@@ -23,7 +23,7 @@ json pose_json(const grasp::Pose& pose) {
   return rows;
 }
 
-json grasp_json(const grasp::HandModel& hand, const grasp::PlannedGrasp& g) {
+json grasp_json(const grasp::HandModel& hand, const grasp::PlannedGrasp& g, bool volume) {
   json joints = json::object();
   for (std::size_t k = 0; k < hand.joints.size(); ++k) joints[hand.joints[k].name] = g.joints[k];
   json contacts = json::array();
@@ -34,10 +34,12 @@ json grasp_json(const grasp::HandModel& hand, const grasp::PlannedGrasp& g) {
     if (c.link >= 0) contact["link"] = hand.links[c.link].name;
     contacts.push_back(contact);
   }
-  return {{"quality", g.quality.epsilon},       {"force_closure", g.quality.force_closure},
-          {"volume", g.quality.volume},         {"hand_pose", pose_json(g.hand_pose)},
-          {"joints", joints},                   {"posture", g.posture},
-          {"approach", json_vector(g.approach)}, {"contacts", contacts}};
+  json out = {{"quality", g.quality.epsilon}, {"force_closure", g.quality.force_closure},
+              {"hand_pose", pose_json(g.hand_pose)}, {"joints", joints},
+              {"posture", g.posture},               {"approach", json_vector(g.approach)},
+              {"contacts", contacts}};
+  if (volume) out["volume"] = g.quality.volume;
+  return out;
 }
 
 }  // namespace
@@ -53,6 +55,7 @@ void add_plan_command(CLI::App& app) {
     std::size_t max_candidates = 0;
     std::optional<std::size_t> patience;
     bool exhaustive = false;
+    bool volumes = false;
     std::string scene;
     double mu = 0.5;
     int cone_edges = 8;
@@ -73,6 +76,7 @@ void add_plan_command(CLI::App& app) {
                       "stop once the best --count grasps have not changed over this many candidates (default: the "
                       "hand's, 300; gripper3 evaluates all)");
   command->add_flag("--exhaustive", options->exhaustive, "evaluate every candidate of the sampling (no --patience)");
+  command->add_flag("--volume", options->volumes, "also report each grasp's wrench-hull volume (the whole 6D hull)");
   command->add_option("--scene", options->scene, "write the object, environment and posed hands (.obj, .glb, .ply)");
   command->add_option("--mu", options->mu, "friction coefficient")->capture_default_str();
   command->add_option("--cone-edges", options->cone_edges, "friction cone edges")->capture_default_str();
@@ -105,6 +109,7 @@ void add_plan_command(CLI::App& app) {
     planner.seed = options->seed;
     planner.count = options->count;
     planner.max_candidates = options->max_candidates;
+    planner.volumes = options->volumes;
     planner.patience = options->exhaustive ? std::optional<std::size_t>(0) : options->patience;
     // SPEC §4 defaults from the mesh as read (repair drops only zero-volume pieces).
     planner.wrench = grasp::default_wrench_options(loaded.mesh, geometry::mass_properties(loaded.mesh).center_of_mass);
@@ -114,7 +119,7 @@ void add_plan_command(CLI::App& app) {
     const double time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
     json grasps = json::array();
-    for (const auto& g : result.grasps) grasps.push_back(grasp_json(hand, g));
+    for (const auto& g : result.grasps) grasps.push_back(grasp_json(hand, g, options->volumes));
     const grasp::PlanStatistics& s = result.statistics;
     json out = {{"hand", hand.name},
                 {"grasps", grasps},

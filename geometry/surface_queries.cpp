@@ -91,6 +91,15 @@ std::optional<RayHit> SurfaceQueries::first_hit(const Vec3& origin, const Vec3& 
   return result;
 }
 
+std::optional<double> SurfaceQueries::sphere_cast(const Vec3& center, double radius, const Vec3& direction,
+                                                  double max_t) const {
+  const double length = direction.norm();
+  if (!(length > 0) || !(radius > 0) || !center.allFinite() || !direction.allFinite() || !(max_t >= 0)) return std::nullopt;
+  const auto [triangle, t] = impl_->bvh.first_hit(center, direction / length, max_t, radius);
+  if (triangle < 0) return std::nullopt;
+  return t;
+}
+
 ClosestPoint SurfaceQueries::closest(const Vec3& p, int hint) const { return impl_->bvh.closest(p, hint); }
 
 bool SurfaceQueries::intersects_ball(const Vec3& center, double radius) const {

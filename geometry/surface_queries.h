@@ -42,6 +42,9 @@ class SurfaceQueries {
 
   /// The first surface point on origin + t·direction with 0 < t ≤ max_t (direction need not be unit).
   std::optional<RayHit> first_hit(const Vec3& origin, const Vec3& direction, double max_t) const;
+  /// How far the ball of `radius` > 0 at `center` moves along `direction` before it touches the surface: 0 if it
+  /// touches already, empty if it stays clear up to max_t.
+  std::optional<double> sphere_cast(const Vec3& center, double radius, const Vec3& direction, double max_t) const;
   /// The nearest surface point; `hint`, a triangle near p (say, the answer for a point close by), speeds it up.
   ClosestPoint closest(const Vec3& p, int hint = -1) const;
   /// Whether some triangle comes strictly closer than `radius` to `center` (stops at the first one).

@@ -4,24 +4,31 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <memory>
 
 namespace graspkit::grasp {
 namespace {
 
 constexpr double kTouch = 1e-6;  // a sphere this close to the surface touches it (then refined by eq. 7)
 constexpr int kMaxSteps = 400;
+constexpr double kOvershoot = 0.25;  // of the object tolerance: how deep a sphere may go before eq. 7 takes over
 
-// A sphere moving with a finger link, and how fast it can move per unit of the driven joint: one of the link's
-// collision spheres, or (`whole`) the sphere around all of them, which stands for them while it is far.
+// A sphere moving with a finger link, and how fast it can move per unit of the driven joint: a node of the link's
+// sphere tree, which stands for the spheres below it while it is far.
 struct MovingSphere {
   int link = -1;
+  int node = 0;
   Sphere local;  // in the link frame
+  bool leaf = false;
   double speed = 0;
-  double bound = 0;  // lower bound of its clearance at the current configuration
+  double object = 0, obstacle = 0;  // lower bounds of its clearances at the current configuration
   bool fresh = false;
-  bool whole = false;
   int hint = -1;  // the nearest triangle last time
+  double clearance() const { return std::min(object, obstacle); }
+  // How far it may move: into the object by the overshoot allowance, into an obstacle not at all.
+  double room(double allowance) const { return std::min(object + allowance, obstacle); }
 };
 
 // Speed bound of a point fixed in `link` per unit change of the driven joint(s): Σ |rate_j| · lever_j, the lever of
@@ -87,110 +94,179 @@ FingerContact contact_of(const CollisionWorld& world, const Vec3& centre, int fi
   return fc;
 }
 
-// Drives the joints with `rates` from values[drive] to `end` until a sphere of `links` touches the object.
-// Returns the touching sphere, or -1: at the limit, when `obstructed` (an obstacle touched first) or `blocked`
-// (a sphere is, or starts, deeper than the tolerances). Conservative advancement: each step is the smallest
-// clearance-over-speed of all spheres, so nothing passes through a surface; a clearance is queried only when its
-// sphere becomes the one that limits the step, and a link's spheres only once its enclosing sphere comes near.
-int advance(const HandModel& hand, const Pose& palm, const std::vector<int>& links, int drive, double end,
-            const std::vector<double>& rates, std::vector<double>& values, const CollisionWorld& world,
-            std::vector<MovingSphere>& spheres, bool& blocked, bool& obstructed) {
-  // Each link's chain from the palm, and the joints that place any of them, parents first.
-  std::vector<std::vector<int>> chains(hand.links.size());
-  std::vector<int> joints;
-  for (int l : links) {
-    chains[l] = hand.chain_to(l);
-    for (int j : chains[l])
-      if (std::find(joints.begin(), joints.end(), j) == joints.end()) joints.push_back(j);
-  }
-  std::sort(joints.begin(), joints.end());
+// A one-parameter motion of some links: their poses at t (the other entries of `poses` are left alone) and a bound
+// on how fast a point fixed in a link moves per unit of t, valid over the whole motion.
+struct Motion {
+  std::vector<int> links;
+  std::function<void(double t, std::vector<Pose>& poses)> pose;
+  std::function<double(int link, const Sphere& local)> speed;
+};
+
+struct Advance {
+  int touching = -1;  // the sphere that touches the object; -1: none (see the flags)
+  bool blocked = false, obstructed = false;
+  double t = 0, previous = 0;  // where it stopped, and the value before the last step
+};
+
+// Moves `motion` from t0 towards t1 until a sphere of its links touches the object. Stops without a touch at t1,
+// when `obstructed` (an obstacle touched first) or `blocked` (a sphere is, or starts, deeper than the tolerances).
+// Conservative advancement: each step is the smallest room-over-speed of all spheres, so no sphere crosses an
+// obstacle's surface or enters the object deeper than the allowance (which turns the geometric tail of plain
+// advancement into a few steps; the caller then finds the exact touch between `previous` and t). A clearance is
+// queried only when its sphere becomes the one that limits the step, and a node's children only once the node
+// comes near.
+Advance advance(const HandModel& hand, const Motion& motion, double t0, double t1, const CollisionWorld& world,
+                std::vector<MovingSphere>& spheres) {
+  const auto moving = [&](int link, int node, double object, double obstacle, int hint) {
+    const SphereNode& n = hand.links[link].tree[node];
+    return MovingSphere{link,   node,     n.sphere, n.leaf(), motion.speed(link, n.sphere) + 1e-300,
+                        object, obstacle, false,    hint};
+  };
+  constexpr double kUnknown = -std::numeric_limits<double>::infinity();
   spheres.clear();
-  for (int l : links)
-    if (!hand.links[l].spheres.empty())
-      spheres.push_back({l, hand.links[l].bound, speed_bound(hand, chains[l], rates, hand.links[l].bound) + 1e-300,
-                         -std::numeric_limits<double>::infinity(), false, true});
-  blocked = obstructed = false;
-  std::vector<Pose> poses;
-  hand.chain_poses(palm, values, joints, poses);
+  for (int l : motion.links)
+    if (!hand.links[l].tree.empty()) spheres.push_back(moving(l, 0, kUnknown, kUnknown, -1));
+  const double allowance = kOvershoot * world.object_tolerance;
+  std::vector<Pose> poses(hand.links.size(), Pose::Identity());
+  Advance out;
+  out.t = out.previous = t0;
+  motion.pose(t0, poses);
   bool at_limit = false;
-  const double direction = end >= values[drive] ? 1.0 : -1.0;
+  const double direction = t1 >= t0 ? 1.0 : -1.0;
   for (int step = 0; step < kMaxSteps; ++step) {
     int best = -1;
     double best_key = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < spheres.size(); ++i) {
-      const double key = at_limit ? spheres[i].bound : spheres[i].bound / spheres[i].speed;
+      const double key = at_limit ? spheres[i].clearance() : spheres[i].room(allowance) / spheres[i].speed;
       if (key < best_key) best_key = key, best = int(i);
     }
-    if (best < 0) return -1;
+    if (best < 0) return out;
     MovingSphere& s = spheres[best];
     if (!s.fresh) {
       const Sphere posed{poses[s.link] * s.local.center, s.local.radius};
-      const double object = world.object_gap(posed, s.hint), other = world.obstacle_gap(posed);
-      if (!s.whole && (object < -world.object_tolerance || other < -world.obstacle_tolerance)) {
-        blocked = true;
-        return -1;
-      }
-      s.bound = std::min(object, other);
+      s.object = world.object_gap(posed, s.hint);
+      s.obstacle = world.obstacle_gap(posed);
       s.fresh = true;
-      if (!s.whole && s.bound <= kTouch && other < object) {
-        obstructed = true;  // an obstacle stops the finger before the object does
-        return -1;
+      if (s.leaf && (s.object < -world.object_tolerance || s.obstacle < -world.obstacle_tolerance)) {
+        out.blocked = true;
+        return out;
+      }
+      if (s.leaf && s.obstacle <= kTouch && s.obstacle < s.object) {
+        out.obstructed = true;  // an obstacle stops the motion before the object does
+        return out;
       }
       continue;
     }
-    if (s.whole && s.bound < s.local.radius) {
-      // Near: the link's own spheres take over from the enclosing one, each starting from the clearance that
-      // the enclosing sphere guarantees it.
-      const MovingSphere whole = s;
+    if (!s.leaf && s.clearance() < s.local.radius) {
+      // Near: the node's children take over, each starting from the clearances that the node guarantees it.
+      const MovingSphere parent = s;
       spheres.erase(spheres.begin() + best);
-      for (const Sphere& member : hand.links[whole.link].spheres) {
-        const double margin = whole.local.radius - (member.center - whole.local.center).norm() - member.radius;
-        spheres.push_back({whole.link, member, speed_bound(hand, chains[whole.link], rates, member) + 1e-300,
-                           whole.bound + std::max(0.0, margin), false, false, whole.hint});
+      for (int child : hand.links[parent.link].tree[parent.node].children) {
+        const Sphere& c = hand.links[parent.link].tree[child].sphere;
+        const double margin = std::max(0.0, parent.local.radius - (c.center - parent.local.center).norm() - c.radius);
+        spheres.push_back(moving(parent.link, child, parent.object + margin, parent.obstacle + margin, parent.hint));
       }
       continue;
     }
-    if (s.bound <= kTouch) return best;
-    if (at_limit) return -1;  // every clearance is positive at the limit: the finger missed
+    if (s.object <= kTouch) {
+      out.touching = best;
+      return out;
+    }
+    if (at_limit) return out;  // every clearance is positive at the limit: nothing touched
     double delta = best_key;
-    const double remaining = std::abs(end - values[drive]);
+    const double remaining = std::abs(t1 - out.t);
     if (delta >= remaining) {
       delta = remaining;
       at_limit = true;
     }
-    for (std::size_t k = 0; k < values.size(); ++k) values[k] += direction * delta * rates[k];
-    if (at_limit) values[drive] = end;
-    hand.chain_poses(palm, values, joints, poses);
-    for (MovingSphere& m : spheres) m.bound -= m.speed * delta, m.fresh = false;
+    out.previous = out.t;
+    out.t = at_limit ? t1 : out.t + direction * delta;
+    motion.pose(out.t, poses);
+    for (MovingSphere& m : spheres) m.object -= m.speed * delta, m.obstacle -= m.speed * delta, m.fresh = false;
   }
-  return -1;  // did not converge: treated as a miss, never as a contact
+  out.touching = -1;  // did not converge: treated as a miss, never as a contact
+  return out;
 }
 
-// Solves eq. 7 on the touching facet for the drive value and keeps it when the sphere then touches exactly.
+// The closing of one finger with t the drive value: the drive from `values`, the joints that follow it at `rates`.
+Motion finger_motion(const HandModel& hand, const Pose& palm, const std::vector<int>& links, int drive,
+                     const std::vector<double>& rates, const std::vector<double>& values) {
+  auto chains = std::make_shared<std::vector<std::vector<int>>>(hand.links.size());
+  auto joints = std::make_shared<std::vector<int>>();  // that place any of the links, parents first
+  for (int l : links) {
+    (*chains)[l] = hand.chain_to(l);
+    for (int j : (*chains)[l])
+      if (std::find(joints->begin(), joints->end(), j) == joints->end()) joints->push_back(j);
+  }
+  std::sort(joints->begin(), joints->end());
+  auto scratch = std::make_shared<std::vector<double>>(values);
+  Motion m;
+  m.links = links;
+  m.pose = [&hand, palm, joints, rates, values, t0 = values[drive], scratch](double t, std::vector<Pose>& poses) {
+    for (std::size_t k = 0; k < values.size(); ++k) (*scratch)[k] = values[k] + (t - t0) * rates[k];
+    hand.chain_poses(palm, *scratch, *joints, poses);
+  };
+  m.speed = [&hand, chains, rates](int link, const Sphere& local) { return speed_bound(hand, (*chains)[link], rates, local); };
+  return m;
+}
+
+// Solves eq. 7 on the touching facet for the drive value, between `previous` (before the step that reached the
+// touch) and the end, and keeps it when the sphere then touches exactly. The motion up to the current value is
+// verified; beyond it only when the sphere has not yet reached the surface (it is then within kTouch of it).
+// Where the touch is on an edge or a vertex (eq. 7's plane is not the surface there) and the sphere has gone in,
+// a root search on the true clearance finds the touch instead.
 void refine(const HandModel& hand, const Pose& palm, const std::vector<int>& chain, const std::vector<double>& rates,
-            int drive, double end, const MovingSphere& s, std::vector<double>& values, const CollisionWorld& world) {
-  const std::vector<Pose> poses = hand.link_poses(palm, values);
-  const Vec3 centre = poses[s.link] * s.local.center;
+            int drive, double previous, double end, const MovingSphere& s, std::vector<double>& values,
+            const CollisionWorld& world) {
+  const double current = values[drive];
+  const auto gap_at = [&](const std::vector<double>& v, Vec3* centre = nullptr) {
+    const Vec3 c = hand.link_poses(palm, v)[s.link] * s.local.center;
+    if (centre) *centre = c;
+    return world.object->closest(c).distance - s.local.radius;
+  };
+  Vec3 centre;
+  const double gap = gap_at(values, &centre);
   const geometry::ClosestPoint p = world.object->closest(centre);
-  Refinement r{&hand, &chain, &rates, values, values[drive], palm, s.link, s.local.center,
+  Refinement r{&hand, &chain, &rates, values, current, palm, s.link, s.local.center,
                world.object->normal(p.triangle), p.point, s.local.radius};
   nlopt_opt opt = nlopt_create(NLOPT_LD_SLSQP, 1);
-  const double lo = std::min(values[drive], end), hi = std::max(values[drive], end);
+  const double lo = std::min(previous, end), hi = std::max(previous, end);
   nlopt_set_lower_bounds(opt, &lo);
   nlopt_set_upper_bounds(opt, &hi);
   nlopt_set_min_objective(opt, refinement_objective, &r);
   nlopt_set_xtol_abs1(opt, 1e-14);
   nlopt_set_ftol_abs(opt, 1e-24);
   nlopt_set_maxeval(opt, 40);
-  double x = values[drive], f = 0;
+  double x = current, f = 0;
   const nlopt_result status = nlopt_optimize(opt, &x, &f);
   nlopt_destroy(opt);
-  if (status < 0) return;
-  const std::vector<double> candidate = r.values(x);
-  const Vec3 c = hand.link_poses(palm, candidate)[s.link] * s.local.center;
-  const double gap = world.object->closest(c).distance - s.local.radius;
-  if (std::abs(gap) <= 1e-9 && world.obstacle_gap({c, s.local.radius}) >= -world.obstacle_tolerance)
-    values = candidate;
+  const bool verified = (x - previous) * (x - current) <= 0 || (gap >= 0 && (x - current) * (end - current) >= 0);
+  if (status >= 0 && verified) {
+    const std::vector<double> candidate = r.values(x);
+    Vec3 c;
+    if (std::abs(gap_at(candidate, &c)) <= 1e-9 && world.obstacle_gap({c, s.local.radius}) >= -world.obstacle_tolerance) {
+      values = candidate;
+      return;
+    }
+  }
+  if (gap >= 0) return;
+  // Illinois regula falsi on the clearance, bracketed by the value before the last step (outside) and now.
+  double outside = previous, inside = current, g_out = gap_at(r.values(outside)), g_in = gap;
+  if (g_out < 0) return;  // already in before the last step: the allowance bounds how deep
+  for (int side = 0, k = 0; k < 60 && (side != 1 || g_out > 1e-9) && std::abs(inside - outside) > 1e-15; ++k) {
+    const double mid = inside - g_in * (inside - outside) / (g_in - g_out);
+    const double g = gap_at(r.values(mid));
+    if (g < 0) {
+      inside = mid, g_in = g;
+      if (side == -1) g_out *= 0.5;
+      side = -1;
+    } else {
+      outside = mid, g_out = g;
+      if (side == 1) g_in *= 0.5;
+      side = 1;
+    }
+  }
+  values = r.values(outside);
 }
 
 }  // namespace
@@ -219,16 +295,21 @@ ClosingResult close_finger(const HandModel& hand, const Posture& posture, int fi
   const double end = values[finger.joint] + direction * std::max(room, 0.0);
 
   std::vector<MovingSphere> spheres;
-  bool blocked = false, obstructed = false;
-  const int touching =
-      advance(hand, palm, finger.links, finger.joint, end, rates, values, world, spheres, blocked, obstructed);
-  if (blocked || obstructed) {
-    result.outcome = blocked ? FingerOutcome::blocked : FingerOutcome::obstructed;
+  const Advance closing = advance(hand, finger_motion(hand, palm, finger.links, finger.joint, rates, values),
+                                  values[finger.joint], end, world, spheres);
+  const auto at = [&values](const std::vector<double>& rates, int drive, double t) {
+    std::vector<double> v = values;
+    for (std::size_t k = 0; k < v.size(); ++k) v[k] += (t - values[drive]) * rates[k];
+    return v;
+  };
+  values = at(rates, finger.joint, closing.t);
+  if (closing.blocked || closing.obstructed) {
+    result.outcome = closing.blocked ? FingerOutcome::blocked : FingerOutcome::obstructed;
     return result;
   }
-  if (touching < 0) return result;  // missed
-  const MovingSphere s = spheres[touching];
-  refine(hand, palm, hand.chain_to(s.link), rates, finger.joint, end, s, values, world);
+  if (closing.touching < 0) return result;  // missed
+  const MovingSphere s = spheres[closing.touching];
+  refine(hand, palm, hand.chain_to(s.link), rates, finger.joint, closing.previous, end, s, values, world);
   result.outcome = FingerOutcome::touched;
   result.contacts.push_back(contact_of(world, hand.link_poses(palm, values)[s.link] * s.local.center, finger_index, s.link));
 
@@ -238,14 +319,41 @@ ClosingResult close_finger(const HandModel& hand, const Posture& posture, int fi
   const HandJoint& tip_joint = hand.joints[finger.tip_joint];
   std::vector<double> tip_rates(values.size(), 0.0);
   tip_rates[finger.tip_joint] = 1;
-  const int tip_touch =
-      advance(hand, palm, {tip}, finger.tip_joint, tip_joint.upper, tip_rates, values, world, spheres, blocked, obstructed);
-  if (blocked || obstructed || tip_touch < 0) return result;  // the inner link's contact stands alone
-  refine(hand, palm, hand.chain_to(tip), tip_rates, finger.tip_joint, tip_joint.upper, spheres[tip_touch], values,
-         world);
-  result.contacts.push_back(
-      contact_of(world, hand.link_poses(palm, values)[tip] * spheres[tip_touch].local.center, finger_index, tip));
+  const Advance tip_closing = advance(hand, finger_motion(hand, palm, {tip}, finger.tip_joint, tip_rates, values),
+                                      values[finger.tip_joint], tip_joint.upper, world, spheres);
+  if (tip_closing.blocked || tip_closing.obstructed || tip_closing.touching < 0) return result;  // the inner link's contact stands alone
+  values = at(tip_rates, finger.tip_joint, tip_closing.t);
+  refine(hand, palm, hand.chain_to(tip), tip_rates, finger.tip_joint, tip_closing.previous, tip_joint.upper,
+         spheres[tip_closing.touching], values, world);
+  result.contacts.push_back(contact_of(world, hand.link_poses(palm, values)[tip] * spheres[tip_closing.touching].local.center,
+                                       finger_index, tip));
   return result;
+}
+
+std::optional<double> approach_until_contact(const HandModel& hand, const std::vector<double>& values, const Pose& start,
+                                             const Vec3& direction, double travel, const CollisionWorld& world) {
+  const Vec3 unit = direction.normalized();
+  std::vector<Pose> start_poses;
+  hand.link_poses(start, values, start_poses);
+  // The object by conservative advancement (a translation: every point moves at unit speed)...
+  Motion m;
+  for (int l = 0; l < int(hand.links.size()); ++l) m.links.push_back(l);
+  m.pose = [&start_poses, unit](double t, std::vector<Pose>& poses) {
+    for (std::size_t l = 0; l < poses.size(); ++l) poses[l] = Eigen::Translation3d(t * unit) * start_poses[l];
+  };
+  m.speed = [](int, const Sphere&) { return 1.0; };
+  CollisionWorld object_only = world;
+  object_only.obstacles = {};
+  std::vector<MovingSphere> spheres;
+  const Advance a = advance(hand, m, 0.0, travel, object_only, spheres);
+  if (a.blocked || a.touching < 0) return std::nullopt;
+  // ...then the obstacles by exact sphere casts, which a hand sliding along a table needs (advancement would
+  // crawl): the approach stops at whichever comes first.
+  double t = a.t;
+  for (std::size_t l = 0; l < hand.links.size(); ++l)
+    for (const Sphere& s : hand.links[l].spheres)
+      t = std::min(t, world.obstacle_sweep({start_poses[l] * s.center, s.radius}, unit, t));
+  return t;
 }
 
 std::optional<Gripper3Placement> place_gripper3(const HandModel& hand, const geometry::SurfaceQueries& object,

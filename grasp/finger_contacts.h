@@ -42,6 +42,12 @@ struct ClosingResult {
 ClosingResult close_finger(const HandModel& hand, const Posture& posture, int finger, const Pose& palm,
                            std::vector<double>& values, const CollisionWorld& world);
 
+/// How far the whole hand, its joints at `values`, can move from `start` along `direction` (up to `travel`) before
+/// a link touches the object or an obstacle (the approach of a real hand: no link passes through anything on the
+/// way). Empty when nothing is touched on the way, or the hand starts in collision.
+std::optional<double> approach_until_contact(const HandModel& hand, const std::vector<double>& values, const Pose& start,
+                                             const Vec3& direction, double travel, const CollisionWorld& world);
+
 struct Gripper3Placement {
   Pose palm = Pose::Identity();
   std::vector<double> values;

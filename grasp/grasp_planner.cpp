@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <optional>
 #include <random>
 
@@ -12,6 +13,7 @@ namespace graspkit::grasp {
 namespace {
 
 // A grasp frame of Algorithm 1: where the approach line passes, along which axis direction, turned how far.
+// Frames come direction by direction, origin by origin, turn by turn.
 struct GraspFrame {
   Vec3 origin;
   Vec3 approach;
@@ -19,7 +21,14 @@ struct GraspFrame {
   double turn;
 };
 
-std::vector<GraspFrame> grasp_frames(const HandModel& hand, const GraspTarget& target, const PlannerOptions& options) {
+struct FrameGrid {
+  std::vector<GraspFrame> frames;
+  int origins = 0, rotations = 0;              // per direction, per origin
+  std::vector<std::vector<int>> near_origins;  // per direction × origin: the two nearest other origins
+  int index(int direction, int origin, int rotation) const { return (direction * origins + origin) * rotations + rotation; }
+};
+
+FrameGrid grasp_frames(const HandModel& hand, const GraspTarget& target, const PlannerOptions& options) {
   const bool gripper = hand.contact_model == ContactModel::gripper3;
   const int rotations = options.rotations > 0 ? options.rotations : hand.rotations;
   const std::vector<double>& fractions = options.displacements.empty() ? hand.displacements : options.displacements;
@@ -27,7 +36,8 @@ std::vector<GraspFrame> grasp_frames(const HandModel& hand, const GraspTarget& t
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double phase = unit(random);  // the seed turns the whole rotation comb
   const Eigen::Matrix3d& axes = target.frame.axes;
-  std::vector<GraspFrame> frames;
+  FrameGrid grid;
+  grid.rotations = rotations;
   for (int k = 0; k < 3; ++k)
     for (double sign : {1.0, -1.0}) {
       const Vec3 approach = sign * axes.col(k);
@@ -42,10 +52,22 @@ std::vector<GraspFrame> grasp_frames(const HandModel& hand, const GraspTarget& t
           origins.push_back(target.center_of_mass + f * jitter * reach * axes.col(j));
         }
       }
+      grid.origins = int(origins.size());  // the same count for every direction
+      for (std::size_t o = 0; o < origins.size(); ++o) {
+        std::vector<int> others;
+        for (std::size_t q = 0; q < origins.size(); ++q)
+          if (q != o) others.push_back(int(q));
+        std::sort(others.begin(), others.end(), [&](int a, int b) {
+          return (origins[a] - origins[o]).squaredNorm() < (origins[b] - origins[o]).squaredNorm();
+        });
+        others.resize(std::min<std::size_t>(2, others.size()));
+        grid.near_origins.push_back(others);
+      }
       for (const Vec3& origin : origins)
-        for (int r = 0; r < rotations; ++r) frames.push_back({origin, approach, reference, 2 * M_PI * (r + phase) / rotations});
+        for (int r = 0; r < rotations; ++r)
+          grid.frames.push_back({origin, approach, reference, 2 * M_PI * (r + phase) / rotations});
     }
-  return frames;
+  return grid;
 }
 
 // Directions of pure force and of pure torque, 48 each on a Fibonacci sphere: a projection of the wrench hull
@@ -81,7 +103,7 @@ bool links_admitted(const HandModel& hand, const std::vector<Pose>& poses, const
   if (world.inside_obstacle(poses[0] * hand.links[0].spheres.front().center)) return false;
   for (std::size_t l = 0; l < hand.links.size(); ++l) {
     if (checked[l] || hand.links[l].spheres.empty()) continue;
-    if (world.admits({poses[l] * hand.links[l].bound.center, hand.links[l].bound.radius})) continue;  // all clear
+    if (world.admits({poses[l] * hand.links[l].bound().center, hand.links[l].bound().radius})) continue;  // all clear
     for (const Sphere& s : hand.links[l].spheres)
       if (!world.admits({poses[l] * s.center, s.radius})) return false;
   }
@@ -139,19 +161,22 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
   std::vector<Wrench> weak_directions = subspace_directions();
   std::vector<double> ranked;  // the best ε so far, ascending, at most `count`
   const bool prune = options.wrench.norm == WrenchNorm::l1;
-  // Returns whether the grasp entered the best `count`.
+  // What a grasp did to the ranking: the local search climbs from every grasp that entered it, patience restarts
+  // at each new best.
+  enum class Ranked { no, entered, best };
   const auto evaluate = [&](PlannedGrasp&& grasp) {
     contacts_of(grasp);
     const bool full = ranked.size() == std::size_t(options.count);
     if (prune && full && evaluator.epsilon_upper_bound(contacts, options.wrench, weak_directions) <= ranked.front()) {
       ++stats.pruned;
-      return false;
+      return Ranked::no;
     }
     grasp.quality = evaluator.evaluate(contacts, options.wrench, false);
     if (!grasp.quality.force_closure) {
       ++stats.not_force_closure;
-      return false;
+      return Ranked::no;
     }
+    const bool best = ranked.empty() || grasp.quality.epsilon > ranked.back();
     const bool entered = !full || grasp.quality.epsilon > ranked.front();
     ++stats.force_closure;
     // The weakest direction of each ranked grasp joins the fixed ones (a ring of the last 64).
@@ -160,29 +185,68 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
     ranked.insert(std::upper_bound(ranked.begin(), ranked.end(), grasp.quality.epsilon), grasp.quality.epsilon);
     if (ranked.size() > std::size_t(options.count)) ranked.erase(ranked.begin());
     result.grasps.push_back(std::move(grasp));
-    return entered;
+    return best ? Ranked::best : entered ? Ranked::entered : Ranked::no;
   };
 
-  // Every candidate of the sampling (frame × posture × standoff), visited in a seeded random order: the ranking
-  // fills with good grasps early (so the bound prunes more) and a stopped plan has still looked everywhere.
-  const std::vector<GraspFrame> frames = grasp_frames(hand, target, options);
+  // Every candidate of the sampling (frame × posture × standoff), visited in a seeded random order — the ranking
+  // fills with good grasps early (so the bound prunes more) and a stopped plan has looked everywhere — except that
+  // the neighbours of each grasp that enters the best `count` (next turn, origin, posture, standoff) come next: a
+  // local search that climbs from every improvement.
+  const FrameGrid grid = grasp_frames(hand, target, options);
+  const std::vector<GraspFrame>& frames = grid.frames;
+  const int postures = gripper ? 1 : int(hand.postures.size()), standoffs = gripper ? 1 : int(hand.standoffs.size());
   struct Candidate {
     int frame, posture, standoff;
   };
-  std::vector<Candidate> candidates;
-  const int postures = gripper ? 1 : int(hand.postures.size()), standoffs = gripper ? 1 : int(hand.standoffs.size());
-  for (int f = 0; f < int(frames.size()); ++f)
-    for (int p = 0; p < postures; ++p)
-      for (int s = 0; s < standoffs; ++s) candidates.push_back({f, p, s});
-  std::shuffle(candidates.begin(), candidates.end(), std::mt19937_64(options.seed ^ 0x9E3779B97F4A7C15ull));
-  std::vector<std::optional<geometry::RayHit>> approach_hits(frames.size());
-  std::vector<bool> approach_known(frames.size(), false);
+  const auto candidate_of = [&](int id) { return Candidate{id / (postures * standoffs), (id / standoffs) % postures, id % standoffs}; };
+  const auto id_of = [&](const Candidate& c) { return (c.frame * postures + c.posture) * standoffs + c.standoff; };
+  const int total = int(frames.size()) * postures * standoffs;
+  std::vector<int> shuffled(total);
+  std::iota(shuffled.begin(), shuffled.end(), 0);
+  std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937_64(options.seed ^ 0x9E3779B97F4A7C15ull));
+  std::vector<bool> visited(total, false);
+  std::vector<int> next_up;  // neighbours of ranked grasps, last pushed first
+  const auto push_neighbours = [&](const Candidate& c) {
+    const int per_direction = grid.origins * grid.rotations;
+    const int direction = c.frame / per_direction, origin = (c.frame / grid.rotations) % grid.origins,
+              rotation = c.frame % grid.rotations;
+    std::vector<Candidate> around;
+    for (int step : {-1, 1}) {
+      around.push_back({grid.index(direction, origin, (rotation + step + grid.rotations) % grid.rotations), c.posture,
+                        c.standoff});
+      if (c.posture + step >= 0 && c.posture + step < postures) around.push_back({c.frame, c.posture + step, c.standoff});
+      if (c.standoff + step >= 0 && c.standoff + step < standoffs) around.push_back({c.frame, c.posture, c.standoff + step});
+    }
+    for (int o : grid.near_origins[direction * grid.origins + origin])
+      around.push_back({grid.index(direction, o, rotation), c.posture, c.standoff});
+    for (auto it = around.rbegin(); it != around.rend(); ++it)
+      if (!visited[id_of(*it)]) next_up.push_back(id_of(*it));
+  };
+  // How far the open hand of each frame × posture travels from afar until it touches (NaN: not yet known).
+  std::vector<double> approach_travel(frames.size() * postures, std::numeric_limits<double>::quiet_NaN());
 
-  std::size_t unchanged = 0;  // candidates since the ranking last changed
+  std::size_t unchanged = 0;  // candidates since the best grasp last improved
   const std::size_t patience = options.patience ? *options.patience : hand.patience;
-  for (const Candidate& candidate : candidates) {
+  const auto ranking = [&](Ranked r, const Candidate& c) {
+    if (r == Ranked::best) unchanged = 0;
+    if (r != Ranked::no) push_neighbours(c);
+  };
+  for (std::size_t cursor = 0;;) {
     if (options.max_candidates && stats.candidates >= options.max_candidates) break;
-    if (patience && ranked.size() == std::size_t(options.count) && unchanged >= patience) break;
+    if (patience && !ranked.empty() && unchanged >= patience) break;
+    int id = -1;
+    while (id < 0 && !next_up.empty()) {
+      id = next_up.back();
+      next_up.pop_back();
+      if (visited[id]) id = -1;
+    }
+    while (id < 0 && cursor < shuffled.size()) {
+      id = shuffled[cursor++];
+      if (visited[id]) id = -1;
+    }
+    if (id < 0) break;
+    visited[id] = true;
+    const Candidate candidate = candidate_of(id);
     ++stats.candidates;
     ++unchanged;
     const GraspFrame& frame = frames[candidate.frame];
@@ -198,26 +262,25 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
         ++stats.collision_rejects;
         continue;
       }
-      if (evaluate({{}, placement->palm, placement->values, std::move(placement->contacts), hand.postures.front().name,
-                    frame.approach}))
-        unchanged = 0;
+      ranking(evaluate({{}, placement->palm, placement->values, std::move(placement->contacts),
+                        hand.postures.front().name, frame.approach}),
+              candidate);
       continue;
     }
-    // Articulated hand: the palm approaches along the line until the surface, then stands off.
-    if (!approach_known[candidate.frame]) {
-      approach_hits[candidate.frame] =
-          target.surface->first_hit(frame.origin - far * frame.approach, frame.approach, 2 * far);
-      approach_known[candidate.frame] = true;
-    }
-    const auto& surface = approach_hits[candidate.frame];
-    if (!surface) {
+    // Articulated hand: the open hand comes from afar along the approach line until a link touches the object
+    // (or an obstacle: a pinch from above stops on the table), then backs off by the standoff.
+    const Posture& posture = hand.postures[candidate.posture];
+    std::vector<double> values = hand.open_configuration(posture);
+    const Pose start = approach_pose(frame, frame.origin - far * frame.approach) * hand.approach.inverse();
+    double& travel = approach_travel[candidate.frame * postures + candidate.posture];
+    if (std::isnan(travel))
+      travel = approach_until_contact(hand, values, start, frame.approach, 2 * far, world).value_or(-1.0);
+    if (travel < 0) {
       ++stats.kinematic_rejects;
       continue;
     }
-    const Posture& posture = hand.postures[candidate.posture];
     const double standoff = hand.standoffs[candidate.standoff];
-    const Pose palm = approach_pose(frame, surface->point - standoff * frame.approach) * hand.approach.inverse();
-    std::vector<double> values = hand.open_configuration(posture);
+    const Pose palm = Eigen::Translation3d((travel - standoff) * frame.approach) * start;
     const std::vector<Pose> open_poses = hand.link_poses(palm, values);
     if (!links_admitted(hand, open_poses, moved_by_fingers, world)) {
       ++stats.collision_rejects;
@@ -241,13 +304,13 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
     grasp.joints = std::move(values);
     grasp.posture = posture.name;
     grasp.approach = frame.approach;
-    if (evaluate(std::move(grasp))) unchanged = 0;
+    ranking(evaluate(std::move(grasp)), candidate);
   }
   std::stable_sort(result.grasps.begin(), result.grasps.end(),
                    [](const PlannedGrasp& a, const PlannedGrasp& b) { return a.quality.epsilon > b.quality.epsilon; });
   if (result.grasps.size() > std::size_t(options.count)) result.grasps.resize(options.count);
-  for (PlannedGrasp& g : result.grasps)  // the returned few with their whole hull (its volume too)
-    g.quality = evaluator.evaluate(contacts_of(g), options.wrench);
+  if (options.volumes)
+    for (PlannedGrasp& g : result.grasps) g.quality = evaluator.evaluate(contacts_of(g), options.wrench);
   return result;
 }
 

@@ -41,6 +41,9 @@ struct PlannerOptions {
   /// has sampled the whole grid evenly.
   std::optional<std::size_t> patience;
   WrenchSpaceOptions wrench;          // centre and torque scale of the object held
+  /// Also build the whole hull of each returned grasp for its volume (ε needs only the part around the origin;
+  /// a whole hull of 6 Barrett contacts costs about as much as planning 30 candidates).
+  bool volumes = false;
   double object_tolerance = 1e-3;     // how deep a link may enter the object
   double obstacle_tolerance = 0.0;
 };

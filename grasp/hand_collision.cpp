@@ -1,5 +1,7 @@
 #include "hand_collision.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace graspkit::grasp {
@@ -22,6 +24,19 @@ bool CollisionWorld::inside_obstacle(const Vec3& p) const {
   for (const geometry::SurfaceQueries* mesh : obstacles.meshes)
     if (mesh->contains(p)) return true;
   return false;
+}
+
+double CollisionWorld::obstacle_sweep(const Sphere& s, const Vec3& unit, double max_t) const {
+  double t = max_t;
+  for (const geometry::SurfaceQueries* mesh : obstacles.meshes)
+    t = std::min(t, mesh->sphere_cast(s.center, s.radius, unit, t).value_or(t));
+  for (const Sphere& o : obstacles.spheres) {
+    // The ray from the centre against the ball of both radii around the other sphere.
+    const Vec3 m = s.center - o.center;
+    const double r = s.radius + o.radius, b = m.dot(unit), k = m.squaredNorm() - r * r, disc = b * b - k;
+    if ((k <= 0 || b <= 0) && disc >= 0) t = std::min(t, std::max(0.0, -b - std::sqrt(disc)));
+  }
+  return t;
 }
 
 bool CollisionWorld::admits(const Sphere& s) const {

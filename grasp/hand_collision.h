@@ -28,6 +28,8 @@ struct CollisionWorld {
   double object_gap(const Sphere& s, int& hint) const;
   double obstacle_gap(const Sphere& s) const;
   bool inside_obstacle(const Vec3& p) const;
+  /// How far the sphere moves along `unit` before it touches an obstacle (max_t if it stays clear).
+  double obstacle_sweep(const Sphere& s, const Vec3& unit, double max_t) const;
   /// Whether the sphere respects both tolerances.
   bool admits(const Sphere& s) const;
 };

@@ -63,6 +63,28 @@ Pose pose(const json& j, double scale, const std::string& what) {
   return p;
 }
 
+// Median split along the longest extent of the centres; returns the node index.
+int build_sphere_tree(std::vector<Sphere>& spheres, int begin, int end, std::vector<SphereNode>& tree) {
+  Eigen::AlignedBox3d box;
+  for (int i = begin; i < end; ++i) box.extend(spheres[i].center);
+  const int node = int(tree.size());
+  tree.emplace_back();
+  Sphere bound{end - begin == 1 ? spheres[begin].center : box.center(), 0.0};
+  for (int i = begin; i < end; ++i) bound.radius = std::max(bound.radius, (spheres[i].center - bound.center).norm() + spheres[i].radius);
+  tree[node].sphere = bound;
+  if (end - begin == 1) return node;
+  int axis = 0;
+  box.sizes().maxCoeff(&axis);
+  const int middle = (begin + end) / 2;
+  std::nth_element(spheres.begin() + begin, spheres.begin() + middle, spheres.begin() + end,
+                   [axis](const Sphere& a, const Sphere& b) { return a.center[axis] < b.center[axis]; });
+  const int left = build_sphere_tree(spheres, begin, middle, tree);
+  const int right = build_sphere_tree(spheres, middle, end, tree);
+  tree[node].children[0] = left;
+  tree[node].children[1] = right;
+  return node;
+}
+
 // Spheres along the axis, of radius r + b (b = min(0.5 mm, r/4)) and at most 2·√((r + b)² − r²) apart: their
 // union contains the capsule and stands out of it by at most b.
 void cover_with_spheres(HandLink& link) {
@@ -75,12 +97,8 @@ void cover_with_spheres(HandLink& link) {
     for (int k = 0; k <= steps; ++k)
       link.spheres.push_back({steps ? Vec3(c.a + (double(k) / steps) * (c.b - c.a)) : c.a, grown});
   }
-  if (link.spheres.empty()) return;
-  Eigen::AlignedBox3d box;
-  for (const Sphere& s : link.spheres) box.extend(s.center);
-  link.bound = {box.center(), 0.0};
-  for (const Sphere& s : link.spheres)
-    link.bound.radius = std::max(link.bound.radius, (s.center - link.bound.center).norm() + s.radius);
+  link.tree.clear();
+  if (!link.spheres.empty()) build_sphere_tree(link.spheres, 0, int(link.spheres.size()), link.tree);
 }
 
 HandLink parse_link(const json& j, const fs::path& dir, double scale, const std::string& where) {

@@ -25,12 +25,21 @@ struct Sphere {
   double radius = 0;
 };
 
+/// A node of a link's sphere tree: a leaf is one of the link's spheres, an inner node's sphere contains its two
+/// children's.
+struct SphereNode {
+  Sphere sphere;
+  int children[2] = {-1, -1};  // node indices; -1: a leaf
+  bool leaf() const { return children[0] < 0; }
+};
+
 struct HandLink {
   std::string name;
   std::vector<Capsule> capsules;  // the collision geometry; it contains the mesh when there is one
   geometry::TriangleMesh mesh;    // what a viewer shows (link frame); empty: the capsules, tessellated
   std::vector<Sphere> spheres;    // cover the capsules (planner's proxies); made by the loader
-  Sphere bound;                   // contains all of `spheres`
+  std::vector<SphereNode> tree;   // over `spheres`, root first: far from the object one sphere stands for many
+  const Sphere& bound() const { return tree.front().sphere; }  // contains all of `spheres` (needs some)
 };
 
 enum class JointType { revolute, prismatic };

@@ -31,6 +31,63 @@ Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3
   return a + (vb * denom) * ab + (vc * denom) * ac;
 }
 
+// Where the ray c + t·u (unit u) first enters the ball of radius r around q, for t in [0, limit]; else infinity.
+double ray_ball(const Vec3& c, const Vec3& u, const Vec3& q, double r, double limit) {
+  const Vec3 m = c - q;
+  const double b = m.dot(u), k = m.squaredNorm() - r * r;
+  if (k > 0 && b > 0) return std::numeric_limits<double>::infinity();
+  const double disc = b * b - k;
+  if (disc < 0) return std::numeric_limits<double>::infinity();
+  const double t = std::max(0.0, -b - std::sqrt(disc));
+  return t <= limit ? t : std::numeric_limits<double>::infinity();
+}
+
+// Where the ray c + t·u first enters the cylinder of radius r around segment pq, between its end planes.
+double ray_cylinder(const Vec3& c, const Vec3& u, const Vec3& p, const Vec3& q, double r, double limit) {
+  const Vec3 d = q - p, m = c - p;
+  const double dd = d.squaredNorm(), md = m.dot(d), nd = u.dot(d), mn = m.dot(u);
+  const double a = dd - nd * nd, k = m.squaredNorm() - r * r, cc = dd * k - md * md, b = dd * mn - nd * md;
+  if (!(a > 1e-300)) return std::numeric_limits<double>::infinity();  // parallel: the end balls decide
+  const double disc = b * b - a * cc;
+  if (disc < 0) return std::numeric_limits<double>::infinity();
+  const double t = (-b - std::sqrt(disc)) / a;
+  if (t < 0 || t > limit) return std::numeric_limits<double>::infinity();
+  const double s = md + t * nd;
+  return s >= 0 && s <= dd ? t : std::numeric_limits<double>::infinity();
+}
+
+// The first t in [0, limit] at which the ball of radius r at c + t·u touches triangle abc: the ray against the
+// triangle grown by r (its two offset faces, the cylinders around its edges, the balls at its corners).
+double sweep_ball(const Vec3& c, const Vec3& u, double r, const Vec3& a, const Vec3& b, const Vec3& v, double limit) {
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  Vec3 n = (b - a).cross(v - a);
+  const double length = n.norm();
+  double best = kNever;
+  if (length > 0) {
+    n /= length;
+    const double height = n.dot(c - a), side = height >= 0 ? 1.0 : -1.0, closing = side * n.dot(u);
+    const double gap = side * height - r;  // of the ball from the triangle's plane
+    if (gap > 0) {
+      // Clear of the plane: the ball can only touch the triangle once it reaches the plane, on the face first
+      // when it lands inside it.
+      if (closing >= 0 || gap > -closing * limit) return kNever;
+      const double t = gap / -closing;
+      const Vec3 x = c + t * u - side * r * n;  // where the ball meets the plane
+      if ((closest_on_triangle(x, a, b, v) - x).squaredNorm() <= 1e-24 * (1 + x.squaredNorm())) return t;
+    } else if ((closest_on_triangle(c, a, b, v) - c).squaredNorm() <= r * r) {
+      return 0;
+    }
+  } else if ((closest_on_triangle(c, a, b, v) - c).squaredNorm() <= r * r) {
+    return 0;
+  }
+  const Vec3* corners[3] = {&a, &b, &v};
+  for (int e = 0; e < 3; ++e) {
+    best = std::min(best, ray_cylinder(c, u, *corners[e], *corners[(e + 1) % 3], r, std::min(best, limit)));
+    best = std::min(best, ray_ball(c, u, *corners[e], r, std::min(best, limit)));
+  }
+  return best;
+}
+
 double box_distance2(const Vec3& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).squaredNorm();
 }
@@ -152,17 +209,19 @@ bool TriangleBvh::any_within(const Vec3& p, double radius) const {
   return false;
 }
 
-std::pair<int, double> TriangleBvh::first_hit(const Vec3& origin, const Vec3& unit, double max_t) const {
+std::pair<int, double> TriangleBvh::first_hit(const Vec3& origin, const Vec3& unit, double max_t, double radius) const {
   const Vec3 inverse = unit.cwiseInverse();
-  // Slab test of a box against the ray; returns the entry distance (infinity when missed or beyond `limit`).
+  // Slab test of a box (grown by the radius) against the ray; returns the entry distance (infinity when missed
+  // or beyond `limit`).
   const auto enter = [&](const Node& node, double limit) {
     double t0 = 0, t1 = limit;
     for (int k = 0; k < 3; ++k) {
-      double a = (node.lo[k] - origin[k]) * inverse[k], b = (node.hi[k] - origin[k]) * inverse[k];
+      const double lo = node.lo[k] - radius, hi = node.hi[k] + radius;
+      double a = (lo - origin[k]) * inverse[k], b = (hi - origin[k]) * inverse[k];
       if (a > b) std::swap(a, b);
       if (!(a <= t1 && b >= t0)) {
         if (std::isnan(a) || std::isnan(b)) {  // a zero direction component on the slab's boundary plane
-          if (origin[k] < node.lo[k] || origin[k] > node.hi[k]) return std::numeric_limits<double>::infinity();
+          if (origin[k] < lo || origin[k] > hi) return std::numeric_limits<double>::infinity();
           continue;
         }
         return std::numeric_limits<double>::infinity();
@@ -185,6 +244,11 @@ std::pair<int, double> TriangleBvh::first_hit(const Vec3& origin, const Vec3& un
     if (node.count) {
       for (int k = node.first; k < node.first + node.count; ++k) {
         const Corners& tri = triangles_[k];
+        if (radius > 0) {
+          const double t = sweep_ball(origin, unit, radius, tri.a, tri.b, tri.c, best_t);
+          if (t <= best_t) best_t = t, best = order_[k];
+          continue;
+        }
         const Vec3 e1 = tri.b - tri.a, e2 = tri.c - tri.a, p = unit.cross(e2);
         const double det = e1.dot(p);
         if (det == 0) continue;  // parallel to the triangle's plane

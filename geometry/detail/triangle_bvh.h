@@ -19,8 +19,9 @@ class TriangleBvh {
   /// Whether some triangle comes strictly closer than `radius` to p.
   bool any_within(const Vec3& p, double radius) const;
   /// The first triangle the ray origin + t·unit meets with 0 < t ≤ max_t (Möller–Trumbore, edges inclusive so that
-  /// no ray slips between two triangles): its triangle (-1 if none) and t.
-  std::pair<int, double> first_hit(const Vec3& origin, const Vec3& unit, double max_t) const;
+  /// no ray slips between two triangles): its triangle (-1 if none) and t. With a radius, the first triangle the
+  /// ball of that radius moving along the ray touches, 0 ≤ t ≤ max_t (0: it touches one at the start).
+  std::pair<int, double> first_hit(const Vec3& origin, const Vec3& unit, double max_t, double radius = 0) const;
 
  private:
   struct Node {

@@ -178,7 +178,13 @@ TEST(GraspPlanner, PatienceStopsEarlyAndDeterministically) {
   for (std::size_t i = 0; i < a.grasps.size(); ++i) {
     EXPECT_EQ(a.grasps[i].quality.epsilon, b.grasps[i].quality.epsilon);
     EXPECT_LE(a.grasps[i].quality.epsilon, all.grasps[i].quality.epsilon);
-    EXPECT_GT(a.grasps[i].quality.volume, 0) << "returned grasps carry their whole hull";
+    EXPECT_EQ(a.grasps[i].quality.volume, 0) << "no whole hull unless asked";
+  }
+  options.volumes = true;
+  const grasp::PlanResult c = grasp::plan_grasps(hand, target, {}, options);
+  for (std::size_t i = 0; i < c.grasps.size(); ++i) {
+    EXPECT_EQ(c.grasps[i].quality.epsilon, a.grasps[i].quality.epsilon) << "the steered hull's epsilon is the whole hull's";
+    EXPECT_GT(c.grasps[i].quality.volume, 0);
   }
 }
 
