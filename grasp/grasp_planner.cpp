@@ -271,7 +271,7 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
     // (or an obstacle: a pinch from above stops on the table), then backs off by the standoff.
     const Posture& posture = hand.postures[candidate.posture];
     std::vector<double> values = hand.open_configuration(posture);
-    const Pose start = approach_pose(frame, frame.origin - far * frame.approach) * hand.approach.inverse();
+    const Pose start = approach_pose(frame, frame.origin - far * frame.approach) * posture.approach.inverse();
     double& travel = approach_travel[candidate.frame * postures + candidate.posture];
     if (std::isnan(travel))
       travel = approach_until_contact(hand, values, start, frame.approach, 2 * far, world).value_or(-1.0);

@@ -3,6 +3,7 @@
 #include "../common/error.h"
 #include "../io/mesh_reader.h"
 
+#include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -140,6 +141,40 @@ void place_child(const HandJoint& joint, double value, std::vector<Pose>& poses)
   poses[joint.child] = poses[joint.parent] * joint.origin * motion;
 }
 
+// The approach frame of a pre-shaped posture that comes fingertips first: at the centroid of the active fingers'
+// tips, its z normal to their plane (on the side of the hand's approach z), so that the tips stand level over the
+// object and the first of them to touch tells how far the hand came. A fingertip is the capsule end of the
+// finger's last link farthest from that link's joint.
+Pose fingertip_approach(const HandModel& hand, const Posture& posture, const std::string& file) {
+  const std::vector<Pose> poses = hand.link_poses(Pose::Identity(), hand.open_configuration(posture));
+  std::vector<Vec3> tips;
+  for (const Finger& f : hand.fingers) {
+    if (!f.active) continue;
+    const int link = f.links.back();
+    Vec3 tip = Vec3::Zero();
+    double reach = -1;
+    for (const Capsule& c : hand.links[link].capsules)
+      for (const Vec3& end : {c.a, c.b})
+        if (end.norm() > reach) reach = end.norm(), tip = end;
+    tips.push_back(poses[link] * tip);
+  }
+  if (tips.size() < 3) throw Error(file + ": posture " + posture.name + ": a fingertip approach needs three active fingers");
+  Vec3 centroid = Vec3::Zero();
+  for (const Vec3& t : tips) centroid += t;
+  centroid /= double(tips.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const Vec3& t : tips) scatter += (t - centroid) * (t - centroid).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
+  Vec3 z = solver.eigenvectors().col(0);  // the least spread: the plane's normal
+  const Vec3 palm_z = hand.approach.linear().col(2), palm_x = hand.approach.linear().col(0);
+  if (z.dot(palm_z) < 0) z = -z;
+  const Vec3 x = (palm_x - palm_x.dot(z) * z).normalized();
+  Pose frame = Pose::Identity();
+  frame.linear() << x, z.cross(x), z;
+  frame.translation() = centroid;
+  return frame;
+}
+
 HandModel parse_hand(const json& j, const fs::path& dir, double scale, const std::string& file) {
   HandModel hand;
   hand.name = j.at("name").get<std::string>();
@@ -210,6 +245,7 @@ HandModel parse_hand(const json& j, const fs::path& dir, double scale, const std
     hand.fingers.push_back(finger);
   }
 
+  if (j.contains("approach")) hand.approach = pose(j["approach"], scale, file + ": approach");
   for (const json& p : j.value("postures", json::array())) {
     Posture posture;
     posture.name = p.value("name", "posture " + std::to_string(hand.postures.size()));
@@ -218,11 +254,14 @@ HandModel parse_hand(const json& j, const fs::path& dir, double scale, const std
         joint_values(p.value("multipliers", json::object()), hand, file + ": posture " + posture.name);
     for (const auto& [k, m] : posture.multipliers)
       if (hand.joints[k].mimic < 0) throw Error(file + ": posture " + posture.name + " sets the ratio of a joint that mimics none");
+    posture.approach = hand.approach;
+    if (p.contains("approach")) {
+      if (p["approach"] == "fingertips") posture.approach = fingertip_approach(hand, posture, file);
+      else posture.approach = pose(p["approach"], scale, file + ": posture " + posture.name + " approach");
+    }
     hand.postures.push_back(posture);
   }
-  if (hand.postures.empty()) hand.postures.push_back({"default", {}, {}});
-
-  if (j.contains("approach")) hand.approach = pose(j["approach"], scale, file + ": approach");
+  if (hand.postures.empty()) hand.postures.push_back({"default", {}, {}, hand.approach});
   for (const json& s : j.value("standoffs", json::array({0.01}))) hand.standoffs.push_back(scale * s.get<double>());
   if (j.contains("sampling")) {
     const json& sampling = j["sampling"];

@@ -66,11 +66,13 @@ struct Finger {
   bool breakaway = false;   // once an inner link is stopped the tip link keeps closing (Barrett)
 };
 
-/// Fixed joint values and coupling ratios of one try (a Barrett spread, a human τ).
+/// Fixed joint values and coupling ratios of one try (a Barrett spread, a human τ), and where it approaches from: a
+/// pre-shaped pinch comes fingertips first, so its approach frame sits between the fingertips.
 struct Posture {
   std::string name;
-  std::vector<std::pair<int, double>> values;       // joint index, value
+  std::vector<std::pair<int, double>> values;       // joint index, value (a finger's drive: where it starts)
   std::vector<std::pair<int, double>> multipliers;  // joint index, mimic multiplier
+  Pose approach = Pose::Identity();                 // in the palm frame; the hand's unless the posture has its own
 };
 
 enum class ContactModel {
@@ -97,7 +99,7 @@ struct HandModel {
   std::vector<double> standoffs;  // palm face to object along the approach (closing_fingers)
   int rotations = 8;                // grasp frames about each approach axis (the planner's default)
   std::vector<double> displacements{-0.25, 0.25};  // frame offsets along the axes, fractions of the extent
-  std::size_t patience = 300;  // the planner's default stop (PlannerOptions::patience); 0: every candidate
+  std::size_t patience = 40;  // the planner's default stop (PlannerOptions::patience); 0: every candidate
   Gripper3Geometry gripper3;
 
   int link_index(const std::string& name) const;  // -1 if absent
