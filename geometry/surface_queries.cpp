@@ -75,6 +75,8 @@ bool SurfaceQueries::closed() const {
   return impl_->closed;
 }
 const TriangleMesh& SurfaceQueries::mesh() const { return impl_->mesh; }
+const BoundingBox& SurfaceQueries::bounds() const { return impl_->box; }
+
 const Vec3& SurfaceQueries::normal(int t) const { return impl_->normals[t]; }
 
 std::optional<RayHit> SurfaceQueries::first_hit(const Vec3& origin, const Vec3& direction, double max_t) const {

@@ -34,6 +34,7 @@ class SurfaceQueries {
   SurfaceQueries& operator=(SurfaceQueries&&) noexcept;
 
   const TriangleMesh& mesh() const;
+  const BoundingBox& bounds() const;  // of the vertices the triangles use
   /// Whether every edge has two triangles: only then do inside and outside mean anything (builds CGAL's
   /// structures, like contains()).
   bool closed() const;

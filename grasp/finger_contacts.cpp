@@ -360,8 +360,12 @@ std::optional<Gripper3Placement> place_gripper3(const HandModel& hand, const geo
                                                 const Vec3& origin, const Vec3& approach, const Vec3& closing) {
   const Gripper3Geometry& g = hand.gripper3;
   const Vec3 d = closing.normalized(), a = approach.normalized();
-  const auto p1 = object.first_hit(origin, d, std::numeric_limits<double>::infinity());
-  if (!p1 || p1->normal.dot(d) <= 0) return std::nullopt;  // the ray must leave the object at P1
+  // P1: where the line leaves the object for the last time, found from outside: the only exit for a frame inside
+  // a solid, the outer wall for one in a cup's hollow.
+  const geometry::BoundingBox& box = object.bounds();
+  const double far = (box.max - box.min).norm() + (origin - 0.5 * (box.min + box.max)).norm() + 1.0;
+  const auto p1 = object.first_hit(origin + far * d, -d, far);
+  if (!p1 || p1->normal.dot(d) <= 0) return std::nullopt;
 
   // P2: walk the circle chord by chord, from just outside P1's tangent plane into the object (P1 − s·d), then
   // from there back out towards P1 + s·d: on a convex patch the first chord across the tangent meets the surface.
@@ -401,19 +405,23 @@ std::optional<Gripper3Placement> place_gripper3(const HandModel& hand, const geo
   if (x.cross(y).dot(a) < 0) y = -y;
   const Vec3 z = x.cross(y);
   const Vec3 middle = 0.5 * (p1->point + *p2);
-  // P3: the far side seen from outside, where the single fingertip closing along −x first touches.
-  const double far = g.max_opening + g.tip_radius;
-  const auto p3 = object.first_hit(middle + far * x, -x, far);
-  if (!p3 || p3->normal.dot(x) <= 0) return std::nullopt;
-  const double opening = (p3->point - middle).dot(x);
-  if (opening < g.min_opening || opening > g.max_opening) return std::nullopt;
   if (p1->normal.dot(x) >= 0 || n2.dot(x) >= 0) return std::nullopt;
-  // The closing motion: nothing between a fingertip's open position and its contact.
-  const double travel = 0.5 * (g.max_opening - opening) + g.tip_radius;
-  const double lift = 1e-7 * (1 + far);
-  if (object.first_hit(p1->point - lift * x, -x, travel) || object.first_hit(*p2 - lift * x, -x, travel) ||
-      object.first_hit(p3->point + lift * x, x, travel))
-    return std::nullopt;
+  // P3, across from the middle of P1P2 where the single fingertip closing along −x touches: where the material
+  // under P1 ends (a handle, a wall thick enough), or else the far side within the gripper's reach (a cup's body).
+  const double reach = g.max_opening + g.tip_radius, lift = 1e-7 * (1 + reach);
+  const auto fits = [&](const std::optional<geometry::RayHit>& hit) {
+    if (!hit || hit->normal.dot(x) <= 0) return false;
+    const double opening = (hit->point - middle).dot(x);
+    if (opening < g.min_opening || opening > g.max_opening) return false;
+    // The closing motion: nothing between a fingertip's pre-grasp position and its contact.
+    const double travel = std::min(0.5 * (g.max_opening - opening), g.pregrasp_margin) + g.tip_radius;
+    return !object.first_hit(p1->point - lift * x, -x, travel) && !object.first_hit(*p2 - lift * x, -x, travel) &&
+           !object.first_hit(hit->point + lift * x, x, travel);
+  };
+  auto p3 = object.first_hit(middle, x, reach);
+  if (!fits(p3)) p3 = object.first_hit(middle + reach * x, -x, reach);
+  if (!fits(p3)) return std::nullopt;
+  const double opening = (p3->point - middle).dot(x);
 
   Gripper3Placement placement;
   const double half = 0.5 * opening + g.tip_radius;  // tip centre from the hand's centre plane

@@ -278,6 +278,7 @@ HandModel parse_hand(const json& j, const fs::path& dir, double scale, const std
     geometry.min_opening = scale * g.value("min_opening", geometry.min_opening);
     geometry.max_opening = scale * g.value("max_opening", geometry.max_opening);
     geometry.finger_length = scale * g.value("finger_length", geometry.finger_length);
+    geometry.pregrasp_margin = scale * g.value("pregrasp_margin", geometry.pregrasp_margin);
   }
   if (hand.contact_model == ContactModel::closing_fingers && hand.fingers.empty())
     throw Error(file + ": a closing_fingers hand needs fingers");

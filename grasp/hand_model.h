@@ -85,6 +85,7 @@ struct Gripper3Geometry {
   double tip_radius = 0.0042;
   double min_opening = 0.01005, max_opening = 0.075007;  // between opposing fingertip surfaces
   double finger_length = 0.05;  // from the palm face to the fingertip centres
+  double pregrasp_margin = 0.01;  // how much wider than the object the fingertips open (each side) before closing
 };
 
 struct HandModel {
