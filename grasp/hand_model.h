@@ -25,8 +25,8 @@ struct Sphere {
   double radius = 0;
 };
 
-/// A node of a link's sphere tree: a leaf is one of the link's spheres, an inner node's sphere contains its two
-/// children's.
+/// A node of a link's sphere tree: a leaf is one of the link's spheres, an inner node's sphere contains every leaf
+/// below it.
 struct SphereNode {
   Sphere sphere;
   int children[2] = {-1, -1};  // node indices; -1: a leaf

@@ -57,6 +57,39 @@ TEST(SurfaceQueries, RaysHitWhereTheyMust) {
   }
 }
 
+// A ball cast at a unit cube touches a face, an edge and a corner where the distances say; one that passes by or
+// starts touching says so; and on a sphere mesh the cast agrees with stepping along the ray.
+TEST(SurfaceQueries, SphereCastsTouchFacesEdgesAndCorners) {
+  const geometry::SurfaceQueries cube(testing::box(1, 1, 1));
+  const Vec3 down(0, 0, -1);
+  EXPECT_NEAR(*cube.sphere_cast(Vec3(0.5, 0.5, 2), 0.1, down, 5), 0.9, 1e-12);                                // face
+  EXPECT_NEAR(*cube.sphere_cast(Vec3(1.05, 0.5, 2), 0.1, down, 5), 1 - std::sqrt(0.01 - 0.0025), 1e-12);     // edge
+  EXPECT_NEAR(*cube.sphere_cast(Vec3(1.05, 1.05, 2), 0.1, down, 5), 1 - std::sqrt(0.01 - 0.005), 1e-12);     // corner
+  EXPECT_NEAR(*cube.sphere_cast(Vec3(0.5, 0.5, 2), 0.1, Vec3(0, 0, -2), 5), 0.9, 1e-12) << "any length of direction";
+  EXPECT_FALSE(cube.sphere_cast(Vec3(1.2, 0.5, 2), 0.1, down, 5));   // passes by
+  EXPECT_FALSE(cube.sphere_cast(Vec3(0.5, 0.5, 2), 0.1, down, 0.8));  // too short
+  EXPECT_EQ(*cube.sphere_cast(Vec3(0.5, 0.5, 1.05), 0.1, down, 5), 0.0);  // touching already
+  EXPECT_FALSE(cube.sphere_cast(Vec3(0.5, 0.5, 2), 0.1, Vec3::Zero(), 5));
+
+  const geometry::SurfaceQueries ball(testing::uv_sphere(0.3, 16, 24));
+  std::mt19937 random(5);
+  std::normal_distribution<double> g;
+  int hits = 0;
+  for (int i = 0; i < 200; ++i) {
+    const Vec3 u = Vec3(g(random), g(random), g(random)).normalized();
+    const Vec3 c = 0.25 * Vec3(g(random), g(random), g(random)) - 1.5 * u;
+    const double r = 0.02 + 0.05 * std::abs(g(random));
+    const auto t = ball.sphere_cast(c, r, u, 3.0);
+    const double end = t ? *t : 3.0;
+    if (t) {
+      ++hits;
+      EXPECT_NEAR(ball.closest(c + *t * u).distance, r, 1e-9);
+    }
+    for (double s = 0; s < end; s += 0.001) ASSERT_GT(ball.closest(c + s * u).distance, r - 1e-12) << i << " " << s;
+  }
+  EXPECT_GT(hits, 50);
+}
+
 TEST(SurfaceQueries, SphereDistancesAndInsideTests) {
   const geometry::SurfaceQueries sphere(testing::uv_sphere(1.0, 64, 128));
   EXPECT_TRUE(sphere.closed());

@@ -69,6 +69,55 @@ TEST(HandModel, BarrettCouplingAndScale) {
   for (std::size_t l = 0; l < a.size(); ++l) EXPECT_NEAR((2 * a[l].translation() - b[l].translation()).norm(), 0, 1e-12);
 }
 
+// A link's sphere tree: its leaves are the link's spheres, and each node's sphere contains every leaf below it
+// (what lets a node stand for its leaves while it is far).
+TEST(HandModel, SphereTreesContainTheirLeaves) {
+  for (const std::string& name : grasp::shipped_hands())
+    for (const grasp::HandLink& link : grasp::load_hand(name).links) {
+      std::size_t leaves = 0;
+      for (const grasp::SphereNode& node : link.tree) {
+        if (node.leaf()) {
+          ++leaves;
+          continue;
+        }
+        std::vector<int> below(std::begin(node.children), std::end(node.children));
+        while (!below.empty()) {
+          const grasp::SphereNode& n = link.tree[below.back()];
+          below.pop_back();
+          if (!n.leaf()) {
+            below.insert(below.end(), std::begin(n.children), std::end(n.children));
+            continue;
+          }
+          EXPECT_LE((n.sphere.center - node.sphere.center).norm() + n.sphere.radius, node.sphere.radius + 1e-12)
+              << name << " " << link.name;
+        }
+      }
+      EXPECT_EQ(leaves, link.spheres.size()) << name << " " << link.name;
+    }
+}
+
+// A posture that comes fingertips first has its approach frame level with the three active fingertips.
+TEST(HandModel, FingertipApproachIsLevelWithTheTips) {
+  for (const char* name : {"barrett", "human"}) {
+    const HandModel hand = grasp::load_hand(name);
+    int pinches = 0;
+    for (const grasp::Posture& posture : hand.postures) {
+      if (posture.name.rfind("pinch", 0) != 0) continue;
+      ++pinches;
+      const auto poses = hand.link_poses(grasp::Pose::Identity(), hand.open_configuration(posture));
+      for (const grasp::Finger& f : hand.fingers) {
+        if (!f.active) continue;
+        const grasp::HandLink& tip = hand.links[f.links.back()];
+        Vec3 end = tip.capsules.back().a.norm() > tip.capsules.back().b.norm() ? tip.capsules.back().a : tip.capsules.back().b;
+        const Vec3 local = posture.approach.inverse() * (poses[f.links.back()] * end);
+        EXPECT_NEAR(local.z(), 0, 1e-9) << name << " " << posture.name << " " << f.name;
+        EXPECT_GT(posture.approach.linear().col(2).dot(hand.approach.linear().col(2)), 0.5) << "z still points away from the palm";
+      }
+    }
+    EXPECT_GE(pinches, 2) << name;
+  }
+}
+
 TEST(HandModel, BadDescriptionsAreClearErrors) {
   EXPECT_THROW(grasp::load_hand("no_such_hand"), Error);
   const std::string dir = testing::temp_dir("hand_errors");
@@ -103,14 +152,45 @@ Planned plan_on(const geometry::SurfaceQueries& object, const HandModel& hand, c
   return {grasp::plan_grasps(hand, target, obstacles, options), options.wrench};
 }
 
-// A bottle-sized cylinder standing on a table, for every hand: force-closure grasps whose contacts lie on the
-// surface, whose ε a fresh evaluation reproduces, and whose posed spheres enter neither the object beyond the
-// tolerance nor the table.
+// Every returned grasp checked independently of the planner's filters: force closure, ranked best first, contacts
+// on the surface with unit normals, ε reproduced by a fresh evaluation, joints within their limits, and no posed
+// sphere in the object beyond the tolerance or below the table top (z = 0) when there is a table.
+void expect_valid_grasps(const geometry::SurfaceQueries& object, const HandModel& hand, const Planned& planned,
+                         bool table) {
+  const std::string& name = hand.name;
+  double previous = 1e9;
+  for (const grasp::PlannedGrasp& g : planned.result.grasps) {
+    EXPECT_TRUE(g.quality.force_closure) << name;
+    EXPECT_LE(g.quality.epsilon, previous) << name << ": ranked best first";
+    previous = g.quality.epsilon;
+    std::vector<grasp::Contact> contacts;
+    for (const grasp::FingerContact& c : g.contacts) {
+      EXPECT_LE(object.closest(c.contact.position).distance, 1e-9) << name;
+      EXPECT_NEAR(c.contact.normal.norm(), 1.0, 1e-9);
+      contacts.push_back(c.contact);
+    }
+    EXPECT_NEAR(grasp::grasp_quality(contacts, planned.wrench).epsilon, g.quality.epsilon, 1e-12) << name;
+    for (std::size_t k = 0; k < hand.joints.size(); ++k) {
+      EXPECT_GE(g.joints[k], hand.joints[k].lower - 1e-9) << name << " " << hand.joints[k].name;
+      EXPECT_LE(g.joints[k], hand.joints[k].upper + 1e-9) << name << " " << hand.joints[k].name;
+    }
+    for (const grasp::Sphere& s : grasp::posed_spheres(hand, hand.link_poses(g.hand_pose, g.joints))) {
+      EXPECT_GE(object.closest(s.center).distance - s.radius, -1e-3 - 1e-9) << name;
+      EXPECT_FALSE(object.contains(s.center)) << name;
+      if (table) EXPECT_GE(s.center.z() - s.radius, -1e-9) << name << ": below the table top";
+    }
+  }
+}
+
+geometry::TriangleMesh table_top() {
+  return testing::translated(testing::box(0.8, 0.8, 0.02), Vec3(-0.4, -0.4, -0.02));
+}
+
+// A bottle-sized cylinder standing on a table, for every hand.
 TEST(GraspPlanner, EveryHandGraspsACylinderOnATable) {
   const geometry::TriangleMesh cylinder = testing::cylinder(0.03, 0.16, 48);
   const geometry::SurfaceQueries object(cylinder);
-  const geometry::TriangleMesh table_mesh = testing::translated(testing::box(0.8, 0.8, 0.02), Vec3(-0.4, -0.4, -0.02));
-  const geometry::SurfaceQueries table(table_mesh);
+  const geometry::SurfaceQueries table(table_top());
   grasp::Obstacles obstacles;
   obstacles.meshes.push_back(&table);
   for (const std::string& name : grasp::shipped_hands()) {
@@ -118,29 +198,82 @@ TEST(GraspPlanner, EveryHandGraspsACylinderOnATable) {
     const Planned planned = plan_on(object, hand, obstacles);
     ASSERT_FALSE(planned.result.grasps.empty()) << name;
     EXPECT_GT(planned.result.statistics.candidates, planned.result.grasps.size());
-    double previous = 1e9;
-    for (const grasp::PlannedGrasp& g : planned.result.grasps) {
-      EXPECT_TRUE(g.quality.force_closure) << name;
-      EXPECT_LE(g.quality.epsilon, previous) << name << ": ranked best first";
-      previous = g.quality.epsilon;
-      std::vector<grasp::Contact> contacts;
-      for (const grasp::FingerContact& c : g.contacts) {
-        EXPECT_LE(object.closest(c.contact.position).distance, 1e-9) << name;
-        EXPECT_NEAR(c.contact.normal.norm(), 1.0, 1e-9);
-        contacts.push_back(c.contact);
-      }
-      EXPECT_NEAR(grasp::grasp_quality(contacts, planned.wrench).epsilon, g.quality.epsilon, 1e-12) << name;
-      for (std::size_t k = 0; k < hand.joints.size(); ++k) {
-        EXPECT_GE(g.joints[k], hand.joints[k].lower - 1e-9) << name << " " << hand.joints[k].name;
-        EXPECT_LE(g.joints[k], hand.joints[k].upper + 1e-9) << name << " " << hand.joints[k].name;
-      }
-      for (const grasp::Sphere& s : grasp::posed_spheres(hand, hand.link_poses(g.hand_pose, g.joints))) {
-        EXPECT_GE(object.closest(s.center).distance - s.radius, -1e-3 - 1e-9) << name;
-        EXPECT_FALSE(object.contains(s.center)) << name;
-        EXPECT_GE(s.center.z() - s.radius, -1e-9) << name << ": below the table top";
-      }
-    }
+    expect_valid_grasps(object, hand, planned, true);
   }
+}
+
+// A rod 3 cm thick lying on the table (a screwdriver's handle, the hammer's): the palm cannot reach round it, the
+// articulated hands pinch it with pre-flexed fingertips that came down to the table.
+TEST(GraspPlanner, PinchesPickALyingRodOffATable) {
+  geometry::TriangleMesh rod = testing::cylinder(0.015, 0.2, 48);
+  for (Vec3& v : rod.vertices) v = Vec3(v.z() - 0.1, v.y(), 0.015 - v.x());  // turned onto x, resting on z = 0
+  const geometry::SurfaceQueries object(rod);
+  const geometry::SurfaceQueries table(table_top());
+  grasp::Obstacles obstacles;
+  obstacles.meshes.push_back(&table);
+  for (const char* name : {"barrett", "human"}) {
+    const HandModel hand = grasp::load_hand(name);
+    const grasp::GraspTarget target = grasp::GraspTarget::of(object);
+    grasp::PlannerOptions options;
+    options.count = 3;
+    options.wrench = grasp::default_wrench_options(object.mesh(), target.center_of_mass);
+    const Planned planned{grasp::plan_grasps(hand, target, obstacles, options), options.wrench};
+    ASSERT_FALSE(planned.result.grasps.empty()) << name;
+    for (const grasp::PlannedGrasp& g : planned.result.grasps)
+      EXPECT_EQ(g.posture.rfind("pinch", 0), 0u) << name << ": " << g.posture;
+    expect_valid_grasps(object, hand, planned, true);
+  }
+}
+
+// A glass: its centre of mass lies in the hollow, yet the gripper takes it across the body (P1 on the outer wall).
+TEST(GraspPlanner, Gripper3TakesAGlassAcrossItsBody) {
+  const geometry::SurfaceQueries object(testing::glass(48, 8));
+  const HandModel hand = grasp::load_hand("gripper3");
+  const Planned planned = plan_on(object, hand, {});
+  ASSERT_FALSE(planned.result.grasps.empty());
+  expect_valid_grasps(object, hand, planned, false);
+  for (const grasp::PlannedGrasp& g : planned.result.grasps)
+    for (const grasp::FingerContact& c : g.contacts) {
+      const Vec3 radial(c.contact.position.x(), c.contact.position.y(), 0);
+      EXPECT_GT(c.contact.normal.dot(radial), 0) << "on the outer wall";
+    }
+}
+
+// The open hand comes from afar until a link touches: it stops where some sphere touches the box (within the
+// overshoot allowance of a quarter of the tolerance) and nothing is in the box a millimetre before; an obstacle
+// above the box (a shelf) stops it first, exactly.
+TEST(GraspPlanner, TheHandApproachesUntilItTouches) {
+  const HandModel hand = grasp::load_hand("barrett");
+  const geometry::SurfaceQueries box(testing::translated(testing::box(0.06, 0.06, 0.1), Vec3(-0.03, -0.03, 0)));
+  const std::vector<double> open = hand.open_configuration(hand.postures.front());
+  grasp::Pose start = grasp::Pose::Identity();
+  start.linear() = Eigen::AngleAxisd(M_PI, Vec3::UnitX()).toRotationMatrix();  // palm facing down
+  start.translation() = Vec3(0, 0, 1.0);
+  const auto gaps = [&](double t, const grasp::CollisionWorld& world) {
+    grasp::Pose at = start;
+    at.translation() += Vec3(0, 0, -t);
+    double object = 1e9, obstacle = 1e9;
+    for (const grasp::Sphere& s : grasp::posed_spheres(hand, hand.link_poses(at, open))) {
+      object = std::min(object, world.object->closest(s.center).distance - s.radius);
+      obstacle = std::min(obstacle, world.obstacle_gap(s));
+    }
+    return std::make_pair(object, obstacle);
+  };
+  grasp::CollisionWorld world;
+  world.object = &box;
+  const auto t = grasp::approach_until_contact(hand, open, start, Vec3(0, 0, -1), 2.0, world);
+  ASSERT_TRUE(t);
+  EXPECT_LE(gaps(*t, world).first, 1e-6);
+  EXPECT_GE(gaps(*t, world).first, -0.25 * world.object_tolerance - 1e-9);
+  EXPECT_GT(gaps(*t - 1e-3, world).first, 0);
+  EXPECT_FALSE(grasp::approach_until_contact(hand, open, start, Vec3(1, 0, 0), 2.0, world)) << "passes by";
+
+  const geometry::SurfaceQueries shelf(testing::translated(testing::box(0.5, 0.5, 0.01), Vec3(-0.25, -0.25, 0.3)));
+  world.obstacles.meshes.push_back(&shelf);
+  const auto stopped = grasp::approach_until_contact(hand, open, start, Vec3(0, 0, -1), 2.0, world);
+  ASSERT_TRUE(stopped);
+  EXPECT_LT(*stopped, *t);
+  EXPECT_NEAR(gaps(*stopped, world).second, 0, 1e-9);
 }
 
 TEST(GraspPlanner, DeterministicForASeed) {
