@@ -73,8 +73,8 @@ void add_plan_command(CLI::App& app) {
   command->add_option("--count", options->count, "grasps to report, best first")->capture_default_str()->check(CLI::Range(1, 1000000));
   command->add_option("--max-candidates", options->max_candidates, "stop after this many candidates (0: all)");
   command->add_option("--patience", options->patience,
-                      "stop once the best --count grasps have not changed over this many candidates (default: the "
-                      "hand's, 300; gripper3 evaluates all)");
+                      "stop once the best grasp has not improved over this many candidates (default: the hand's, 40; "
+                      "gripper3 evaluates all)");
   command->add_flag("--exhaustive", options->exhaustive, "evaluate every candidate of the sampling (no --patience)");
   command->add_flag("--volume", options->volumes, "also report each grasp's wrench-hull volume (the whole 6D hull)");
   command->add_option("--scene", options->scene, "write the object, environment and posed hands (.obj, .glb, .ply)");

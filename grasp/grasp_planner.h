@@ -36,9 +36,9 @@ struct PlannerOptions {
   int rotations = 0;                  // about each approach axis; 0: the hand's sampling
   std::vector<double> displacements;  // fractions of the extent along each axis; empty: the hand's sampling
   std::size_t max_candidates = 0;     // 0: every candidate the sampling makes
-  /// Stop once the best `count` have not changed over this many candidates (0: evaluate every candidate;
-  /// unset: the hand's sampling.patience). Candidates are visited in a seeded random order, so a stopped plan
-  /// has sampled the whole grid evenly.
+  /// Stop once the best grasp has not improved over this many candidates (0: evaluate every candidate; unset:
+  /// the hand's sampling.patience). Candidates are visited in a seeded random order, the neighbours of each grasp
+  /// that enters the best `count` first, so a stopped plan has sampled the whole grid and climbed from its best.
   std::optional<std::size_t> patience;
   WrenchSpaceOptions wrench;          // centre and torque scale of the object held
   /// Also build the whole hull of each returned grasp for its volume (ε needs only the part around the origin;
