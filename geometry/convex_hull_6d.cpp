@@ -139,7 +139,12 @@ struct ConvexHull6::Impl {
     for (int v : f.v) bound = std::min(bound, u.dot(points[v]));
     return bound;
   }
-  bool complete = true;  // false when compute_around_origin stopped early
+  bool complete = true;  // false when compute_around_origin stopped early; then its answer:
+  struct Decided {
+    bool inside = false;  // the origin strictly inside
+    double depth = 0;     // the nearest facet's distance, as origin_depth takes it
+    int facet = -1;       // the nearest facet
+  } decided;
   // A facet on the given vertices, oriented so that the interior point is below it.
   int add_facet(const std::array<int, 6>& v) {
     Facet f;
@@ -344,6 +349,7 @@ void ConvexHull6::Impl::expand_towards_origin() {
       // some other live facet that the rounded distances put farther (then finish the hull, to be safe).
       if (above[e.facet] || origin_above == 0) {
         complete = false;
+        decided = {!above[e.facet], e.key, e.facet};
         return;
       }
       break;
@@ -440,6 +446,7 @@ std::size_t ConvexHull6::facet_count() const { return impl_->alive.size(); }
 
 bool ConvexHull6::contains_origin_strictly() const {
   if (impl_->status != HullStatus::full) return false;
+  if (!impl_->complete) return impl_->decided.inside;
   const Point6 origin = Point6::Zero();
   for (int f : impl_->alive)
     if (impl_->side(impl_->facets[f], origin) >= 0) return false;
@@ -447,6 +454,10 @@ bool ConvexHull6::contains_origin_strictly() const {
 }
 
 Point6 ConvexHull6::nearest_facet_direction() const {
+  if (!impl_->complete) {
+    const Facet& f = impl_->facets[impl_->decided.facet];
+    return (f.sign * f.plane.normal).normalized();
+  }
   Point6 best = Point6::Zero();
   double depth = std::numeric_limits<double>::infinity();
   for (int index : impl_->alive) {
@@ -460,6 +471,7 @@ Point6 ConvexHull6::nearest_facet_direction() const {
 
 double ConvexHull6::origin_depth() const {
   if (!contains_origin_strictly()) return 0.0;
+  if (!impl_->complete) return impl_->decided.depth;  // the steered hull stopped at the nearest facet
   double depth = std::numeric_limits<double>::infinity();
   std::vector<int> slivers;
   for (int index : impl_->alive) {
