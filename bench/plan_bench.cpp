@@ -1,7 +1,7 @@
 // Grasp planning on a 16k-triangle scan (the bleach bottle) on a table: candidates per second for each hand
-// (Algorithm 1 with every filter, every candidate of the sampling; the queries' structures built once), one
-// finger's contact solve, and, as the baseline in the same process, one closest-point query and one 3-contact
-// hull (the two operations a candidate is made of).
+// (Algorithm 1 with every filter, every candidate of the sampling; the queries' structures built once), the
+// paper's two objects with the Barrett hand, the hand's approach and one finger's contact solve, and, as the
+// baseline in the same process, one closest-point query and one 3-contact hull (what a candidate is made of).
 #include <graspkit/geometry/surface_queries.h>
 #include <graspkit/grasp/grasp_planner.h>
 #include <graspkit/io/mesh_reader.h>
@@ -59,6 +59,43 @@ void BM_PlanCandidates(benchmark::State& state, const char* hand_name) {
 BENCHMARK_CAPTURE(BM_PlanCandidates, gripper3, "gripper3")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PlanCandidates, barrett, "barrett")->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(BM_PlanCandidates, human, "human")->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// The paper's objects (Table I) planned with the Barrett hand and the planner's defaults, as `graspkit plan` does:
+// the 80-facet bottle (paper: 42.86 s on a 500 MHz SunBlade; target 10 ms) and a glass of 2688 facets (paper's
+// 2750: 301.2 s; target 50 ms).
+void BM_PaperObject(benchmark::State& state, bool glass) {
+  const geometry::SurfaceQueries object(glass ? testing::glass(48, 14) : testing::paper_bottle());
+  const grasp::GraspTarget target = grasp::GraspTarget::of(object);
+  const grasp::HandModel hand = grasp::load_hand("barrett");
+  grasp::PlannerOptions options;
+  options.wrench = grasp::default_wrench_options(object.mesh(), target.center_of_mass);
+  std::size_t candidates = 0;
+  for (auto _ : state) {
+    const grasp::PlanResult r = grasp::plan_grasps(hand, target, {}, options);
+    candidates += r.statistics.candidates;
+    benchmark::DoNotOptimize(r.grasps.data());
+  }
+  state.counters["candidates"] = double(candidates) / double(state.iterations());
+}
+BENCHMARK_CAPTURE(BM_PaperObject, bottle80, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PaperObject, glass2688, true)->Unit(benchmark::kMillisecond);
+
+// The open Barrett hand coming down onto the bleach bottle until a link touches.
+void BM_ApproachUntilContact(benchmark::State& state) {
+  const grasp::HandModel hand = grasp::load_hand("barrett");
+  const auto& t = scene().target;
+  const Vec3 a = t.frame.axes.col(1);
+  grasp::Pose start = grasp::Pose::Identity();
+  start.linear() << t.frame.axes.col(0), a.cross(t.frame.axes.col(0)), a;
+  start.translation() = t.center_of_mass - 1.0 * a;
+  start = start * hand.approach.inverse();
+  grasp::CollisionWorld world;
+  world.object = &scene().object;
+  world.obstacles = scene().obstacles;
+  const std::vector<double> open = hand.open_configuration(hand.postures.front());
+  for (auto _ : state) benchmark::DoNotOptimize(grasp::approach_until_contact(hand, open, start, a, 2.0, world));
+}
+BENCHMARK(BM_ApproachUntilContact)->Unit(benchmark::kMicrosecond);
 
 // One Barrett finger closing onto the bottle from a palm 2 cm off its side.
 void BM_CloseFinger(benchmark::State& state) {
