@@ -44,7 +44,7 @@ ClosingResult close_finger(const HandModel& hand, const Posture& posture, int fi
 
 /// How far the whole hand, its joints at `values`, can move from `start` along `direction` (up to `travel`) before
 /// a link touches the object or an obstacle (the approach of a real hand: no link passes through anything on the
-/// way). Empty when nothing is touched on the way, or the hand starts in collision.
+/// way). Empty when the hand would pass the object by, or starts in it.
 std::optional<double> approach_until_contact(const HandModel& hand, const std::vector<double>& values, const Pose& start,
                                              const Vec3& direction, double travel, const CollisionWorld& world);
 
