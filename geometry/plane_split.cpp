@@ -169,7 +169,7 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
 
   SplitResult result;
   result.cut_vertices = crossings.size();
-  SideBuilder below{result.below}, above{result.above};
+  SideBuilder below{result.below, 0, 0, {}}, above{result.above, 0, 0, {}};
   auto builder = [&](int side_sign) -> SideBuilder& { return side_sign < 0 ? below : above; };
 
   // Vertex numbering: `local[v]` is v's index on its own side, or, for a vertex on the plane, its rank among

@@ -60,7 +60,9 @@ TEST_P(BothModes, RandomCloudsMatchQhull) {
     const auto reference = qhull_epsilon(points);
     EXPECT_NEAR(hull.volume(), reference.volume, 1e-9 * reference.volume);
     EXPECT_EQ(hull.contains_origin_strictly(), reference.status == "ok");
-    if (reference.status == "ok") EXPECT_NEAR(hull.origin_depth(), reference.epsilon, 1e-9 * reference.epsilon);
+    if (reference.status == "ok") {
+      EXPECT_NEAR(hull.origin_depth(), reference.epsilon, 1e-9 * reference.epsilon);
+    }
   }
 }
 
@@ -83,7 +85,9 @@ TEST(ConvexHull6, AroundTheOriginDecidesAsTheWholeHull) {
       ++inside;
       EXPECT_NEAR(hull.origin_depth(), reference.epsilon, 1e-9 * reference.epsilon) << trial;
     }
-    if (!hull.complete()) EXPECT_THROW(hull.volume(), Error);
+    if (!hull.complete()) {
+      EXPECT_THROW(hull.volume(), Error);
+    }
   }
   EXPECT_GT(early, 40) << "it should stop early on most clouds";
   EXPECT_GT(inside, 20);

@@ -177,7 +177,9 @@ void expect_valid_grasps(const geometry::SurfaceQueries& object, const HandModel
     for (const grasp::Sphere& s : grasp::posed_spheres(hand, hand.link_poses(g.hand_pose, g.joints))) {
       EXPECT_GE(object.closest(s.center).distance - s.radius, -1e-3 - 1e-9) << name;
       EXPECT_FALSE(object.contains(s.center)) << name;
-      if (table) EXPECT_GE(s.center.z() - s.radius, -1e-9) << name << ": below the table top";
+      if (table) {
+        EXPECT_GE(s.center.z() - s.radius, -1e-9) << name << ": below the table top";
+      }
     }
   }
 }
