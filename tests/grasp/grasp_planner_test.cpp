@@ -133,6 +133,19 @@ TEST(HandModel, BadDescriptionsAreClearErrors) {
   std::ofstream(file) << "not json";
   EXPECT_THROW(grasp::load_hand(file), Error);
   EXPECT_THROW(grasp::load_hand("barrett", -1.0), Error);
+  // A fingertip approach needs three active fingertips to be level with.
+  std::ofstream(file) << R"({"name": "two", "links": [{"name": "palm", "capsules": [[0, 0, 0, 0.05, 0, 0, 0.01]]},
+    {"name": "a", "capsules": [[0, 0, 0, 0.04, 0, 0, 0.008]]}, {"name": "b", "capsules": [[0, 0, 0, 0.04, 0, 0, 0.008]]}],
+    "joints": [{"name": "ja", "parent": "palm", "child": "a", "xyz": [0, 0.02, 0], "lower": 0, "upper": 1.5},
+               {"name": "jb", "parent": "palm", "child": "b", "xyz": [0, -0.02, 0], "lower": 0, "upper": 1.5}],
+    "fingers": [{"name": "a", "joint": "ja"}, {"name": "b", "joint": "jb"}],
+    "postures": [{"name": "pinch", "values": {"ja": 0.5, "jb": 0.5}, "approach": "fingertips"}]})";
+  try {
+    grasp::load_hand(file);
+    FAIL() << "accepted a fingertip approach of two fingers";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("three active fingers"), std::string::npos) << e.what();
+  }
 }
 
 struct Planned {
