@@ -104,6 +104,12 @@ std::optional<double> SurfaceQueries::sphere_cast(const Vec3& center, double rad
 
 ClosestPoint SurfaceQueries::closest(const Vec3& p, int hint) const { return impl_->bvh.closest(p, hint); }
 
+double SurfaceQueries::clearance_bound(const Vec3& center, double radius, double slack, int& hint) const {
+  const auto [bound, triangle] = impl_->bvh.clearance_bound(center, radius, slack, hint);
+  if (triangle >= 0) hint = triangle;
+  return bound;
+}
+
 bool SurfaceQueries::intersects_ball(const Vec3& center, double radius) const {
   return impl_->bvh.any_within(center, radius);
 }

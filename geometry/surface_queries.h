@@ -48,6 +48,10 @@ class SurfaceQueries {
   std::optional<double> sphere_cast(const Vec3& center, double radius, const Vec3& direction, double max_t) const;
   /// The nearest surface point; `hint`, a triangle near p (say, the answer for a point close by), speeds it up.
   ClosestPoint closest(const Vec3& p, int hint = -1) const;
+  /// A lower bound of the clearance (distance − radius) of a ball, for conservative advancement: exact when the
+  /// ball touches or overlaps the surface, else at least (1 − slack) times the clearance; far balls cost a few
+  /// box tests instead of a nearest-point search. `hint` as for closest(), updated to the nearest triangle seen.
+  double clearance_bound(const Vec3& center, double radius, double slack, int& hint) const;
   /// Whether some triangle comes strictly closer than `radius` to `center` (stops at the first one).
   bool intersects_ball(const Vec3& center, double radius) const;
   /// Whether p is inside the closed surface or on it (exact ray parity with re-shooting on degeneracies);

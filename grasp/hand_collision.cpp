@@ -7,9 +7,8 @@
 namespace graspkit::grasp {
 
 double CollisionWorld::object_gap(const Sphere& s, int& hint) const {
-  const geometry::ClosestPoint p = object->closest(s.center, hint);
-  hint = p.triangle;
-  return p.distance - s.radius;
+  // Within a quarter of the clearance: the advancement steps a little shorter, its queries stop after a few boxes.
+  return object->clearance_bound(s.center, s.radius, 0.25, hint);
 }
 
 double CollisionWorld::obstacle_gap(const Sphere& s) const {

@@ -20,7 +20,8 @@ struct CollisionWorld {
   double object_tolerance = 1e-3;   // how deep a link may enter the object (the contact's compliance)
   double obstacle_tolerance = 0.0;  // how deep into an obstacle
 
-  /// Clearance of a sphere from the object and from the obstacles (negative: it enters that deep). Distances are
+  /// Clearance of a sphere from the object and from the obstacles (negative: it enters that deep); the object's is
+  /// a lower bound within a quarter of it (exact once the sphere touches), what conservative advancement needs. Distances are
   /// unsigned: a sphere buried whole would pass, so callers test one point of the hand with inside_obstacle()
   /// (and approach the object from outside). The hand's spheres overlap in a connected chain, so if one point is
   /// outside and no sphere crosses a surface, all are outside.

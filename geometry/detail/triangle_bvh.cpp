@@ -1,6 +1,8 @@
 #include "triangle_bvh.h"
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
 #include <limits>
 #include <numeric>
 
@@ -186,6 +188,50 @@ ClosestPoint TriangleBvh::closest(const Vec3& p, int hint) const {
   }
   best.distance = std::sqrt(best2);
   return best;
+}
+
+std::pair<double, int> TriangleBvh::clearance_bound(const Vec3& p, double radius, double slack, int hint) const {
+  // Best first by box distance: every triangle not yet seen lies in a queued box, so the nearest box's distance
+  // bounds the distance to them from below; stop once that bound is within the slack of the best seen.
+  double best = std::numeric_limits<double>::infinity();
+  int best_triangle = -1;
+  const auto visit = [&](int k) {
+    const Corners& t = triangles_[k];
+    const double d = (closest_on_triangle(p, t.a, t.b, t.c) - p).norm();
+    if (d < best) best = d, best_triangle = order_[k];
+  };
+  if (hint >= 0) visit(position_[hint]);
+  struct Entry {
+    double distance;
+    int node;
+    bool operator>(const Entry& o) const { return distance > o.distance; }
+  };
+  constexpr int kFrontier = 256;
+  Entry heap[kFrontier];
+  int size = 0;
+  const auto push = [&](int node) {
+    heap[size++] = {std::sqrt(box_distance2(p, nodes_[node].lo, nodes_[node].hi)), node};
+    std::push_heap(heap, heap + size, std::greater<Entry>());
+  };
+  push(0);
+  while (size > 0) {
+    std::pop_heap(heap, heap + size, std::greater<Entry>());
+    const Entry e = heap[--size];
+    if (e.distance >= best) break;  // nothing nearer is left: `best` is exact
+    if (best - radius > 0 && e.distance - radius >= (1 - slack) * (best - radius)) return {e.distance - radius, best_triangle};
+    const Node& node = nodes_[e.node];
+    if (node.count) {
+      for (int k = node.first; k < node.first + node.count; ++k) visit(k);
+      continue;
+    }
+    if (size + 2 > kFrontier) {  // a frontier this wide: the depth-first search answers exactly instead
+      const ClosestPoint c = closest(p, best_triangle);
+      return {c.distance - radius, c.triangle};
+    }
+    push(e.node + 1);
+    push(node.right);
+  }
+  return {best - radius, best_triangle};
 }
 
 bool TriangleBvh::any_within(const Vec3& p, double radius) const {

@@ -16,6 +16,9 @@ class TriangleBvh {
   void build(const TriangleMesh& mesh);
   /// The nearest surface point; `hint` (a triangle, or -1) seeds the search radius.
   ClosestPoint closest(const Vec3& p, int hint = -1) const;
+  /// A lower bound of the clearance (distance − radius) of the ball at p, and the nearest triangle seen: exact when
+  /// the ball touches or overlaps the surface, else at least (1 − slack) times the clearance.
+  std::pair<double, int> clearance_bound(const Vec3& p, double radius, double slack, int hint = -1) const;
   /// Whether some triangle comes strictly closer than `radius` to p.
   bool any_within(const Vec3& p, double radius) const;
   /// The first triangle the ray origin + t·unit meets with 0 < t ≤ max_t (Möller–Trumbore, edges inclusive so that
