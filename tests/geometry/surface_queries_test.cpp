@@ -90,6 +90,28 @@ TEST(SurfaceQueries, SphereCastsTouchFacesEdgesAndCorners) {
   EXPECT_GT(hits, 50);
 }
 
+// The clearance bound of a ball: never above the clearance, within the slack of it, exact once the ball touches
+// or overlaps the surface; from near and from far, with and without a hint.
+TEST(SurfaceQueries, ClearanceBoundsAreLowerBoundsWithinTheSlack) {
+  const geometry::SurfaceQueries mesh(testing::torus(0.1, 0.03, 24, 32));
+  std::mt19937 random(9);
+  std::normal_distribution<double> g;
+  for (int i = 0; i < 3000; ++i) {
+    const Vec3 p = (i % 3 == 0 ? 2.0 : 0.15) * Vec3(g(random), g(random), g(random));
+    const double r = 0.01 * std::abs(g(random));
+    const double clearance = mesh.closest(p).distance - r;
+    int hint = i % 2 ? -1 : i % 100;
+    const double bound = mesh.clearance_bound(p, r, 0.25, hint);
+    ASSERT_LE(bound, clearance + 1e-15) << i;
+    if (clearance > 0) {
+      ASSERT_GE(bound, 0.75 * clearance - 1e-15) << i;
+    } else {
+      ASSERT_NEAR(bound, clearance, 1e-15) << i;
+    }
+    ASSERT_GE(hint, 0);
+  }
+}
+
 TEST(SurfaceQueries, SphereDistancesAndInsideTests) {
   const geometry::SurfaceQueries sphere(testing::uv_sphere(1.0, 64, 128));
   EXPECT_TRUE(sphere.closed());
