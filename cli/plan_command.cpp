@@ -50,6 +50,7 @@ void add_plan_command(CLI::App& app) {
     std::string hand = "barrett";
     double hand_scale = 1.0;
     std::vector<std::string> env;
+    std::string env_units = "m";
     std::uint64_t seed = 1;
     int count = 10;
     std::size_t max_candidates = 0;
@@ -69,6 +70,9 @@ void add_plan_command(CLI::App& app) {
   command->add_option("--hand-scale", options->hand_scale, "scale every length of the hand (human: hand length / 0.19 m)")
       ->capture_default_str();
   command->add_option("--env", options->env, "environment meshes the hand must not enter (a table, a shelf)");
+  command->add_option("--env-units", options->env_units, "units of the --env meshes (--units is the object's)")
+      ->check(CLI::IsMember({"m", "cm", "mm"}))
+      ->capture_default_str();
   command->add_option("--seed", options->seed, "sampling seed")->capture_default_str();
   command->add_option("--count", options->count, "grasps to report, best first")->capture_default_str()->check(CLI::Range(1, 1000000));
   command->add_option("--max-candidates", options->max_candidates, "stop after this many candidates (0: all)");
@@ -88,7 +92,7 @@ void add_plan_command(CLI::App& app) {
     geometry::TriangleMesh object = cleaned_solid(loaded.mesh, repaired);  // moved into the queries below
     std::vector<geometry::TriangleMesh> env;
     for (const std::string& path : options->env) {
-      MeshInput input{path, options->input.units};
+      MeshInput input{path, options->env_units};
       json ignored;
       env.push_back(cleaned_solid(input.load().mesh, ignored));
     }

@@ -28,6 +28,8 @@ struct FrameGrid {
   int index(int direction, int origin, int rotation) const { return (direction * origins + origin) * rotations + rotation; }
 };
 
+constexpr int kSurfaceAims = 48;
+
 FrameGrid grasp_frames(const HandModel& hand, const GraspTarget& target, const PlannerOptions& options) {
   const bool gripper = hand.contact_model == ContactModel::gripper3;
   const int rotations = options.rotations > 0 ? options.rotations : hand.rotations;
@@ -38,6 +40,25 @@ FrameGrid grasp_frames(const HandModel& hand, const GraspTarget& target, const P
   const Eigen::Matrix3d& axes = target.frame.axes;
   FrameGrid grid;
   grid.rotations = rotations;
+  // gripper3 also aims at points of the surface (area-weighted, seeded): thin parts off the principal axes, a
+  // handle or a rim, get lines through them.
+  std::vector<Vec3> surface_points;
+  if (gripper) {
+    const geometry::TriangleMesh& mesh = target.surface->mesh();
+    std::vector<double> area(mesh.triangles.size());
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+      const auto& tri = mesh.triangles[t];
+      area[t] = (mesh.vertices[tri[1]] - mesh.vertices[tri[0]]).cross(mesh.vertices[tri[2]] - mesh.vertices[tri[0]]).norm();
+    }
+    std::discrete_distribution<std::size_t> pick(area.begin(), area.end());
+    for (int i = 0; i < kSurfaceAims; ++i) {
+      const auto& tri = mesh.triangles[pick(random)];
+      double u = unit(random), v = unit(random);
+      if (u + v > 1) u = 1 - u, v = 1 - v;
+      const Vec3& a = mesh.vertices[tri[0]];
+      surface_points.push_back(a + u * (mesh.vertices[tri[1]] - a) + v * (mesh.vertices[tri[2]] - a));
+    }
+  }
   for (int k = 0; k < 3; ++k)
     for (double sign : {1.0, -1.0}) {
       const Vec3 approach = sign * axes.col(k);
@@ -52,6 +73,7 @@ FrameGrid grasp_frames(const HandModel& hand, const GraspTarget& target, const P
           origins.push_back(target.center_of_mass + f * jitter * reach * axes.col(j));
         }
       }
+      origins.insert(origins.end(), surface_points.begin(), surface_points.end());
       grid.origins = int(origins.size());  // the same count for every direction
       for (std::size_t o = 0; o < origins.size(); ++o) {
         std::vector<int> others;

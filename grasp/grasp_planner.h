@@ -1,7 +1,9 @@
 // The grasp planner (paper Algorithm 1): grasp frames at the centre of mass and displaced along the inertial
-// axes, approaching along each of the six axis directions, turned about the approach, with each posture (Barrett
-// spreads, human τ) and palm standoff of the hand; contacts; filters, cheapest first (kinematics, collision with
-// the object beyond the contact tolerance and with the obstacles, force closure); ranked by ε.
+// axes (for gripper3 also through surface points), approaching along each of the six axis directions, turned
+// about the approach, with each posture (Barrett spreads, human τ, pinches) and standoff of the hand; the open
+// hand approaches until it touches; contacts; filters, cheapest first (kinematics, collision with the object
+// beyond the contact tolerance and with the obstacles, force closure); ranked by ε, with a local search from
+// every grasp that enters the ranking.
 #pragma once
 
 #include "../geometry/mass_properties.h"

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <sys/wait.h>
 
 namespace graspkit::testing {
@@ -187,6 +188,45 @@ TEST(Cli, PlanReportsRankedForceClosureGraspsAndWritesTheScene) {
   const CliRun bad = run_cli("plan " + data_path("ycb_006_mustard_bottle.obj") + " --hand no_such_hand");
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("no_such_hand"), std::string::npos);
+}
+
+// An object in millimetres on a table in metres (--units is the object's, --env-units the table's, metres by
+// default): every hand vertex of the scene stays above the table top, and the scene is in metres.
+TEST(Cli, PlanInMillimetresOnATableInMetres) {
+  const std::string dir = temp_dir("cli-plan-mm");
+  geometry::TriangleMesh bottle = testing::cylinder(30, 160, 32);  // mm, standing on z = 0
+  io::write_mesh(dir + "/bottle_mm.off", bottle);
+  io::write_mesh(dir + "/table.off", testing::translated(testing::box(0.8, 0.8, 0.02), Vec3(-0.4, -0.4, -0.02)));
+  const CliRun r = run_cli("plan " + dir + "/bottle_mm.off --units mm --hand barrett --env " + dir +
+                           "/table.off --count 2 --scene " + dir + "/scene.obj --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_FALSE(nlohmann::json::parse(r.out)["grasps"].empty());
+  // The scene's vertices come first, then each group's faces.
+  std::ifstream scene(dir + "/scene.obj");
+  std::string line, group;
+  std::vector<double> heights;
+  double lowest_hand = 1e9, highest_object = -1e9;
+  while (std::getline(scene, line)) {
+    std::istringstream in(line);
+    std::string tag;
+    in >> tag;
+    if (tag == "v") {
+      double x, y, z;
+      in >> x >> y >> z;
+      heights.push_back(z);
+    } else if (tag == "o") {
+      in >> group;
+    } else if (tag == "f") {
+      for (std::string corner; in >> corner;) {
+        const double z = heights.at(std::stoul(corner) - 1);
+        if (group.rfind("grasp", 0) == 0) lowest_hand = std::min(lowest_hand, z);
+        if (group == "object") highest_object = std::max(highest_object, z);
+      }
+    }
+  }
+  EXPECT_NEAR(highest_object, 0.16, 1e-9) << "the object in metres";
+  EXPECT_GE(lowest_hand, -1e-6) << "a hand below the table top";
+  EXPECT_LT(lowest_hand, 0.16);
 }
 
 TEST(Cli, OpenTriangleIsInspectedWithoutVolume) {
