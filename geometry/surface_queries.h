@@ -5,6 +5,9 @@
 
 #include "triangle_mesh.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -64,5 +67,19 @@ class SurfaceQueries {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// How far a point moving from `origin` along the unit `direction` travels before it enters the ball of `radius`
+/// around `center`: 0 if it starts inside, infinity if it does not enter within `limit`. (A sphere of radius r
+/// moving against one of radius R is its centre against the ball of radius r + R.)
+inline double ray_ball_entry(const Vec3& origin, const Vec3& direction, const Vec3& center, double radius, double limit) {
+  const Vec3 m = origin - center;
+  const double b = m.dot(direction), k = m.squaredNorm() - radius * radius;
+  const double never = std::numeric_limits<double>::infinity();
+  if (k > 0 && b > 0) return never;
+  const double disc = b * b - k;
+  if (disc < 0) return never;
+  const double t = std::max(0.0, -b - std::sqrt(disc));
+  return t <= limit ? t : never;
+}
 
 }  // namespace graspkit::geometry

@@ -219,14 +219,14 @@ void refine(const HandModel& hand, const Pose& palm, const std::vector<int>& cha
             int drive, double previous, double end, const MovingSphere& s, std::vector<double>& values,
             const CollisionWorld& world) {
   const double current = values[drive];
+  const auto centre_at = [&](const std::vector<double>& v) { return Vec3(hand.link_poses(palm, v)[s.link] * s.local.center); };
   const auto gap_at = [&](const std::vector<double>& v, Vec3* centre = nullptr) {
-    const Vec3 c = hand.link_poses(palm, v)[s.link] * s.local.center;
+    const Vec3 c = centre_at(v);
     if (centre) *centre = c;
     return world.object->closest(c).distance - s.local.radius;
   };
-  Vec3 centre;
-  const double gap = gap_at(values, &centre);
-  const geometry::ClosestPoint p = world.object->closest(centre);
+  const geometry::ClosestPoint p = world.object->closest(centre_at(values));
+  const double gap = p.distance - s.local.radius;
   Refinement r{&hand, &chain, &rates, values, current, palm, s.link, s.local.center,
                world.object->normal(p.triangle), p.point, s.local.radius};
   nlopt_opt opt = nlopt_create(NLOPT_LD_SLSQP, 1);

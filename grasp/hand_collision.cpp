@@ -29,12 +29,8 @@ double CollisionWorld::obstacle_sweep(const Sphere& s, const Vec3& unit, double 
   double t = max_t;
   for (const geometry::SurfaceQueries* mesh : obstacles.meshes)
     t = std::min(t, mesh->sphere_cast(s.center, s.radius, unit, t).value_or(t));
-  for (const Sphere& o : obstacles.spheres) {
-    // The ray from the centre against the ball of both radii around the other sphere.
-    const Vec3 m = s.center - o.center;
-    const double r = s.radius + o.radius, b = m.dot(unit), k = m.squaredNorm() - r * r, disc = b * b - k;
-    if ((k <= 0 || b <= 0) && disc >= 0) t = std::min(t, std::max(0.0, -b - std::sqrt(disc)));
-  }
+  for (const Sphere& o : obstacles.spheres)
+    t = std::min(t, geometry::ray_ball_entry(s.center, unit, o.center, s.radius + o.radius, t));
   return t;
 }
 

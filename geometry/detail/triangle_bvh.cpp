@@ -33,17 +33,6 @@ Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3
   return a + (vb * denom) * ab + (vc * denom) * ac;
 }
 
-// Where the ray c + t·u (unit u) first enters the ball of radius r around q, for t in [0, limit]; else infinity.
-double ray_ball(const Vec3& c, const Vec3& u, const Vec3& q, double r, double limit) {
-  const Vec3 m = c - q;
-  const double b = m.dot(u), k = m.squaredNorm() - r * r;
-  if (k > 0 && b > 0) return std::numeric_limits<double>::infinity();
-  const double disc = b * b - k;
-  if (disc < 0) return std::numeric_limits<double>::infinity();
-  const double t = std::max(0.0, -b - std::sqrt(disc));
-  return t <= limit ? t : std::numeric_limits<double>::infinity();
-}
-
 // Where the ray c + t·u first enters the cylinder of radius r around segment pq, between its end planes.
 double ray_cylinder(const Vec3& c, const Vec3& u, const Vec3& p, const Vec3& q, double r, double limit) {
   const Vec3 d = q - p, m = c - p;
@@ -85,7 +74,7 @@ double sweep_ball(const Vec3& c, const Vec3& u, double r, const Vec3& a, const V
   const Vec3* corners[3] = {&a, &b, &v};
   for (int e = 0; e < 3; ++e) {
     best = std::min(best, ray_cylinder(c, u, *corners[e], *corners[(e + 1) % 3], r, std::min(best, limit)));
-    best = std::min(best, ray_ball(c, u, *corners[e], r, std::min(best, limit)));
+    best = std::min(best, ray_ball_entry(c, u, *corners[e], r, std::min(best, limit)));
   }
   return best;
 }
