@@ -115,7 +115,8 @@ struct ConvexHull6::Impl {
     return c;
   }
   int side(const Facet& f, const Point6& p) const {
-    return f.sign * detail::orientation(corners(f), f.plane, p, exact);
+    const int s = detail::filtered_orientation(f.plane, points[f.v[0]], p);
+    return f.sign * (s != 0 || !exact ? s : detail::orientation(corners(f), f.plane, p, true));
   }
   double approximate_height(const Facet& f, const Point6& p) const {
     return f.sign * f.plane.normal.dot(p - points[f.v[0]]);
@@ -145,12 +146,13 @@ struct ConvexHull6::Impl {
     double depth = 0;     // the nearest facet's distance, as origin_depth takes it
     int facet = -1;       // the nearest facet
   } decided;
-  // A facet on the given vertices, oriented so that the interior point is below it.
-  int add_facet(const std::array<int, 6>& v) {
+  // A facet on the given vertices with the given orientation (0: the interior point below it).
+  int add_facet(const std::array<int, 6>& v, int sign = 0) {
     Facet f;
     f.v = v;
     f.plane = detail::facet_hyperplane(corners(f));
-    f.sign = -detail::orientation(corners(f), f.plane, interior, exact);  // never 0: the interior is strictly inside
+    f.sign = sign ? sign : -detail::orientation(corners(f), f.plane, interior, exact);
+  // never 0: the interior is strictly inside
     facets.push_back(f);
     return int(facets.size()) - 1;
   }
@@ -257,8 +259,14 @@ void ConvexHull6::Impl::add_point(int start) {
     v[0] = apex;
     for (int i = 0, k = 1; i < 6; ++i)
       if (i != h.slot) v[k++] = seen.v[i];
+    // Oriented without a predicate: the removed vertex w lies below the new facet, and det(apex, ridge…, w) is
+    // det(seen…, apex) — positive times seen.sign, the apex being certainly above — times the parity of the
+    // reordering: apex to the front (even), w to the back (5 − slot swaps), the ridge sorted (its inversions).
+    int parity = (5 - h.slot) % 2;
+    for (int i = 1; i < 6; ++i)
+      for (int j = i + 1; j < 6; ++j) parity ^= v[i] > v[j];
     std::sort(v.begin() + 1, v.end());  // so that every ridge's other four vertices come out sorted
-    const int n = add_facet(v);
+    const int n = add_facet(v, parity ? seen.sign : -seen.sign);
     created.push_back(n);
     Facet& nf = facets[n];
     nf.neighbor[0] = h.outside;

@@ -81,21 +81,6 @@ std::array<std::array<T, 6>, 5> edges(const std::array<const Point6*, 6>& f) {
   return e;
 }
 
-// Each term of the expansion is a product of six rounded differences, formed and summed in at most 6 + 15
-// rounded operations: 40 units of roundoff times the permanent of the absolute values bound the error, and the
-// permanent is at most the product of the rows' 1-norms (`magnitude`, times |x|₁ for the last row).
-template <typename T, typename Normal>
-int filtered_sign(const Normal& normal, T magnitude, const std::array<const Point6*, 6>& f, const Point6& p) {
-  T sum = 0, norm1 = 0;
-  for (int k = 0; k < 6; ++k) {
-    const T x = T(p[k]) - T((*f[0])[k]);
-    sum += normal[k] * x;
-    norm1 += x < 0 ? -x : x;
-  }
-  const T bound = magnitude * norm1 * (40 * std::numeric_limits<T>::epsilon()) + std::numeric_limits<T>::min();
-  return sum > bound ? 1 : sum < -bound ? -1 : 0;
-}
-
 template <typename T>
 T row_norm_product(const std::array<std::array<T, 6>, 5>& e) {
   T product = 1;
@@ -120,10 +105,10 @@ FilteredHyperplane facet_hyperplane(const std::array<const Point6*, 6>& facet) {
 
 int orientation(const std::array<const Point6*, 6>& facet, const FilteredHyperplane& plane, const Point6& p,
                 bool exact) {
-  if (const int s = filtered_sign(plane.normal, plane.magnitude, facet, p); s != 0 || !exact) return s;
+  if (const int s = filtered_orientation(plane, *facet[0], p); s != 0 || !exact) return s;
   {
     const auto e = edges<long double>(facet);
-    if (const int s = filtered_sign(cofactors(e), row_norm_product(e), facet, p)) return s;
+    if (const int s = filtered_sign(cofactors(e), row_norm_product(e), *facet[0], p)) return s;
   }
   const auto e = edges<CGAL::Mpzf>(facet);
   const auto c = cofactors(e);

@@ -44,37 +44,43 @@ double speed_bound(const HandModel& hand, const std::vector<int>& chain, const s
   return speed;
 }
 
+// One sphere of a link moving with the drive x: every joint at base + (x − x0)·rate. The poses of its chain are
+// kept, so that evaluating costs one pass of forward kinematics and no allocation.
 struct Refinement {
   const HandModel* hand;
   const std::vector<int>* chain;  // the joints from the palm to the touching link
   const std::vector<double>* rates;
-  std::vector<double> base;  // values at x = 0 of the drive
+  std::vector<double> base;  // values at x = x0
   double x0;
   Pose palm;
   int link;
-  Vec3 local, normal, on_plane;
+  Vec3 local;
   double radius;
-  std::vector<double> values(double x) const {
-    std::vector<double> v = base;
-    for (std::size_t k = 0; k < v.size(); ++k) v[k] += (x - x0) * (*rates)[k];
-    return v;
+  Vec3 normal = Vec3::Zero(), on_plane = Vec3::Zero();  // eq. 7's plane: the touching facet
+  std::vector<double> scratch = {};
+  std::vector<Pose> poses = {};
+  const std::vector<double>& values(double x) {
+    scratch = base;
+    for (std::size_t k = 0; k < scratch.size(); ++k) scratch[k] += (x - x0) * (*rates)[k];
+    return scratch;
+  }
+  Vec3 centre(double x) {
+    hand->chain_poses(palm, values(x), *chain, poses);
+    return poses[link] * local;
   }
 };
 
 // Eq. 7 / eq. 8 of the paper for the touching sphere: its centre on the touching facet's plane offset by the
 // radius, g(x) = n·(c(x) − p) − r = 0, minimised as g² with the analytic derivative.
 double refinement_objective(unsigned, const double* x, double* gradient, void* data) {
-  const Refinement& r = *static_cast<const Refinement*>(data);
-  const std::vector<double> v = r.values(x[0]);
-  std::vector<Pose> poses;
-  r.hand->chain_poses(r.palm, v, *r.chain, poses);
-  const Vec3 c = poses[r.link] * r.local;
+  Refinement& r = *static_cast<Refinement*>(data);
+  const Vec3 c = r.centre(x[0]);
   const double g = r.normal.dot(c - r.on_plane) - r.radius;
   if (gradient) {
     Vec3 velocity = Vec3::Zero();
     for (int j : *r.chain) {
       const HandJoint& joint = r.hand->joints[j];
-      const Pose frame = poses[joint.parent] * joint.origin;
+      const Pose frame = r.poses[joint.parent] * joint.origin;
       const Vec3 axis = frame.linear() * joint.axis;
       velocity += (*r.rates)[j] * (joint.type == JointType::revolute ? Vec3(axis.cross(c - frame.translation())) : axis);
     }
@@ -219,43 +225,49 @@ void refine(const HandModel& hand, const Pose& palm, const std::vector<int>& cha
             int drive, double previous, double end, const MovingSphere& s, std::vector<double>& values,
             const CollisionWorld& world) {
   const double current = values[drive];
-  const auto centre_at = [&](const std::vector<double>& v) { return Vec3(hand.link_poses(palm, v)[s.link] * s.local.center); };
-  const auto gap_at = [&](const std::vector<double>& v, Vec3* centre = nullptr) {
-    const Vec3 c = centre_at(v);
+  Refinement r{&hand, &chain, &rates, values, current, palm, s.link, s.local.center, s.local.radius};
+  const auto gap_at = [&](double x, Vec3* centre = nullptr) {
+    const Vec3 c = r.centre(x);
     if (centre) *centre = c;
-    return world.object->closest(c).distance - s.local.radius;
+    return world.object->closest(c).distance - r.radius;
   };
-  const geometry::ClosestPoint p = world.object->closest(centre_at(values));
-  const double gap = p.distance - s.local.radius;
-  Refinement r{&hand, &chain, &rates, values, current, palm, s.link, s.local.center,
-               world.object->normal(p.triangle), p.point, s.local.radius};
-  nlopt_opt opt = nlopt_create(NLOPT_LD_SLSQP, 1);
-  const double lo = std::min(previous, end), hi = std::max(previous, end);
-  nlopt_set_lower_bounds(opt, &lo);
-  nlopt_set_upper_bounds(opt, &hi);
-  nlopt_set_min_objective(opt, refinement_objective, &r);
-  nlopt_set_xtol_abs1(opt, 1e-14);
-  nlopt_set_ftol_abs(opt, 1e-24);
-  nlopt_set_maxeval(opt, 40);
-  double x = current, f = 0;
-  const nlopt_result status = nlopt_optimize(opt, &x, &f);
-  nlopt_destroy(opt);
-  const bool verified = (x - previous) * (x - current) <= 0 || (gap >= 0 && (x - current) * (end - current) >= 0);
-  if (status >= 0 && verified) {
-    const std::vector<double> candidate = r.values(x);
-    Vec3 c;
-    if (std::abs(gap_at(candidate, &c)) <= 1e-9 && world.obstacle_gap({c, s.local.radius}) >= -world.obstacle_tolerance) {
-      values = candidate;
-      return;
+  const Vec3 centre = r.centre(current);
+  const geometry::ClosestPoint p = world.object->closest(centre);
+  const double gap = p.distance - r.radius;
+  r.normal = world.object->normal(p.triangle);
+  r.on_plane = p.point;
+  // Eq. 7 holds where the sphere meets the facet's face; nearest to an edge or a corner, its plane is not the
+  // surface there and the root search below finds the touch.
+  const Vec3 away = centre - p.point;
+  if (std::abs(away.dot(r.normal)) >= (1 - 1e-9) * away.norm()) {
+    nlopt_opt opt = nlopt_create(NLOPT_LD_SLSQP, 1);
+    const double lo = std::min(previous, end), hi = std::max(previous, end);
+    nlopt_set_lower_bounds(opt, &lo);
+    nlopt_set_upper_bounds(opt, &hi);
+    nlopt_set_min_objective(opt, refinement_objective, &r);
+    nlopt_set_stopval(opt, 1e-26);  // |g| <= 1e-13 m: touching to rounding
+    nlopt_set_xtol_abs1(opt, 1e-14);
+    nlopt_set_ftol_abs(opt, 1e-24);
+    nlopt_set_maxeval(opt, 40);
+    double x = current, f = 0;
+    const nlopt_result status = nlopt_optimize(opt, &x, &f);
+    nlopt_destroy(opt);
+    const bool verified = (x - previous) * (x - current) <= 0 || (gap >= 0 && (x - current) * (end - current) >= 0);
+    if (status >= 0 && verified) {
+      Vec3 c;
+      if (std::abs(gap_at(x, &c)) <= 1e-9 && world.obstacle_gap({c, r.radius}) >= -world.obstacle_tolerance) {
+        values = r.values(x);
+        return;
+      }
     }
   }
   if (gap >= 0) return;
   // Illinois regula falsi on the clearance, bracketed by the value before the last step (outside) and now.
-  double outside = previous, inside = current, g_out = gap_at(r.values(outside)), g_in = gap;
+  double outside = previous, inside = current, g_out = gap_at(outside), g_in = gap;
   if (g_out < 0) return;  // already in before the last step: the allowance bounds how deep
   for (int side = 0, k = 0; k < 60 && (side != 1 || g_out > 1e-9) && std::abs(inside - outside) > 1e-15; ++k) {
     const double mid = inside - g_in * (inside - outside) / (g_in - g_out);
-    const double g = gap_at(r.values(mid));
+    const double g = gap_at(mid);
     if (g < 0) {
       inside = mid, g_in = g;
       if (side == -1) g_out *= 0.5;

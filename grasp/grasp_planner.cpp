@@ -189,7 +189,7 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
   const auto evaluate = [&](PlannedGrasp&& grasp) {
     contacts_of(grasp);
     const bool full = ranked.size() == std::size_t(options.count);
-    if (prune && full && evaluator.epsilon_upper_bound(contacts, options.wrench, weak_directions) <= ranked.front()) {
+    if (prune && full && evaluator.epsilon_at_most(contacts, options.wrench, weak_directions, ranked.front())) {
       ++stats.pruned;
       return Ranked::no;
     }

@@ -2,6 +2,7 @@
 
 #include "../common/error.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -98,17 +99,15 @@ GraspQuality WrenchSpaceEvaluator::evaluate(const std::vector<Contact>& contacts
   return q;
 }
 
-double WrenchSpaceEvaluator::epsilon_upper_bound(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options,
-                                                 const std::vector<Wrench>& directions) {
-  if (contacts.empty()) return 0.0;
+bool WrenchSpaceEvaluator::epsilon_at_most(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options,
+                                           const std::vector<Wrench>& directions, double threshold) {
+  if (contacts.empty()) return threshold >= 0;
   contact_wrenches(contacts, options, wrenches_);
-  double bound = std::numeric_limits<double>::infinity();
-  for (const Wrench& u : directions) {
-    double support = -std::numeric_limits<double>::infinity();
-    for (const Wrench& w : wrenches_) support = std::max(support, u.dot(w));
-    bound = std::min(bound, support);
-  }
-  return bound;
+  // A direction is given up at the first wrench beyond the threshold: most are, after a few.
+  for (const Wrench& u : directions)
+    if (std::none_of(wrenches_.begin(), wrenches_.end(), [&](const Wrench& w) { return u.dot(w) > threshold; }))
+      return true;
+  return false;
 }
 
 WrenchSpaceOptions default_wrench_options(const geometry::TriangleMesh& object, const Vec3& center_of_mass) {

@@ -62,10 +62,11 @@ class WrenchSpaceEvaluator {
   /// (ConvexHull6::compute_around_origin), and GraspQuality::volume is left 0: what a planner ranking
   /// thousands of candidates needs.
   GraspQuality evaluate(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options, bool volume = true);
-  /// An upper bound of ε, cheap (no hull): min over `directions` of the largest u·w over the contacts' edge
-  /// wrenches (each u a unit vector). Below zero along some u: certainly not force closure.
-  double epsilon_upper_bound(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options,
-                             const std::vector<Wrench>& directions);
+  /// Whether ε is certainly at most `threshold`, cheaply (no hull): ε <= max over the edge wrenches w of u·w for
+  /// every unit u, so some u of `directions` (unit vectors) along which no wrench reaches beyond the threshold
+  /// decides it. Without contacts ε is 0.
+  bool epsilon_at_most(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options,
+                       const std::vector<Wrench>& directions, double threshold);
   /// After a force-closure evaluate(): the unit outward normal of the facet nearest the origin.
   Wrench weakest_direction() const { return hull_.nearest_facet_direction(); }
 

@@ -153,6 +153,15 @@ TEST(WrenchSpace, AgreesWithQhullOnRandomGrasps) {
     EXPECT_EQ(steered.status, ours.status) << "trial " << trial;
     EXPECT_NEAR(steered.epsilon, ours.epsilon, 1e-12 * ours.epsilon) << "trial " << trial;
     EXPECT_EQ(steered.volume, 0.0);
+    if (steered.force_closure) {
+      // ε bounds every direction's largest support from below, and the weakest facet's normal attains it.
+      const std::vector<grasp::Wrench> weakest{evaluator.weakest_direction()};
+      std::vector<grasp::Wrench> random_directions(16);
+      for (auto& u : random_directions) u = grasp::Wrench::NullaryExpr([&] { return unit(rng); }).normalized();
+      EXPECT_FALSE(evaluator.epsilon_at_most(contacts, o, random_directions, steered.epsilon * (1 - 1e-9)));
+      EXPECT_FALSE(evaluator.epsilon_at_most(contacts, o, weakest, steered.epsilon * (1 - 1e-9))) << "trial " << trial;
+      EXPECT_TRUE(evaluator.epsilon_at_most(contacts, o, weakest, steered.epsilon * (1 + 1e-9))) << "trial " << trial;
+    }
     const auto reference = qhull_epsilon(grasp::contact_wrenches(contacts, o));
     if (reference.status == "ok" && reference.epsilon > 1e-9) {
       ++compared;
