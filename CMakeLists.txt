@@ -28,6 +28,7 @@ find_package(CGAL REQUIRED)
 find_package(assimp REQUIRED)
 find_package(NLopt REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
 
 # Headers include each other relatively, so the installed tree (include/graspkit/...) and the source tree agree;
 # in the build tree <graspkit/...> resolves through a link to the source root, exactly as a consumer sees it.
@@ -46,6 +47,7 @@ endif()
 set(GRASPKIT_PUBLIC_HEADERS
   graspkit.h
   common/error.h
+  common/parallel_for.h
   geometry/triangle_mesh.h
   geometry/mass_properties.h
   geometry/mesh_validity.h
@@ -65,6 +67,7 @@ set(GRASPKIT_PUBLIC_HEADERS
   io/mesh_writer.h
 )
 set(GRASPKIT_SOURCES
+  common/parallel_for.cpp
   geometry/triangle_mesh.cpp
   geometry/detail/cgal_kernel.cpp
   geometry/detail/mesh_topology.cpp
@@ -99,7 +102,7 @@ target_include_directories(graspkit PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(graspkit
   PUBLIC Eigen3::Eigen
-  PRIVATE CGAL::CGAL assimp::assimp NLopt::nlopt nlohmann_json::nlohmann_json)
+  PRIVATE CGAL::CGAL assimp::assimp NLopt::nlopt nlohmann_json::nlohmann_json Threads::Threads)
 include(GNUInstallDirs)
 # Shipped hands: found in the source tree when run from the build, in share/graspkit/hands when installed.
 target_compile_definitions(graspkit PRIVATE

@@ -62,13 +62,14 @@ BENCHMARK_CAPTURE(BM_PlanCandidates, human, "human")->Unit(benchmark::kMilliseco
 
 // The paper's objects (Table I) planned with the Barrett hand and the planner's defaults, as `graspkit plan` does:
 // the 80-facet bottle (paper: 42.86 s on a 500 MHz SunBlade; target 10 ms) and a glass of 2688 facets (paper's
-// 2750: 301.2 s; target 50 ms).
+// 2750: 301.2 s; target 50 ms). The argument is the thread count (0: one per core); the plan is the same for any.
 void BM_PaperObject(benchmark::State& state, bool glass) {
   const geometry::SurfaceQueries object(glass ? testing::glass(48, 14) : testing::paper_bottle());
   const grasp::GraspTarget target = grasp::GraspTarget::of(object);
   const grasp::HandModel hand = grasp::load_hand("barrett");
   grasp::PlannerOptions options;
   options.wrench = grasp::default_wrench_options(object.mesh(), target.center_of_mass);
+  options.threads = int(state.range(0));
   std::size_t candidates = 0;
   for (auto _ : state) {
     const grasp::PlanResult r = grasp::plan_grasps(hand, target, {}, options);
@@ -77,8 +78,8 @@ void BM_PaperObject(benchmark::State& state, bool glass) {
   }
   state.counters["candidates"] = double(candidates) / double(state.iterations());
 }
-BENCHMARK_CAPTURE(BM_PaperObject, bottle80, false)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PaperObject, glass2688, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PaperObject, bottle80, false)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PaperObject, glass2688, true)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
 // The open Barrett hand coming down onto the bleach bottle until a link touches.
 void BM_ApproachUntilContact(benchmark::State& state) {

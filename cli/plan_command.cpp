@@ -54,6 +54,7 @@ void add_plan_command(CLI::App& app) {
     std::uint64_t seed = 1;
     int count = 10;
     std::size_t max_candidates = 0;
+    int threads = 0;
     std::optional<std::size_t> patience;
     bool exhaustive = false;
     bool volumes = false;
@@ -76,6 +77,9 @@ void add_plan_command(CLI::App& app) {
   command->add_option("--seed", options->seed, "sampling seed")->capture_default_str();
   command->add_option("--count", options->count, "grasps to report, best first")->capture_default_str()->check(CLI::Range(1, 1000000));
   command->add_option("--max-candidates", options->max_candidates, "stop after this many candidates (0: all)");
+  command->add_option("--threads", options->threads, "threads evaluating candidates (0: one per core); the plan is the same for any")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 256));
   command->add_option("--patience", options->patience,
                       "stop once the best grasp has not improved over this many candidates (default: the hand's, 40; "
                       "gripper3 evaluates all)");
@@ -113,6 +117,7 @@ void add_plan_command(CLI::App& app) {
     planner.seed = options->seed;
     planner.count = options->count;
     planner.max_candidates = options->max_candidates;
+    planner.threads = options->threads;
     planner.volumes = options->volumes;
     planner.patience = options->exhaustive ? std::optional<std::size_t>(0) : options->patience;
     // SPEC §4 defaults from the mesh as read (repair drops only zero-volume pieces).

@@ -1,6 +1,7 @@
 #include "grasp_planner.h"
 
 #include "../common/error.h"
+#include "../common/parallel_for.h"
 
 #include <algorithm>
 #include <cmath>
@@ -171,44 +172,11 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
 
   PlanResult result;
   PlanStatistics& stats = result.statistics;
-  WrenchSpaceEvaluator evaluator;
-  std::vector<Contact> contacts;  // of the grasp being evaluated (memory kept)
-  const auto contacts_of = [&contacts](const PlannedGrasp& grasp) -> const std::vector<Contact>& {
-    contacts.clear();
-    for (const FingerContact& c : grasp.contacts) contacts.push_back(c.contact);
-    return contacts;
-  };
   // Branch and bound: once `count` grasps are ranked, a candidate whose ε is bounded (along the weakest
   // directions of the grasps seen so far) below the count-th best cannot enter the list, and needs no hull.
   std::vector<Wrench> weak_directions = subspace_directions();
   std::vector<double> ranked;  // the best ε so far, ascending, at most `count`
   const bool prune = options.wrench.norm == WrenchNorm::l1;
-  // What a grasp did to the ranking: the local search climbs from every grasp that entered it, patience restarts
-  // at each new best.
-  enum class Ranked { no, entered, best };
-  const auto evaluate = [&](PlannedGrasp&& grasp) {
-    contacts_of(grasp);
-    const bool full = ranked.size() == std::size_t(options.count);
-    if (prune && full && evaluator.epsilon_at_most(contacts, options.wrench, weak_directions, ranked.front())) {
-      ++stats.pruned;
-      return Ranked::no;
-    }
-    grasp.quality = evaluator.evaluate(contacts, options.wrench, false);
-    if (!grasp.quality.force_closure) {
-      ++stats.not_force_closure;
-      return Ranked::no;
-    }
-    const bool best = ranked.empty() || grasp.quality.epsilon > ranked.back();
-    const bool entered = !full || grasp.quality.epsilon > ranked.front();
-    ++stats.force_closure;
-    // The weakest direction of each ranked grasp joins the fixed ones (a ring of the last 64).
-    if (weak_directions.size() < kFixedDirections + 64) weak_directions.push_back(evaluator.weakest_direction());
-    else weak_directions[kFixedDirections + stats.force_closure % 64] = evaluator.weakest_direction();
-    ranked.insert(std::upper_bound(ranked.begin(), ranked.end(), grasp.quality.epsilon), grasp.quality.epsilon);
-    if (ranked.size() > std::size_t(options.count)) ranked.erase(ranked.begin());
-    result.grasps.push_back(std::move(grasp));
-    return best ? Ranked::best : entered ? Ranked::entered : Ranked::no;
-  };
 
   // Every candidate of the sampling (frame × posture × standoff), visited in a seeded random order — the ranking
   // fills with good grasps early (so the bound prunes more) and a stopped plan has looked everywhere — except that
@@ -246,93 +214,182 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
   };
   // How far the open hand of each frame × posture travels from afar until it touches (NaN: not yet known).
   std::vector<double> approach_travel(frames.size() * postures, std::numeric_limits<double>::quiet_NaN());
-
-  std::size_t unchanged = 0;  // candidates since the best grasp last improved
-  const std::size_t patience = options.patience ? *options.patience : hand.patience;
-  const auto ranking = [&](Ranked r, const Candidate& c) {
-    if (r == Ranked::best) unchanged = 0;
-    if (r != Ranked::no) push_neighbours(c);
+  const auto start_pose = [&](const GraspFrame& frame, const Posture& posture) {
+    return Pose(approach_pose(frame, frame.origin - far * frame.approach) * posture.approach.inverse());
   };
-  for (std::size_t cursor = 0;;) {
-    if (options.max_candidates && stats.candidates >= options.max_candidates) break;
-    if (patience && !ranked.empty() && unchanged >= patience) break;
-    int id = -1;
-    while (id < 0 && !next_up.empty()) {
-      id = next_up.back();
-      next_up.pop_back();
-      if (visited[id]) id = -1;
+
+  // One candidate, from its frame to its quality: what a worker thread does. It reads the ranking as it stood
+  // when the batch began (`threshold`: the count-th best ε, or none) and writes nothing shared.
+  enum class Verdict { kinematics, collision, pruned, not_force_closure, force_closure };
+  struct Outcome {
+    Verdict verdict = Verdict::kinematics;
+    PlannedGrasp grasp;
+    Wrench weakest = Wrench::Zero();
+    double travel = std::numeric_limits<double>::quiet_NaN();  // the approach, when this candidate computed it
+  };
+  struct Worker {
+    WrenchSpaceEvaluator evaluator;
+    std::vector<Contact> contacts;
+  };
+  const auto judge = [&](PlannedGrasp&& grasp, std::optional<double> threshold, Worker& worker) {
+    Outcome out;
+    worker.contacts.clear();
+    for (const FingerContact& c : grasp.contacts) worker.contacts.push_back(c.contact);
+    if (prune && threshold &&
+        worker.evaluator.epsilon_at_most(worker.contacts, options.wrench, weak_directions, *threshold)) {
+      out.verdict = Verdict::pruned;
+      return out;
     }
-    while (id < 0 && cursor < shuffled.size()) {
-      id = shuffled[cursor++];
-      if (visited[id]) id = -1;
-    }
-    if (id < 0) break;
-    visited[id] = true;
+    grasp.quality = worker.evaluator.evaluate(worker.contacts, options.wrench, false);
+    out.verdict = grasp.quality.force_closure ? Verdict::force_closure : Verdict::not_force_closure;
+    if (grasp.quality.force_closure) out.weakest = worker.evaluator.weakest_direction();
+    out.grasp = std::move(grasp);
+    return out;
+  };
+  const auto try_candidate = [&](int id, std::optional<double> threshold, Worker& worker) -> Outcome {
     const Candidate candidate = candidate_of(id);
-    ++stats.candidates;
-    ++unchanged;
     const GraspFrame& frame = frames[candidate.frame];
+    Outcome rejected;
     if (gripper) {
       const Vec3 closing = approach_pose(frame, Vec3::Zero()).linear().col(0);
       auto placement = place_gripper3(hand, *target.surface, frame.origin, frame.approach, closing);
-      if (!placement) {
-        ++stats.kinematic_rejects;
-        continue;
-      }
+      if (!placement) return rejected;
       const std::vector<Pose> poses = hand.link_poses(placement->palm, placement->values);
       if (!links_admitted(hand, poses, moved_by_fingers, world)) {
-        ++stats.collision_rejects;
-        continue;
+        rejected.verdict = Verdict::collision;
+        return rejected;
       }
-      ranking(evaluate({{}, placement->palm, placement->values, std::move(placement->contacts),
-                        hand.postures.front().name, frame.approach}),
-              candidate);
-      continue;
+      return judge({{}, placement->palm, placement->values, std::move(placement->contacts), hand.postures.front().name,
+                    frame.approach},
+                   threshold, worker);
     }
-    // Articulated hand: the open hand comes from afar along the approach line until a link touches the object
-    // (or an obstacle: a pinch from above stops on the table), then backs off by the standoff.
+    // Articulated hand: the open hand came from afar along the approach line until a link touched the object (or
+    // an obstacle: a pinch from above stops on the table); it backs off by the standoff.
     const Posture& posture = hand.postures[candidate.posture];
     std::vector<double> values = hand.open_configuration(posture);
-    const Pose start = approach_pose(frame, frame.origin - far * frame.approach) * posture.approach.inverse();
-    double& travel = approach_travel[candidate.frame * postures + candidate.posture];
+    const Pose start = start_pose(frame, posture);
+    double travel = approach_travel[candidate.frame * postures + candidate.posture];
     if (std::isnan(travel))
-      travel = approach_until_contact(hand, values, start, frame.approach, 2 * far, world).value_or(-1.0);
-    if (travel < 0) {
-      ++stats.kinematic_rejects;
-      continue;
-    }
-    const double standoff = hand.standoffs[candidate.standoff];
-    const Pose palm = Eigen::Translation3d((travel - standoff) * frame.approach) * start;
-    const std::vector<Pose> open_poses = hand.link_poses(palm, values);
-    if (!links_admitted(hand, open_poses, moved_by_fingers, world)) {
-      ++stats.collision_rejects;
-      continue;
+      rejected.travel = travel = approach_until_contact(hand, values, start, frame.approach, 2 * far, world).value_or(-1.0);
+    if (travel < 0) return rejected;
+    const Pose palm = Eigen::Translation3d((travel - hand.standoffs[candidate.standoff]) * frame.approach) * start;
+    if (!links_admitted(hand, hand.link_poses(palm, values), moved_by_fingers, world)) {
+      rejected.verdict = Verdict::collision;
+      return rejected;
     }
     PlannedGrasp grasp;
-    bool feasible = true;
-    for (std::size_t f = 0; f < hand.fingers.size() && feasible; ++f) {
+    for (std::size_t f = 0; f < hand.fingers.size(); ++f) {
       const ClosingResult closing = close_finger(hand, posture, int(f), palm, values, world);
       // A passive finger may come to rest on an obstacle (the table); an active one must reach the object.
-      if (closing.outcome == FingerOutcome::blocked) feasible = false;
-      else if (hand.fingers[f].active && closing.outcome != FingerOutcome::touched) feasible = false;
-      else if (hand.fingers[f].active)
+      if (closing.outcome == FingerOutcome::blocked) return rejected;
+      if (hand.fingers[f].active && closing.outcome != FingerOutcome::touched) return rejected;
+      if (hand.fingers[f].active)
         grasp.contacts.insert(grasp.contacts.end(), closing.contacts.begin(), closing.contacts.end());
-    }
-    if (!feasible) {
-      ++stats.kinematic_rejects;
-      continue;
     }
     grasp.hand_pose = palm;
     grasp.joints = std::move(values);
     grasp.posture = posture.name;
     grasp.approach = frame.approach;
-    ranking(evaluate(std::move(grasp)), candidate);
+    Outcome judged = judge(std::move(grasp), threshold, worker);
+    judged.travel = rejected.travel;
+    return judged;
+  };
+
+  // Candidates go in batches of a fixed size, computed in parallel and then taken in order, so the plan is the
+  // same for any thread count. A batch is never larger than the patience left. The approach travel cache is read
+  // during a batch and filled after it (two candidates of one batch that share an unknown approach both compute it).
+  constexpr std::size_t kBatch = 8;
+  ParallelFor parallel(options.threads);
+  std::vector<Worker> workers(parallel.threads());
+  std::vector<int> batch, order;
+  std::vector<Outcome> outcomes;
+  std::size_t unchanged = 0;  // candidates since the best grasp last improved
+  const std::size_t patience = options.patience ? *options.patience : hand.patience;
+  for (std::size_t cursor = 0;;) {
+    std::size_t room = kBatch;
+    if (options.max_candidates) room = std::min(room, options.max_candidates - std::min(options.max_candidates, stats.candidates));
+    if (patience && !ranked.empty()) room = std::min(room, patience - std::min(patience, unchanged));
+    batch.clear();
+    while (batch.size() < room) {
+      int id = -1;
+      while (id < 0 && !next_up.empty()) {
+        id = next_up.back();
+        next_up.pop_back();
+        if (visited[id]) id = -1;
+      }
+      while (id < 0 && cursor < shuffled.size()) {
+        id = shuffled[cursor++];
+        if (visited[id]) id = -1;
+      }
+      if (id < 0) break;
+      visited[id] = true;
+      batch.push_back(id);
+    }
+    if (batch.empty()) break;
+    const std::optional<double> threshold =
+        ranked.size() == std::size_t(options.count) ? std::optional<double>(ranked.front()) : std::nullopt;
+    outcomes.assign(batch.size(), Outcome{});
+    // Those that still have to approach take longest: they start first, so the threads finish together.
+    order.resize(batch.size());
+    std::iota(order.begin(), order.end(), 0);
+    if (!gripper)
+      std::stable_partition(order.begin(), order.end(), [&](int k) {
+        const Candidate c = candidate_of(batch[k]);
+        return std::isnan(approach_travel[c.frame * postures + c.posture]);
+      });
+    parallel.run(batch.size(), [&](std::size_t i, int thread) {
+      outcomes[order[i]] = try_candidate(batch[order[i]], threshold, workers[thread]);
+    });
+
+    // In order, as if one at a time: the ranking, the weakest directions, the local search, the patience.
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+      Outcome& o = outcomes[k];
+      if (!std::isnan(o.travel)) approach_travel[candidate_of(batch[k]).frame * postures + candidate_of(batch[k]).posture] = o.travel;
+      ++stats.candidates;
+      ++unchanged;
+      switch (o.verdict) {
+        case Verdict::kinematics:
+          ++stats.kinematic_rejects;
+          continue;
+        case Verdict::collision:
+          ++stats.collision_rejects;
+          continue;
+        case Verdict::pruned:
+          ++stats.pruned;
+          continue;
+        case Verdict::not_force_closure:
+          ++stats.not_force_closure;
+          continue;
+        case Verdict::force_closure:
+          break;
+      }
+      const double epsilon = o.grasp.quality.epsilon;
+      const bool entered = ranked.size() < std::size_t(options.count) || epsilon > ranked.front();
+      // A tie with a ranked grasp is, but for rounding, its copy under a symmetry of the object (a lathed bottle
+      // turned by its facet angle): its neighbours are the copies of the neighbours already queued.
+      const auto near = std::lower_bound(ranked.begin(), ranked.end(), epsilon * (1 - 1e-6));
+      const bool tie = near != ranked.end() && *near <= epsilon * (1 + 1e-6);
+      const bool best = !tie && (ranked.empty() || epsilon > ranked.back());
+      ++stats.force_closure;
+      // The weakest direction of each ranked grasp joins the fixed ones (a ring of the last 64).
+      if (weak_directions.size() < kFixedDirections + 64) weak_directions.push_back(o.weakest);
+      else weak_directions[kFixedDirections + stats.force_closure % 64] = o.weakest;
+      ranked.insert(std::upper_bound(ranked.begin(), ranked.end(), epsilon), epsilon);
+      if (ranked.size() > std::size_t(options.count)) ranked.erase(ranked.begin());
+      result.grasps.push_back(std::move(o.grasp));
+      if (best) unchanged = 0;
+      if (entered && !tie) push_neighbours(candidate_of(batch[k]));
+    }
   }
   std::stable_sort(result.grasps.begin(), result.grasps.end(),
                    [](const PlannedGrasp& a, const PlannedGrasp& b) { return a.quality.epsilon > b.quality.epsilon; });
   if (result.grasps.size() > std::size_t(options.count)) result.grasps.resize(options.count);
   if (options.volumes)
-    for (PlannedGrasp& g : result.grasps) g.quality = evaluator.evaluate(contacts_of(g), options.wrench);
+    for (PlannedGrasp& g : result.grasps) {
+      std::vector<Contact> contacts;
+      for (const FingerContact& c : g.contacts) contacts.push_back(c.contact);
+      g.quality = workers.front().evaluator.evaluate(contacts, options.wrench);
+    }
   return result;
 }
 

@@ -46,6 +46,9 @@ struct PlannerOptions {
   /// Also build the whole hull of each returned grasp for its volume (ε needs only the part around the origin;
   /// a whole hull of 6 Barrett contacts costs about as much as planning 30 candidates).
   bool volumes = false;
+  /// Threads evaluating candidates (0: one per hardware thread). Candidates go in batches of a fixed size
+  /// and their results are taken in order: the same plan for any thread count.
+  int threads = 0;
   double object_tolerance = 1e-3;     // how deep a link may enter the object
   double obstacle_tolerance = 0.0;
 };

@@ -180,47 +180,54 @@ ClosestPoint TriangleBvh::closest(const Vec3& p, int hint) const {
 }
 
 std::pair<double, int> TriangleBvh::clearance_bound(const Vec3& p, double radius, double slack, int hint) const {
-  // Best first by box distance: every triangle not yet seen lies in a queued box, so the nearest box's distance
-  // bounds the distance to them from below; stop once that bound is within the slack of the best seen.
-  double best = std::numeric_limits<double>::infinity();
+  // Best first by box distance: every triangle not yet seen lies in a queued box, so the nearest queued box's
+  // distance bounds the distance to them from below; stop once that bound is within the slack of the best seen.
+  // From each box taken, the search walks down to a leaf by the nearer child and queues only the farther ones
+  // (squared distances: the heap's order is the same).
+  double best = std::numeric_limits<double>::infinity(), best2 = best;
   int best_triangle = -1;
   const auto visit = [&](int k) {
     const Corners& t = triangles_[k];
-    const double d = (closest_on_triangle(p, t.a, t.b, t.c) - p).norm();
-    if (d < best) best = d, best_triangle = order_[k];
+    const double d2 = (closest_on_triangle(p, t.a, t.b, t.c) - p).squaredNorm();
+    if (d2 < best2) best2 = d2, best_triangle = order_[k];
   };
   if (hint >= 0) visit(position_[hint]);
   struct Entry {
-    double distance;
+    double distance2;
     int node;
-    bool operator>(const Entry& o) const { return distance > o.distance; }
+    bool operator>(const Entry& o) const { return distance2 > o.distance2; }
   };
   constexpr int kFrontier = 256;
   Entry heap[kFrontier];
   int size = 0;
-  const auto push = [&](int node) {
-    heap[size++] = {std::sqrt(box_distance2(p, nodes_[node].lo, nodes_[node].hi)), node};
-    std::push_heap(heap, heap + size, std::greater<Entry>());
-  };
-  push(0);
+  heap[size++] = {box_distance2(p, nodes_[0].lo, nodes_[0].hi), 0};
   while (size > 0) {
     std::pop_heap(heap, heap + size, std::greater<Entry>());
     const Entry e = heap[--size];
-    if (e.distance >= best) break;  // nothing nearer is left: `best` is exact
-    if (best - radius > 0 && e.distance - radius >= (1 - slack) * (best - radius)) return {e.distance - radius, best_triangle};
-    const Node& node = nodes_[e.node];
-    if (node.count) {
-      for (int k = node.first; k < node.first + node.count; ++k) visit(k);
-      continue;
+    if (e.distance2 >= best2) break;  // nothing nearer is left: `best` is exact
+    best = std::sqrt(best2);
+    const double lower = std::sqrt(e.distance2);
+    if (best - radius > 0 && lower - radius >= (1 - slack) * (best - radius)) return {lower - radius, best_triangle};
+    int index = e.node;
+    while (index >= 0 && !nodes_[index].count) {
+      const int near = index + 1, far = nodes_[index].right;
+      double near2 = box_distance2(p, nodes_[near].lo, nodes_[near].hi), far2 = box_distance2(p, nodes_[far].lo, nodes_[far].hi);
+      int a = near, b = far;
+      if (far2 < near2) std::swap(a, b), std::swap(near2, far2);
+      if (far2 < best2) {
+        if (size + 1 > kFrontier) {  // a frontier this wide: the depth-first search answers exactly instead
+          const ClosestPoint c = closest(p, best_triangle);
+          return {c.distance - radius, c.triangle};
+        }
+        heap[size++] = {far2, b};
+        std::push_heap(heap, heap + size, std::greater<Entry>());
+      }
+      index = near2 < best2 ? a : -1;
     }
-    if (size + 2 > kFrontier) {  // a frontier this wide: the depth-first search answers exactly instead
-      const ClosestPoint c = closest(p, best_triangle);
-      return {c.distance - radius, c.triangle};
-    }
-    push(e.node + 1);
-    push(node.right);
+    if (index >= 0)
+      for (int k = nodes_[index].first; k < nodes_[index].first + nodes_[index].count; ++k) visit(k);
   }
-  return {best - radius, best_triangle};
+  return {std::sqrt(best2) - radius, best_triangle};
 }
 
 bool TriangleBvh::any_within(const Vec3& p, double radius) const {

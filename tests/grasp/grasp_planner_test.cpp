@@ -336,6 +336,29 @@ TEST(GraspPlanner, PatienceStopsEarlyAndDeterministically) {
   }
 }
 
+// Candidates are evaluated in parallel batches and taken in order: one thread or several, the same plan, pose for
+// pose; a planner that let the threads race would rank or stop differently from run to run.
+TEST(GraspPlanner, SamePlanForAnyThreadCount) {
+  const geometry::SurfaceQueries object(testing::paper_bottle());
+  const HandModel hand = grasp::load_hand("barrett");
+  const grasp::GraspTarget target = grasp::GraspTarget::of(object);
+  grasp::PlannerOptions options;
+  options.wrench = grasp::default_wrench_options(object.mesh(), target.center_of_mass);
+  options.threads = 1;
+  const grasp::PlanResult one = grasp::plan_grasps(hand, target, {}, options);
+  options.threads = 3;
+  const grasp::PlanResult three = grasp::plan_grasps(hand, target, {}, options);
+  ASSERT_FALSE(one.grasps.empty());
+  EXPECT_EQ(one.statistics.candidates, three.statistics.candidates);
+  EXPECT_EQ(one.statistics.pruned, three.statistics.pruned);
+  ASSERT_EQ(one.grasps.size(), three.grasps.size());
+  for (std::size_t i = 0; i < one.grasps.size(); ++i) {
+    EXPECT_EQ(one.grasps[i].quality.epsilon, three.grasps[i].quality.epsilon);
+    EXPECT_TRUE(one.grasps[i].hand_pose.isApprox(three.grasps[i].hand_pose, 0.0));
+    EXPECT_EQ(one.grasps[i].joints, three.grasps[i].joints);
+  }
+}
+
 // Another hand's posed spheres are obstacles: the second plan keeps clear of the first grasp.
 TEST(GraspPlanner, PlansAroundAnotherHand) {
   const geometry::TriangleMesh mesh = testing::cylinder(0.03, 0.3, 48);
