@@ -20,19 +20,20 @@ ParallelFor::~ParallelFor() {
 }
 
 void ParallelFor::drain(int thread) {
-  for (;;) {
-    std::size_t index;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (next_ >= size_) return;
-      index = next_++;
-    }
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (next_ < size_) {
+    const std::size_t index = next_++;
+    const auto* job = job_;
+    lock.unlock();
     try {
-      (*job_)(index, thread);
+      (*job)(index, thread);
     } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex_);
+      lock.lock();
       if (!failure_) failure_ = std::current_exception();
+      lock.unlock();
     }
+    lock.lock();
+    if (++finished_ == size_) done_.notify_one();
   }
 }
 
@@ -46,8 +47,6 @@ void ParallelFor::work(int thread) {
       seen = generation_;
     }
     drain(thread);
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (--busy_ == 0) done_.notify_one();
   }
 }
 
@@ -58,19 +57,16 @@ void ParallelFor::run(std::size_t n, const std::function<void(std::size_t, int)>
     std::lock_guard<std::mutex> lock(mutex_);
     job_ = &job;
     size_ = n;
-    next_ = 0;
+    next_ = finished_ = 0;
     failure_ = nullptr;
     shared = n > 1 && !pool_.empty();
-    if (shared) {
-      busy_ = int(pool_.size());
-      ++generation_;
-    }
+    if (shared) ++generation_;
   }
   if (shared) wake_.notify_all();
   drain(0);
+  // Done when every index is: a pool thread that wakes only now finds nothing left and sleeps again.
   std::unique_lock<std::mutex> lock(mutex_);
-  done_.wait(lock, [&] { return busy_ == 0; });
-  job_ = nullptr;
+  done_.wait(lock, [&] { return finished_ == size_; });
   if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
 }
 

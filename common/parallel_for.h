@@ -35,9 +35,8 @@ class ParallelFor {
   std::mutex mutex_;
   std::condition_variable wake_, done_;
   const std::function<void(std::size_t, int)>* job_ = nullptr;
-  std::size_t size_ = 0, next_ = 0;  // indices handed out so far (under mutex_)
-  int busy_ = 0;                     // pool threads still in the current job
-  unsigned generation_ = 0;          // one per run(): a pool thread joins each once
+  std::size_t size_ = 0, next_ = 0, finished_ = 0;  // indices in the job, handed out, done (all under mutex_)
+  unsigned generation_ = 0;                          // one per run() that wakes the pool
   bool stopping_ = false;
   std::exception_ptr failure_;
 };
