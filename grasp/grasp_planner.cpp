@@ -220,7 +220,7 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
 
   // One candidate, from its frame to its quality: what a worker thread does. It reads the ranking as it stood
   // when the batch began (`threshold`: the count-th best ε, or none) and writes nothing shared.
-  enum class Verdict { kinematics, collision, pruned, not_force_closure, force_closure };
+  enum class Verdict { kinematics, collision, pruned, not_force_closure, force_closure };  // rejects first
   struct Outcome {
     Verdict verdict = Verdict::kinematics;
     PlannedGrasp grasp;
@@ -342,26 +342,17 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
     });
 
     // In order, as if one at a time: the ranking, the weakest directions, the local search, the patience.
+    std::size_t* const rejects[] = {&stats.kinematic_rejects, &stats.collision_rejects, &stats.pruned,
+                                    &stats.not_force_closure};  // by Verdict
     for (std::size_t k = 0; k < batch.size(); ++k) {
       Outcome& o = outcomes[k];
-      if (!std::isnan(o.travel)) approach_travel[candidate_of(batch[k]).frame * postures + candidate_of(batch[k]).posture] = o.travel;
+      const Candidate candidate = candidate_of(batch[k]);
+      if (!std::isnan(o.travel)) approach_travel[candidate.frame * postures + candidate.posture] = o.travel;
       ++stats.candidates;
       ++unchanged;
-      switch (o.verdict) {
-        case Verdict::kinematics:
-          ++stats.kinematic_rejects;
-          continue;
-        case Verdict::collision:
-          ++stats.collision_rejects;
-          continue;
-        case Verdict::pruned:
-          ++stats.pruned;
-          continue;
-        case Verdict::not_force_closure:
-          ++stats.not_force_closure;
-          continue;
-        case Verdict::force_closure:
-          break;
+      if (o.verdict != Verdict::force_closure) {
+        ++*rejects[int(o.verdict)];
+        continue;
       }
       const double epsilon = o.grasp.quality.epsilon;
       const bool entered = ranked.size() < std::size_t(options.count) || epsilon > ranked.front();
@@ -378,7 +369,7 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
       if (ranked.size() > std::size_t(options.count)) ranked.erase(ranked.begin());
       result.grasps.push_back(std::move(o.grasp));
       if (best) unchanged = 0;
-      if (entered && !tie) push_neighbours(candidate_of(batch[k]));
+      if (entered && !tie) push_neighbours(candidate);
     }
   }
   std::stable_sort(result.grasps.begin(), result.grasps.end(),
