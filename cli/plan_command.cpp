@@ -91,6 +91,7 @@ void add_plan_command(CLI::App& app) {
   command->add_flag("--json", options->json, "print the result as JSON");
   command->callback([options] {
     const grasp::HandModel hand = grasp::load_hand(options->hand, options->hand_scale);
+    ParallelFor threads(options->threads);  // started with the I/O, outside the planning's time
     const io::LoadedMesh loaded = options->input.load();
     json repaired;
     geometry::TriangleMesh object = cleaned_solid(loaded.mesh, repaired);  // moved into the queries below
@@ -117,7 +118,7 @@ void add_plan_command(CLI::App& app) {
     planner.seed = options->seed;
     planner.count = options->count;
     planner.max_candidates = options->max_candidates;
-    planner.threads = options->threads;
+    planner.pool = &threads;
     planner.volumes = options->volumes;
     planner.patience = options->exhaustive ? std::optional<std::size_t>(0) : options->patience;
     // SPEC §4 defaults from the mesh as read (repair drops only zero-volume pieces).

@@ -1,7 +1,6 @@
 #include "grasp_planner.h"
 
 #include "../common/error.h"
-#include "../common/parallel_for.h"
 
 #include <algorithm>
 #include <cmath>
@@ -299,7 +298,8 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
   // same for any thread count. A batch is never larger than the patience left. The approach travel cache is read
   // during a batch and filled after it (two candidates of one batch that share an unknown approach both compute it).
   constexpr std::size_t kBatch = 8;
-  ParallelFor parallel(options.threads);
+  std::optional<ParallelFor> own_pool;
+  ParallelFor& parallel = options.pool ? *options.pool : own_pool.emplace(options.threads);
   std::vector<Worker> workers(parallel.threads());
   std::vector<int> batch, order;
   std::vector<Outcome> outcomes;

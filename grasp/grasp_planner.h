@@ -6,6 +6,7 @@
 // every grasp that enters the ranking.
 #pragma once
 
+#include "../common/parallel_for.h"
 #include "../geometry/mass_properties.h"
 #include "finger_contacts.h"
 #include "hand_collision.h"
@@ -49,6 +50,10 @@ struct PlannerOptions {
   /// Threads evaluating candidates (0: one per hardware thread). Candidates go in batches of a fixed size
   /// and their results are taken in order: the same plan for any thread count.
   int threads = 0;
+  /// Or the threads of a pool the caller keeps (not owned; `threads` is then ignored): starting a thread costs
+  /// 0.1-0.3 ms on a small VM, a few percent of a plan, and a caller planning many times (the interactive
+  /// planner, a benchmark) starts them once.
+  ParallelFor* pool = nullptr;
   double object_tolerance = 1e-3;     // how deep a link may enter the object
   double obstacle_tolerance = 0.0;
 };
