@@ -140,6 +140,8 @@ struct ConvexHull6::Impl {
     for (int v : f.v) bound = std::min(bound, u.dot(points[v]));
     return bound;
   }
+  double give_up_at = -std::numeric_limits<double>::infinity();  // compute_around_origin's threshold
+  bool gave_up = false;  // stopped once the depth was certainly at most give_up_at
   bool complete = true;  // false when compute_around_origin stopped early; then its answer:
   struct Decided {
     bool inside = false;  // the origin strictly inside
@@ -352,6 +354,17 @@ void ConvexHull6::Impl::expand_towards_origin() {
       queue.push({distance_to_simplex(corners(f)), e.facet, true});
       continue;
     }
+    if (q >= 0 && give_up_at > -std::numeric_limits<double>::infinity()) {
+      // ε <= max over the points of u·p for every unit u: along this facet's normal it may already be low enough.
+      const Point6 u = (f.sign * f.plane.normal).normalized();
+      double support = -std::numeric_limits<double>::infinity();
+      for (const Point6& p : points) support = std::max(support, u.dot(p));
+      if (support <= give_up_at - 1e-12 * std::abs(give_up_at)) {
+        gave_up = true;
+        complete = false;
+        return;
+      }
+    }
     if (q < 0) {
       // A facet of the hull, and the nearest: decided, unless the exact predicate sees the origin on or above
       // some other live facet that the rounded distances put farther (then finish the hull, to be safe).
@@ -393,6 +406,7 @@ HullStatus ConvexHull6::Impl::compute(const std::vector<Point6>& input, bool exa
 HullStatus ConvexHull6::Impl::run(bool around_origin) {
   consistent = true;
   complete = true;
+  gave_up = false;
   facets.clear();
   facets.reserve(64 * points.size());
   alive.clear();
@@ -444,9 +458,14 @@ HullStatus ConvexHull6::compute(const std::vector<Point6>& points, bool exact_pr
   return impl_->compute(points, exact_predicates, false);
 }
 
-HullStatus ConvexHull6::compute_around_origin(const std::vector<Point6>& points) {
-  return impl_->compute(points, false, true);
+HullStatus ConvexHull6::compute_around_origin(const std::vector<Point6>& points, double give_up_at) {
+  impl_->give_up_at = give_up_at;
+  const HullStatus status = impl_->compute(points, false, true);
+  impl_->give_up_at = -std::numeric_limits<double>::infinity();
+  return status;
 }
+
+bool ConvexHull6::gave_up() const { return impl_->gave_up; }
 
 bool ConvexHull6::complete() const { return impl_->complete; }
 

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -40,7 +41,12 @@ class ConvexHull6 {
   /// once that facet is certain to be a facet of the hull. contains_origin_strictly, origin_depth and
   /// nearest_facet_direction then answer exactly as after compute(); volume throws and facet_count counts the
   /// unfinished polytope's facets (complete() is false) unless the hull had to be finished anyway.
-  HullStatus compute_around_origin(const std::vector<Point6>& points);
+  /// With `give_up_at`, the work also stops once the depth is certainly at most it (the origin inside or not):
+  /// some refined facet's unit normal u along which no point reaches beyond it bounds the depth by max u·p. Then
+  /// gave_up() is true and nothing else is answered; what a planner keeping only grasps above a threshold needs.
+  HullStatus compute_around_origin(const std::vector<Point6>& points,
+                                   double give_up_at = -std::numeric_limits<double>::infinity());
+  bool gave_up() const;
   bool complete() const;
 
   /// Is the origin strictly inside, certainly? False for a flat hull, and where the origin lies on a facet's

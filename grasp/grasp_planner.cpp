@@ -239,7 +239,16 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
       out.verdict = Verdict::pruned;
       return out;
     }
-    grasp.quality = worker.evaluator.evaluate(worker.contacts, options.wrench, false);
+    if (threshold) {
+      const std::optional<GraspQuality> quality = worker.evaluator.evaluate_above(worker.contacts, options.wrench, *threshold);
+      if (!quality) {
+        out.verdict = Verdict::pruned;
+        return out;
+      }
+      grasp.quality = *quality;
+    } else {
+      grasp.quality = worker.evaluator.evaluate(worker.contacts, options.wrench, false);
+    }
     out.verdict = grasp.quality.force_closure ? Verdict::force_closure : Verdict::not_force_closure;
     if (grasp.quality.force_closure) out.weakest = worker.evaluator.weakest_direction();
     out.grasp = std::move(grasp);

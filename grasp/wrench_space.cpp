@@ -70,6 +70,17 @@ void contact_wrenches(const std::vector<Contact>& contacts, const WrenchSpaceOpt
 
 GraspQuality WrenchSpaceEvaluator::evaluate(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options,
                                             bool volume) {
+  return *evaluate(contacts, options, volume, -std::numeric_limits<double>::infinity());
+}
+
+std::optional<GraspQuality> WrenchSpaceEvaluator::evaluate_above(const std::vector<Contact>& contacts,
+                                                                 const WrenchSpaceOptions& options, double threshold) {
+  return evaluate(contacts, options, false, threshold);
+}
+
+std::optional<GraspQuality> WrenchSpaceEvaluator::evaluate(const std::vector<Contact>& contacts,
+                                                           const WrenchSpaceOptions& options, bool volume,
+                                                           double give_up_at) {
   GraspQuality q;
   if (contacts.empty()) return q;
   contact_wrenches(contacts, options, wrenches_);
@@ -87,11 +98,13 @@ GraspQuality WrenchSpaceEvaluator::evaluate(const std::vector<Contact>& contacts
     }
     wrenches_.swap(sums_);
   }
-  const geometry::HullStatus hull = volume ? hull_.compute(wrenches_) : hull_.compute_around_origin(wrenches_);
+  const geometry::HullStatus hull =
+      volume ? hull_.compute(wrenches_) : hull_.compute_around_origin(wrenches_, give_up_at);
   if (hull == geometry::HullStatus::flat) {
     q.status = GraspStatus::degenerate;
     return q;
   }
+  if (hull_.gave_up()) return std::nullopt;
   if (volume) q.volume = hull_.volume();
   q.force_closure = hull_.contains_origin_strictly();
   q.status = q.force_closure ? GraspStatus::ok : GraspStatus::not_force_closure;

@@ -62,6 +62,10 @@ class WrenchSpaceEvaluator {
   /// (ConvexHull6::compute_around_origin), and GraspQuality::volume is left 0: what a planner ranking
   /// thousands of candidates needs.
   GraspQuality evaluate(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options, bool volume = true);
+  /// evaluate(contacts, options, false), unless ε turns out on the way to be at most `threshold` (the grasp cannot
+  /// beat it: a ranking full of better ones): then nullopt, and less of the hull was built.
+  std::optional<GraspQuality> evaluate_above(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options,
+                                             double threshold);
   /// Whether ε is certainly at most `threshold`, cheaply (no hull): ε <= max over the edge wrenches w of u·w for
   /// every unit u, so some u of `directions` (unit vectors) along which no wrench reaches beyond the threshold
   /// decides it. Without contacts ε is 0.
@@ -71,6 +75,8 @@ class WrenchSpaceEvaluator {
   Wrench weakest_direction() const { return hull_.nearest_facet_direction(); }
 
  private:
+  std::optional<GraspQuality> evaluate(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options,
+                                       bool volume, double give_up_at);
   std::vector<Wrench> wrenches_, sums_;
   geometry::ConvexHull6 hull_;
 };

@@ -129,7 +129,7 @@ TEST(WrenchSpace, AgreesWithQhullOnRandomGrasps) {
   const double mus[] = {0.0, 0.2, 0.3, 0.5, 0.8, 1.0};
   const int edges[] = {4, 6, 8, 12};
   grasp::WrenchSpaceEvaluator evaluator;
-  int compared = 0, force_closure = 0;
+  int compared = 0, force_closure = 0, gave_up = 0;
   for (int trial = 0; trial < 300; ++trial) {
     std::vector<Contact> contacts;
     const int n = 2 + int(rng() % 5);
@@ -161,6 +161,15 @@ TEST(WrenchSpace, AgreesWithQhullOnRandomGrasps) {
       EXPECT_FALSE(evaluator.epsilon_at_most(contacts, o, random_directions, steered.epsilon * (1 - 1e-9)));
       EXPECT_FALSE(evaluator.epsilon_at_most(contacts, o, weakest, steered.epsilon * (1 - 1e-9))) << "trial " << trial;
       EXPECT_TRUE(evaluator.epsilon_at_most(contacts, o, weakest, steered.epsilon * (1 + 1e-9))) << "trial " << trial;
+      // Giving up below a threshold: never for a grasp above it, and an answer, when it comes, is the whole one.
+      const auto above = evaluator.evaluate_above(contacts, o, steered.epsilon * (1 - 1e-6));
+      ASSERT_TRUE(above.has_value()) << "trial " << trial;
+      EXPECT_EQ(above->epsilon, steered.epsilon);
+      const auto below = evaluator.evaluate_above(contacts, o, steered.epsilon * 1.5);
+      if (below) {
+        EXPECT_EQ(below->epsilon, steered.epsilon) << "trial " << trial;
+      }
+      gave_up += !below;
     }
     const auto reference = qhull_epsilon(grasp::contact_wrenches(contacts, o));
     if (reference.status == "ok" && reference.epsilon > 1e-9) {
@@ -175,6 +184,7 @@ TEST(WrenchSpace, AgreesWithQhullOnRandomGrasps) {
   }
   EXPECT_GT(compared, 250);
   EXPECT_GT(force_closure, 30);  // the sample must exercise both verdicts
+  EXPECT_GT(gave_up, 10);        // and the early stop
 }
 
 }  // namespace
