@@ -304,9 +304,10 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
   };
 
   // Candidates go in batches of a fixed size, computed in parallel and then taken in order, so the plan is the
-  // same for any thread count. A batch is never larger than the patience left. The approach travel cache is read
+  // same for any thread count. A batch (8: about one grasp's neighbourhood) is never larger than the patience
+  // left. An exhaustive plan (gripper3's, microseconds a candidate) takes batches of 64: its answer does not depend
+  // on the order, and waking the threads for every 8 would cost what they save. The approach travel cache is read
   // during a batch and filled after it (two candidates of one batch that share an unknown approach both compute it).
-  constexpr std::size_t kBatch = 8;
   std::optional<ParallelFor> own_pool;
   ParallelFor& parallel = options.pool ? *options.pool : own_pool.emplace(options.threads);
   std::vector<Worker> workers(parallel.threads());
@@ -314,8 +315,9 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
   std::vector<Outcome> outcomes;
   std::size_t unchanged = 0;  // candidates since the best grasp last improved
   const std::size_t patience = options.patience ? *options.patience : hand.patience;
+  const std::size_t batch_size = patience ? 8 : 64;
   for (std::size_t cursor = 0;;) {
-    std::size_t room = kBatch;
+    std::size_t room = batch_size;
     if (options.max_candidates) room = std::min(room, options.max_candidates - std::min(options.max_candidates, stats.candidates));
     if (patience && !ranked.empty()) room = std::min(room, patience - std::min(patience, unchanged));
     batch.clear();
