@@ -42,12 +42,15 @@ const Scene& scene() {
   return s;
 }
 
+// The argument is the thread count (1: one core, as the throughput target is stated; 0: one per core); rates are
+// per second of wall time.
 void BM_PlanCandidates(benchmark::State& state, const char* hand_name) {
   const grasp::HandModel hand = grasp::load_hand(hand_name);
   grasp::PlannerOptions options;
   options.count = 5;
   options.patience = 0;  // every candidate
   options.wrench = scene().wrench;
+  options.threads = int(state.range(0));
   std::size_t candidates = 0;
   for (auto _ : state) {
     const grasp::PlanResult r = grasp::plan_grasps(hand, scene().target, scene().obstacles, options);
@@ -56,9 +59,9 @@ void BM_PlanCandidates(benchmark::State& state, const char* hand_name) {
   }
   state.counters["candidates_per_s"] = benchmark::Counter(double(candidates), benchmark::Counter::kIsRate);
 }
-BENCHMARK_CAPTURE(BM_PlanCandidates, gripper3, "gripper3")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PlanCandidates, barrett, "barrett")->Unit(benchmark::kMillisecond)->Iterations(2);
-BENCHMARK_CAPTURE(BM_PlanCandidates, human, "human")->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_PlanCandidates, gripper3, "gripper3")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_PlanCandidates, barrett, "barrett")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK_CAPTURE(BM_PlanCandidates, human, "human")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 
 // The paper's objects (Table I) planned with the Barrett hand and the planner's defaults, as `graspkit plan` does:
 // the 80-facet bottle (paper: 42.86 s on a 500 MHz SunBlade; target 10 ms) and a glass of 2688 facets (paper's
@@ -78,8 +81,8 @@ void BM_PaperObject(benchmark::State& state, bool glass) {
   }
   state.counters["candidates"] = double(candidates) / double(state.iterations());
 }
-BENCHMARK_CAPTURE(BM_PaperObject, bottle80, false)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PaperObject, glass2688, true)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PaperObject, bottle80, false)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_PaperObject, glass2688, true)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The open Barrett hand coming down onto the bleach bottle until a link touches.
 void BM_ApproachUntilContact(benchmark::State& state) {
