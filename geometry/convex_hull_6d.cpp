@@ -153,8 +153,8 @@ struct ConvexHull6::Impl {
     Facet f;
     f.v = v;
     f.plane = detail::facet_hyperplane(corners(f));
+    // Never 0: the interior is strictly inside.
     f.sign = sign ? sign : -detail::orientation(corners(f), f.plane, interior, exact);
-  // never 0: the interior is strictly inside
     facets.push_back(f);
     return int(facets.size()) - 1;
   }
@@ -261,9 +261,10 @@ void ConvexHull6::Impl::add_point(int start) {
     v[0] = apex;
     for (int i = 0, k = 1; i < 6; ++i)
       if (i != h.slot) v[k++] = seen.v[i];
-    // Oriented without a predicate: the removed vertex w lies below the new facet, and det(apex, ridge…, w) is
-    // det(seen…, apex) — positive times seen.sign, the apex being certainly above — times the parity of the
-    // reordering: apex to the front (even), w to the back (5 − slot swaps), the ridge sorted (its inversions).
+    // Oriented without a predicate. The removed vertex w = seen.v[slot] lies below the new facet, and
+    // det(apex, ridge…, w) is det(seen.v…, apex), whose sign is seen.sign (the apex is certainly above seen),
+    // times the parity of the reordering: apex to the front (6 swaps), w to the back (5 − slot), the ridge
+    // sorted (its inversions).
     int parity = (5 - h.slot) % 2;
     for (int i = 1; i < 6; ++i)
       for (int j = i + 1; j < 6; ++j) parity ^= v[i] > v[j];
