@@ -2,6 +2,7 @@
 #include "mesh_report.h"
 
 #include <graspkit/common/error.h>
+#include <graspkit/common/parallel_for.h>
 #include <graspkit/geometry/mass_properties.h>
 #include <graspkit/geometry/surface_queries.h>
 #include <graspkit/grasp/grasp_planner.h>

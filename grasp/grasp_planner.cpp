@@ -1,6 +1,7 @@
 #include "grasp_planner.h"
 
 #include "../common/error.h"
+#include "../common/parallel_for.h"
 
 #include <algorithm>
 #include <cmath>
@@ -172,7 +173,8 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
   PlanResult result;
   PlanStatistics& stats = result.statistics;
   // Branch and bound: once `count` grasps are ranked, a candidate whose ε is bounded (along the weakest
-  // directions of the grasps seen so far) below the count-th best cannot enter the list, and needs no hull.
+  // directions of the grasps seen so far) below the count-th best cannot enter the list, and needs no hull; the
+  // steered hull of the others is given up as soon as one of its facets bounds ε below it.
   std::vector<Wrench> weak_directions = subspace_directions();
   std::vector<double> ranked;  // the best ε so far, ascending, at most `count`
   const bool prune = options.wrench.norm == WrenchNorm::l1;

@@ -6,7 +6,6 @@
 // every grasp that enters the ranking.
 #pragma once
 
-#include "../common/parallel_for.h"
 #include "../geometry/mass_properties.h"
 #include "finger_contacts.h"
 #include "hand_collision.h"
@@ -17,6 +16,10 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+namespace graspkit {
+class ParallelFor;
+}  // namespace graspkit
 
 namespace graspkit::grasp {
 
