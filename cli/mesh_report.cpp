@@ -137,7 +137,7 @@ geometry::TriangleMesh cleaned_solid(geometry::TriangleMesh mesh, nlohmann::json
   fast.check_self_intersections = false;
   const geometry::ValidityReport v = geometry::check_validity(mesh, fast);
   report = nullptr;
-  if (v.closed && v.manifold() && v.oriented && v.degenerate_faces == 0) return mesh;
+  if (v.closed && v.manifold() && v.outward && v.degenerate_faces == 0) return mesh;
   geometry::RepairReport changes;
   mesh = geometry::repair_mesh(std::move(mesh), {}, changes);
   report = {{"collapsed_faces_removed", changes.collapsed_faces_removed},

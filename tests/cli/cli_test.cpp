@@ -229,6 +229,19 @@ TEST(Cli, PlanInMillimetresOnATableInMetres) {
   EXPECT_LT(lowest_hand, 0.16);
 }
 
+// A mesh inside out (every triangle wound the wrong way, as some exporters write them) is turned outward first
+// and said so, not refused and not planned on the inside.
+TEST(Cli, PlanTurnsAnInsideOutMeshOutwardFirst) {
+  const std::string dir = temp_dir("cli-plan-inside-out");
+  io::write_mesh(dir + "/inside_out.off", testing::inverted(testing::cylinder(0.03, 0.16, 32)));
+  const CliRun r = run_cli("plan " + dir + "/inside_out.off --hand barrett --count 2 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["repaired"]["reoriented"], true);
+  ASSERT_FALSE(j["grasps"].empty());
+  EXPECT_TRUE(j["grasps"][0]["force_closure"].get<bool>());
+}
+
 TEST(Cli, OpenTriangleIsInspectedWithoutVolume) {
   const std::string path = temp_dir("cli-open") + "/one.obj";
   std::ofstream(path) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
