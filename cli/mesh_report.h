@@ -30,9 +30,10 @@ struct MeshInput {
 };
 void add_mesh_input(CLI::App& command, MeshInput& input, const std::string& what = "mesh file");
 
-/// The input as split, decompose and plan need it: a closed, manifold surface without zero-area triangles. A
-/// scan that is not (coincident vertices leave collapsed triangles and zero-volume fins, exporters leave
-/// zero-area triangles) is repaired first; `report` says what changed (null when nothing did).
+/// The input as split, decompose and plan need it: a closed, manifold, outward surface without zero-area
+/// triangles. A scan that is not (coincident vertices leave collapsed triangles and zero-volume fins, exporters
+/// leave zero-area triangles or wind every triangle inside out) is repaired first; `report` says what changed
+/// (null when nothing did).
 geometry::TriangleMesh cleaned_solid(geometry::TriangleMesh mesh, nlohmann::json& report);
 
 /// Prints `result` as JSON (`json`) or through `text`.
