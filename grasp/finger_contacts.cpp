@@ -15,6 +15,13 @@ constexpr double kTouch = 1e-6;  // a sphere this close to the surface touches i
 constexpr int kMaxSteps = 400;
 constexpr double kOvershoot = 0.25;  // of the object tolerance: how deep a sphere may go before eq. 7 takes over
 
+// Joint values driven by dt from `base`, every joint at its rate (the mimics are linear), into `out` (which may be
+// `base` itself: element by element).
+void drive_joints(const std::vector<double>& base, const std::vector<double>& rates, double dt, std::vector<double>& out) {
+  out.resize(base.size());
+  for (std::size_t k = 0; k < base.size(); ++k) out[k] = base[k] + dt * rates[k];
+}
+
 // A sphere moving with a finger link, and how fast it can move per unit of the driven joint: a node of the link's
 // sphere tree, which stands for the spheres below it while it is far.
 struct MovingSphere {
@@ -60,8 +67,7 @@ struct Refinement {
   std::vector<double> scratch = {};
   std::vector<Pose> poses = {};
   const std::vector<double>& values(double x) {
-    scratch = base;
-    for (std::size_t k = 0; k < scratch.size(); ++k) scratch[k] += (x - x0) * (*rates)[k];
+    drive_joints(base, *rates, x - x0, scratch);
     return scratch;
   }
   Vec3 centre(double x) {
@@ -209,7 +215,7 @@ Motion finger_motion(const HandModel& hand, const Pose& palm, const std::vector<
   Motion m;
   m.links = links;
   m.pose = [&hand, palm, joints, rates, values, t0 = values[drive], scratch](double t, std::vector<Pose>& poses) {
-    for (std::size_t k = 0; k < values.size(); ++k) (*scratch)[k] = values[k] + (t - t0) * rates[k];
+    drive_joints(values, rates, t - t0, *scratch);
     hand.chain_poses(palm, *scratch, *joints, poses);
   };
   m.speed = [&hand, chains, rates](int link, const Sphere& local) { return speed_bound(hand, (*chains)[link], rates, local); };
@@ -309,12 +315,7 @@ ClosingResult close_finger(const HandModel& hand, const Posture& posture, int fi
   std::vector<MovingSphere> spheres;
   const Advance closing = advance(hand, finger_motion(hand, palm, finger.links, finger.joint, rates, values),
                                   values[finger.joint], end, world, spheres);
-  const auto at = [&values](const std::vector<double>& rates, int drive, double t) {
-    std::vector<double> v = values;
-    for (std::size_t k = 0; k < v.size(); ++k) v[k] += (t - values[drive]) * rates[k];
-    return v;
-  };
-  values = at(rates, finger.joint, closing.t);
+  drive_joints(values, rates, closing.t - values[finger.joint], values);
   if (closing.blocked || closing.obstructed) {
     result.outcome = closing.blocked ? FingerOutcome::blocked : FingerOutcome::obstructed;
     return result;
@@ -334,7 +335,7 @@ ClosingResult close_finger(const HandModel& hand, const Posture& posture, int fi
   const Advance tip_closing = advance(hand, finger_motion(hand, palm, {tip}, finger.tip_joint, tip_rates, values),
                                       values[finger.tip_joint], tip_joint.upper, world, spheres);
   if (tip_closing.blocked || tip_closing.obstructed || tip_closing.touching < 0) return result;  // the inner link's contact stands alone
-  values = at(tip_rates, finger.tip_joint, tip_closing.t);
+  drive_joints(values, tip_rates, tip_closing.t - values[finger.tip_joint], values);
   refine(hand, palm, hand.chain_to(tip), tip_rates, finger.tip_joint, tip_closing.previous, tip_joint.upper,
          spheres[tip_closing.touching], values, world);
   result.contacts.push_back(contact_of(world, hand.link_poses(palm, values)[tip] * spheres[tip_closing.touching].local.center,

@@ -133,6 +133,11 @@ bool links_admitted(const HandModel& hand, const std::vector<Pose>& poses, const
   return true;
 }
 
+void contact_list(const PlannedGrasp& grasp, std::vector<Contact>& out) {
+  out.clear();
+  for (const FingerContact& c : grasp.contacts) out.push_back(c.contact);
+}
+
 }  // namespace
 
 GraspTarget GraspTarget::of(const geometry::SurfaceQueries& surface) {
@@ -234,23 +239,19 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
   };
   const auto judge = [&](PlannedGrasp&& grasp, std::optional<double> threshold, Worker& worker) {
     Outcome out;
-    worker.contacts.clear();
-    for (const FingerContact& c : grasp.contacts) worker.contacts.push_back(c.contact);
+    contact_list(grasp, worker.contacts);
     if (prune && threshold &&
         worker.evaluator.epsilon_at_most(worker.contacts, options.wrench, weak_directions, *threshold)) {
       out.verdict = Verdict::pruned;
       return out;
     }
-    if (threshold) {
-      const std::optional<GraspQuality> quality = worker.evaluator.evaluate_above(worker.contacts, options.wrench, *threshold);
-      if (!quality) {
-        out.verdict = Verdict::pruned;
-        return out;
-      }
-      grasp.quality = *quality;
-    } else {
-      grasp.quality = worker.evaluator.evaluate(worker.contacts, options.wrench, false);
+    const std::optional<GraspQuality> quality = worker.evaluator.evaluate_above(
+        worker.contacts, options.wrench, threshold.value_or(-std::numeric_limits<double>::infinity()));
+    if (!quality) {
+      out.verdict = Verdict::pruned;
+      return out;
     }
+    grasp.quality = *quality;
     out.verdict = grasp.quality.force_closure ? Verdict::force_closure : Verdict::not_force_closure;
     if (grasp.quality.force_closure) out.weakest = worker.evaluator.weakest_direction();
     out.grasp = std::move(grasp);
@@ -390,9 +391,8 @@ PlanResult plan_grasps(const HandModel& hand, const GraspTarget& target, const O
   if (result.grasps.size() > std::size_t(options.count)) result.grasps.resize(options.count);
   if (options.volumes)
     for (PlannedGrasp& g : result.grasps) {
-      std::vector<Contact> contacts;
-      for (const FingerContact& c : g.contacts) contacts.push_back(c.contact);
-      g.quality = workers.front().evaluator.evaluate(contacts, options.wrench);
+      contact_list(g, workers.front().contacts);
+      g.quality = workers.front().evaluator.evaluate(workers.front().contacts, options.wrench);
     }
   return result;
 }

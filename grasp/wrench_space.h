@@ -63,7 +63,8 @@ class WrenchSpaceEvaluator {
   /// thousands of candidates needs.
   GraspQuality evaluate(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options, bool volume = true);
   /// evaluate(contacts, options, false), unless ε turns out on the way to be at most `threshold` (the grasp cannot
-  /// beat it: a ranking full of better ones): then nullopt, and less of the hull was built.
+  /// beat it: a ranking full of better ones): then nullopt, and less of the hull was built. A threshold of −∞
+  /// never gives up.
   std::optional<GraspQuality> evaluate_above(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options,
                                              double threshold);
   /// Whether ε is certainly at most `threshold`, cheaply (no hull): ε <= max over the edge wrenches w of u·w for
