@@ -58,6 +58,7 @@ set(GRASPKIT_PUBLIC_HEADERS
   decomposition/inertial_decomposition.h
   grasp/wrench_space.h
   geometry/surface_queries.h
+  grasp/kinematic_tree.h
   grasp/hand_model.h
   grasp/hand_collision.h
   grasp/finger_contacts.h
@@ -84,6 +85,8 @@ set(GRASPKIT_SOURCES
   grasp/wrench_space.cpp
   geometry/surface_queries.cpp
   geometry/detail/triangle_bvh.cpp
+  grasp/kinematic_tree.cpp
+  grasp/detail/description_json.cpp
   grasp/hand_model.cpp
   grasp/hand_collision.cpp
   grasp/finger_contacts.cpp

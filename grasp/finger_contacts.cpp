@@ -44,7 +44,7 @@ double speed_bound(const HandModel& hand, const std::vector<int>& chain, const s
                    const Sphere& local) {
   double speed = 0, lever = local.center.norm() + local.radius;
   for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
-    const HandJoint& joint = hand.joints[*it];
+    const Joint& joint = hand.joints[*it];
     speed += std::abs(rates[*it]) * (joint.type == JointType::revolute ? lever : 1.0);
     lever += joint.origin.translation().norm();
   }
@@ -85,7 +85,7 @@ double refinement_objective(unsigned, const double* x, double* gradient, void* d
   if (gradient) {
     Vec3 velocity = Vec3::Zero();
     for (int j : *r.chain) {
-      const HandJoint& joint = r.hand->joints[j];
+      const Joint& joint = r.hand->joints[j];
       const Pose frame = r.poses[joint.parent] * joint.origin;
       const Vec3 axis = frame.linear() * joint.axis;
       velocity += (*r.rates)[j] * (joint.type == JointType::revolute ? Vec3(axis.cross(c - frame.translation())) : axis);
@@ -329,7 +329,7 @@ ClosingResult close_finger(const HandModel& hand, const Posture& posture, int fi
   const int tip = finger.links.back();
   if (!finger.breakaway || s.link == tip) return result;
   // Breakaway: the inner link is stopped, the tip joint alone keeps closing.
-  const HandJoint& tip_joint = hand.joints[finger.tip_joint];
+  const Joint& tip_joint = hand.joints[finger.tip_joint];
   std::vector<double> tip_rates(values.size(), 0.0);
   tip_rates[finger.tip_joint] = 1;
   const Advance tip_closing = advance(hand, finger_motion(hand, palm, {tip}, finger.tip_joint, tip_rates, values),

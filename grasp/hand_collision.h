@@ -3,7 +3,7 @@
 #pragma once
 
 #include "../geometry/surface_queries.h"
-#include "hand_model.h"
+#include "kinematic_tree.h"
 
 #include <vector>
 

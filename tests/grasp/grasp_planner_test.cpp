@@ -30,7 +30,7 @@ TEST(HandModel, ShippedHandsLoadAndTheirCapsulesCoverTheMeshes) {
     const HandModel hand = grasp::load_hand(name);
     EXPECT_EQ(hand.name, name);
     EXPECT_FALSE(hand.fingers.empty()) << name;
-    for (const grasp::HandLink& link : hand.links) {
+    for (const grasp::Link& link : hand.links) {
       ASSERT_FALSE(link.spheres.empty()) << name << " " << link.name;
       // The collision capsules contain every vertex of the visual mesh (else the check of a posed mesh could see
       // a penetration the planner did not).
@@ -73,7 +73,7 @@ TEST(HandModel, BarrettCouplingAndScale) {
 // (what lets a node stand for its leaves while it is far).
 TEST(HandModel, SphereTreesContainTheirLeaves) {
   for (const std::string& name : grasp::shipped_hands())
-    for (const grasp::HandLink& link : grasp::load_hand(name).links) {
+    for (const grasp::Link& link : grasp::load_hand(name).links) {
       std::size_t leaves = 0;
       for (const grasp::SphereNode& node : link.tree) {
         if (node.leaf()) {
@@ -107,7 +107,7 @@ TEST(HandModel, FingertipApproachIsLevelWithTheTips) {
       const auto poses = hand.link_poses(grasp::Pose::Identity(), hand.open_configuration(posture));
       for (const grasp::Finger& f : hand.fingers) {
         if (!f.active) continue;
-        const grasp::HandLink& tip = hand.links[f.links.back()];
+        const grasp::Link& tip = hand.links[f.links.back()];
         Vec3 end = tip.capsules.back().a.norm() > tip.capsules.back().b.norm() ? tip.capsules.back().a : tip.capsules.back().b;
         const Vec3 local = posture.approach.inverse() * (poses[f.links.back()] * end);
         EXPECT_NEAR(local.z(), 0, 1e-9) << name << " " << posture.name << " " << f.name;

@@ -1,0 +1,205 @@
+#include "kinematic_tree.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace graspkit::grasp {
+namespace {
+
+// Median split along the longest extent of the centres; returns the node index.
+int build_sphere_tree(std::vector<Sphere>& spheres, int begin, int end, std::vector<SphereNode>& tree) {
+  Eigen::AlignedBox3d box;
+  for (int i = begin; i < end; ++i) box.extend(spheres[i].center);
+  const int node = int(tree.size());
+  tree.emplace_back();
+  Sphere bound{end - begin == 1 ? spheres[begin].center : box.center(), 0.0};
+  for (int i = begin; i < end; ++i) bound.radius = std::max(bound.radius, (spheres[i].center - bound.center).norm() + spheres[i].radius);
+  tree[node].sphere = bound;
+  if (end - begin == 1) return node;
+  int axis = 0;
+  box.sizes().maxCoeff(&axis);
+  const int middle = (begin + end) / 2;
+  std::nth_element(spheres.begin() + begin, spheres.begin() + middle, spheres.begin() + end,
+                   [axis](const Sphere& a, const Sphere& b) { return a.center[axis] < b.center[axis]; });
+  const int left = build_sphere_tree(spheres, begin, middle, tree);
+  const int right = build_sphere_tree(spheres, middle, end, tree);
+  tree[node].children[0] = left;
+  tree[node].children[1] = right;
+  return node;
+}
+
+// A joint's child link, from its parent's pose and the joint's value.
+void place_child(const Joint& joint, double value, std::vector<Pose>& poses) {
+  Pose motion = Pose::Identity();
+  if (joint.type == JointType::revolute) motion.linear() = Eigen::AngleAxisd(value, joint.axis).toRotationMatrix();
+  else if (joint.type == JointType::prismatic) motion.translation() = value * joint.axis;
+  poses[joint.child] = poses[joint.parent] * joint.origin * motion;
+}
+
+// Closest points of segments p0 + s (p1 − p0) and q0 + t (q1 − q0), s, t in [0, 1] (Ericson, Real-Time Collision
+// Detection, 5.1.9); returns the squared distance.
+double segment_segment_squared(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
+  const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  double s = 0, t = 0;
+  if (a <= 1e-300 && e <= 1e-300) return r.squaredNorm();
+  if (a <= 1e-300) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= 1e-300) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), denominator = a * e - b * b;
+      s = denominator > 0 ? std::clamp((b * f - c * e) / denominator, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0) t = 0, s = std::clamp(-c / a, 0.0, 1.0);
+      else if (t > 1) t = 1, s = std::clamp((b - c) / a, 0.0, 1.0);
+    }
+  }
+  return (p0 + s * d1 - (q0 + t * d2)).squaredNorm();
+}
+
+}  // namespace
+
+// Spheres along the axis, of radius r + b (b = min(0.5 mm, r/4)) and at most 2·√((r + b)² − r²) apart: their
+// union contains the capsule and stands out of it by at most b.
+void cover_with_spheres(Link& link) {
+  link.spheres.clear();
+  for (const Capsule& c : link.capsules) {
+    const double length = (c.b - c.a).norm();
+    const double grown = c.radius + std::min(0.0005, 0.25 * c.radius);
+    const double longest = 2 * std::sqrt(grown * grown - c.radius * c.radius);
+    const int steps = length > 0 ? int(std::ceil(length / longest)) : 0;
+    for (int k = 0; k <= steps; ++k)
+      link.spheres.push_back({steps ? Vec3(c.a + (double(k) / steps) * (c.b - c.a)) : c.a, grown});
+  }
+  link.tree.clear();
+  if (!link.spheres.empty()) build_sphere_tree(link.spheres, 0, int(link.spheres.size()), link.tree);
+}
+
+int KinematicTree::link_index(const std::string& name) const {
+  for (std::size_t k = 0; k < links.size(); ++k)
+    if (links[k].name == name) return int(k);
+  return -1;
+}
+
+int KinematicTree::joint_index(const std::string& name) const {
+  for (std::size_t k = 0; k < joints.size(); ++k)
+    if (joints[k].name == name) return int(k);
+  return -1;
+}
+
+void KinematicTree::apply_mimics(std::vector<double>& values, const MimicRatios& ratios) const {
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    const Joint& joint = joints[k];
+    if (joint.mimic < 0) continue;
+    double multiplier = joint.multiplier;
+    for (const auto& [index, m] : ratios)
+      if (index == int(k)) multiplier = m;
+    values[k] = multiplier * values[joint.mimic] + joint.offset;
+  }
+}
+
+std::vector<Pose> KinematicTree::link_poses(const Pose& root, const std::vector<double>& values) const {
+  std::vector<Pose> poses;
+  link_poses(root, values, poses);
+  return poses;
+}
+
+void KinematicTree::link_poses(const Pose& root, const std::vector<double>& values, std::vector<Pose>& poses) const {
+  poses.assign(links.size(), root);
+  for (std::size_t k = 0; k < joints.size(); ++k) place_child(joints[k], values[k], poses);
+}
+
+void KinematicTree::chain_poses(const Pose& root, const std::vector<double>& values, const std::vector<int>& chain,
+                                std::vector<Pose>& poses) const {
+  poses.resize(links.size(), root);
+  poses[0] = root;
+  for (int k : chain) place_child(joints[k], values[k], poses);
+}
+
+std::vector<int> KinematicTree::chain_to(int link) const {
+  std::vector<int> chain;
+  for (int k = int(joints.size()) - 1; k >= 0; --k)  // parents come before children
+    if (joints[k].child == link) {
+      chain.push_back(k);
+      link = joints[k].parent;
+    }
+  std::reverse(chain.begin(), chain.end());
+  return chain;
+}
+
+Eigen::Matrix<double, 6, Eigen::Dynamic> KinematicTree::jacobian(const std::vector<Pose>& poses,
+                                                                 const std::vector<int>& chain, const Vec3& point) const {
+  Eigen::Matrix<double, 6, Eigen::Dynamic> j = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, Eigen::Index(chain.size()));
+  for (std::size_t c = 0; c < chain.size(); ++c) {
+    const Joint& joint = joints[chain[c]];
+    if (joint.type == JointType::fixed) continue;
+    // The joint's axis in the world: the child's frame at the joint has the axis's direction whatever the value.
+    const Pose& child = poses[joint.child];
+    const Vec3 axis = child.linear() * joint.axis;
+    if (joint.type == JointType::revolute) {
+      j.block<3, 1>(0, Eigen::Index(c)) = axis.cross(point - child.translation());
+      j.block<3, 1>(3, Eigen::Index(c)) = axis;
+    } else {
+      j.block<3, 1>(0, Eigen::Index(c)) = axis;
+    }
+  }
+  return j;
+}
+
+geometry::TriangleMesh posed_link_mesh(const Link& link, const Pose& pose) {
+  geometry::TriangleMesh mesh;
+  if (!link.mesh.empty()) {
+    mesh = link.mesh;
+  } else {
+    // Each capsule as a closed mesh: a UV sphere split at its equator and stretched along the axis.
+    constexpr int kSegments = 16, kRings = 8;  // kRings per hemisphere
+    for (const Capsule& c : link.capsules) {
+      const Vec3 axis = (c.b - c.a).norm() > 0 ? Vec3((c.b - c.a).normalized()) : Vec3::UnitZ();
+      const Vec3 u = axis.unitOrthogonal(), v = axis.cross(u);
+      const auto base = std::int32_t(mesh.vertices.size());
+      mesh.vertices.push_back(c.a - c.radius * axis);
+      for (int ring = 1; ring <= 2 * kRings; ++ring) {
+        const int r = ring <= kRings ? ring : ring - 1;  // the equator ring appears twice: once per cap
+        const double polar = M_PI * r / (2 * kRings);
+        const Vec3 centre = ring <= kRings ? c.a : c.b;
+        for (int s = 0; s < kSegments; ++s) {
+          const double azimuth = 2 * M_PI * s / kSegments;
+          mesh.vertices.push_back(centre + c.radius * (-std::cos(polar) * axis +
+                                                       std::sin(polar) * (std::cos(azimuth) * u + std::sin(azimuth) * v)));
+        }
+      }
+      mesh.vertices.push_back(c.b + c.radius * axis);
+      const int rings = 2 * kRings;
+      const auto at = [&](int ring, int s) { return base + 1 + (ring - 1) * kSegments + (s % kSegments); };
+      const std::int32_t top = std::int32_t(mesh.vertices.size()) - 1;
+      for (int s = 0; s < kSegments; ++s) {
+        mesh.triangles.push_back({base, at(1, s + 1), at(1, s)});
+        mesh.triangles.push_back({top, at(rings, s), at(rings, s + 1)});
+        for (int ring = 1; ring < rings; ++ring) {
+          mesh.triangles.push_back({at(ring, s), at(ring, s + 1), at(ring + 1, s + 1)});
+          mesh.triangles.push_back({at(ring, s), at(ring + 1, s + 1), at(ring + 1, s)});
+        }
+      }
+    }
+  }
+  for (Vec3& p : mesh.vertices) p = pose * p;
+  return mesh;
+}
+
+std::vector<Sphere> posed_spheres(const KinematicTree& tree, const std::vector<Pose>& link_poses) {
+  std::vector<Sphere> out;
+  for (std::size_t l = 0; l < tree.links.size(); ++l)
+    for (const Sphere& s : tree.links[l].spheres) out.push_back({link_poses[l] * s.center, s.radius});
+  return out;
+}
+
+double capsule_distance(const Capsule& a, const Pose& pose_a, const Capsule& b, const Pose& pose_b) {
+  const double squared = segment_segment_squared(pose_a * a.a, pose_a * a.b, pose_b * b.a, pose_b * b.b);
+  return std::sqrt(squared) - a.radius - b.radius;
+}
+
+}  // namespace graspkit::grasp
