@@ -62,6 +62,10 @@ set(GRASPKIT_PUBLIC_HEADERS
   grasp/hand_model.h
   grasp/hand_collision.h
   grasp/finger_contacts.h
+  grasp/reachability.h
+  grasp/planner_options.h
+  grasp/grasp_candidates.h
+  grasp/grasp_evaluator.h
   grasp/grasp_planner.h
   io/scene_writer.h
   io/mesh_reader.h
@@ -90,6 +94,8 @@ set(GRASPKIT_SOURCES
   grasp/hand_model.cpp
   grasp/hand_collision.cpp
   grasp/finger_contacts.cpp
+  grasp/grasp_candidates.cpp
+  grasp/grasp_evaluator.cpp
   grasp/grasp_planner.cpp
   io/scene_writer.cpp
   io/mesh_reader.cpp

@@ -21,10 +21,13 @@ geometry::Plane inertial_cut_plane(const Component& component, int axis) {
 }
 
 std::pair<Component, Component> cut_in_two(const Component& component, int axis) {
-  geometry::SplitResult cut = geometry::split(component.mesh, inertial_cut_plane(component, axis));
-  auto child = [&](geometry::SplitSide& side, const char* suffix) {
+  const geometry::Plane plane = inertial_cut_plane(component, axis);
+  geometry::SplitResult cut = geometry::split(component.mesh, plane);
+  auto child = [&](geometry::SplitSide& side, const char* suffix, double side_sign) {
     Component c;
     c.path = component.path + suffix;
+    c.region = component.region;
+    c.region.push_back({plane.point, side_sign * plane.normal});
     c.source_triangle.reserve(side.source_triangle.size());
     for (std::int32_t s : side.source_triangle) c.source_triangle.push_back(s < 0 ? -1 : component.source_triangle[s]);
     c.mesh = std::move(side.mesh);
@@ -34,7 +37,7 @@ std::pair<Component, Component> cut_in_two(const Component& component, int axis)
     }
     return c;
   };
-  return {child(cut.below, ".0"), child(cut.above, ".1")};
+  return {child(cut.below, ".0", 1.0), child(cut.above, ".1", -1.0)};
 }
 
 std::vector<const Component*> Decomposition::leaves() const {

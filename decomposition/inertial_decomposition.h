@@ -23,6 +23,9 @@ struct Component {
   geometry::MassProperties mass;
   geometry::PrincipalFrame frame;
   std::vector<std::int32_t> source_triangle;  // into the whole object's triangles; -1 for cap triangles
+  /// The cuts that made it, as the half-spaces normal · (x − point) ≤ 0 whose intersection with the whole object
+  /// it is (empty for the whole object).
+  std::vector<geometry::Plane> region;
   int parent = -1;                            // index in Decomposition::nodes
   std::array<int, 2> children = {-1, -1};     // below, above; -1 for a leaf
 };

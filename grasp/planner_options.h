@@ -1,0 +1,47 @@
+// How the grasp planner (Algorithm 1) samples, filters, ranks and stops.
+#pragma once
+
+#include "wrench_space.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace graspkit {
+class ParallelFor;
+}  // namespace graspkit
+
+namespace graspkit::grasp {
+
+class ReachabilityFilter;
+
+struct PlannerOptions {
+  std::uint64_t seed = 1;
+  int count = 10;                     // grasps to return, best first
+  int rotations = 0;                  // about each approach axis; 0: the hand's sampling
+  std::vector<double> displacements;  // fractions of the extent along each axis; empty: the hand's sampling
+  std::size_t max_candidates = 0;     // 0: every candidate the sampling makes
+  /// Stop once the best grasp has not improved over this many candidates (0: evaluate every candidate; unset:
+  /// the hand's sampling.patience). Candidates are visited in a seeded random order, the neighbours of each grasp
+  /// that enters the best `count` first, so a stopped plan has sampled the whole grid and climbed from its best.
+  std::optional<std::size_t> patience;
+  WrenchSpaceOptions wrench;          // centre and torque scale of the object held (the whole object's)
+  /// Also build the whole hull of each returned grasp for its volume (ε needs only the part around the origin;
+  /// a whole hull of 6 Barrett contacts costs about as much as planning 30 candidates).
+  bool volumes = false;
+  /// Threads evaluating candidates (0: one per hardware thread). Candidates go in batches of a fixed size
+  /// and their results are taken in order: the same plan for any thread count.
+  int threads = 0;
+  /// Or the threads of a pool the caller keeps (not owned; `threads` is then ignored): starting a thread costs
+  /// 0.1-0.3 ms on a small VM, a few percent of a plan, and a caller planning many times (the interactive
+  /// planner, a benchmark) starts them once.
+  ParallelFor* pool = nullptr;
+  /// The arm that carries the hand (not owned; none: the hand alone). A force-closure grasp that would enter the
+  /// ranking is kept only if the arm reaches it; the returned grasps carry the arm's configuration.
+  const ReachabilityFilter* reachability = nullptr;
+  double object_tolerance = 1e-3;     // how deep a link may enter the object
+  double obstacle_tolerance = 0.0;
+};
+
+}  // namespace graspkit::grasp
