@@ -63,10 +63,14 @@ set(GRASPKIT_PUBLIC_HEADERS
   grasp/hand_collision.h
   grasp/finger_contacts.h
   grasp/reachability.h
+  grasp/robot_model.h
+  grasp/inverse_kinematics.h
+  grasp/robot_reach.h
   grasp/planner_options.h
   grasp/grasp_candidates.h
   grasp/grasp_evaluator.h
   grasp/grasp_planner.h
+  grasp/interactive_planner.h
   io/scene_writer.h
   io/mesh_reader.h
   io/mesh_writer.h
@@ -94,9 +98,14 @@ set(GRASPKIT_SOURCES
   grasp/hand_model.cpp
   grasp/hand_collision.cpp
   grasp/finger_contacts.cpp
+  grasp/robot_model.cpp
+  grasp/inverse_kinematics.cpp
+  grasp/detail/ur_kinematics.cpp
+  grasp/robot_reach.cpp
   grasp/grasp_candidates.cpp
   grasp/grasp_evaluator.cpp
   grasp/grasp_planner.cpp
+  grasp/interactive_planner.cpp
   io/scene_writer.cpp
   io/mesh_reader.cpp
   io/native_readers.cpp
@@ -113,10 +122,12 @@ target_link_libraries(graspkit
   PUBLIC Eigen3::Eigen
   PRIVATE CGAL::CGAL assimp::assimp NLopt::nlopt nlohmann_json::nlohmann_json Threads::Threads)
 include(GNUInstallDirs)
-# Shipped hands: found in the source tree when run from the build, in share/graspkit/hands when installed.
+# Shipped hands and robots: found in the source tree when run from the build, in share/graspkit/{hands,robots} when installed.
 target_compile_definitions(graspkit PRIVATE
   GRASPKIT_HANDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/grasp/hands"
-  GRASPKIT_HANDS_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/graspkit/hands")
+  GRASPKIT_HANDS_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/graspkit/hands"
+  GRASPKIT_ROBOTS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/grasp/robots"
+  GRASPKIT_ROBOTS_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/graspkit/robots")
 target_compile_options(graspkit PRIVATE -Wall -Wextra -Wno-unused-parameter)
 set_target_properties(graspkit PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -144,6 +155,7 @@ foreach(header ${GRASPKIT_PUBLIC_HEADERS})
   install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/graspkit/${dir})
 endforeach()
 install(DIRECTORY grasp/hands/ DESTINATION ${CMAKE_INSTALL_DATADIR}/graspkit/hands)
+install(DIRECTORY grasp/robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/graspkit/robots)
 install(EXPORT graspkitTargets NAMESPACE graspkit:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspkit)
 configure_package_config_file(cmake/graspkitConfig.cmake.in ${PROJECT_BINARY_DIR}/graspkitConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspkit)

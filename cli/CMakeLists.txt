@@ -4,11 +4,14 @@ find_package(nlohmann_json 3 REQUIRED)
 add_executable(graspkit_cli
   main.cpp
   mesh_report.cpp
+  grasp_report.cpp
   inspect_command.cpp
   repair_command.cpp
   split_command.cpp
   quality_command.cpp
   plan_command.cpp
+  handover_command.cpp
+  planning_options.cpp
 )
 set_target_properties(graspkit_cli PROPERTIES OUTPUT_NAME graspkit)
 target_link_libraries(graspkit_cli PRIVATE graspkit::graspkit CLI11::CLI11 nlohmann_json::nlohmann_json)

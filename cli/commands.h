@@ -11,5 +11,6 @@ void add_split_command(CLI::App& app);
 void add_decompose_command(CLI::App& app);
 void add_quality_command(CLI::App& app);
 void add_plan_command(CLI::App& app);
+void add_handover_command(CLI::App& app);
 
 }  // namespace graspkit::cli

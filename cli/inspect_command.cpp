@@ -16,7 +16,7 @@ void add_inspect_command(CLI::App& app) {
   command->add_flag("--json", options->json, "print the result as JSON");
   command->callback([options] {
     const io::LoadedMesh loaded = options->input.load();
-    nlohmann::json report = mesh_report(loaded.mesh);
+    json report = mesh_report(loaded.mesh);
     report["file"] = options->input.path;
     report["welded_vertices"] = loaded.welded_vertices;
     print_result(report, options->json, format_mesh_report(report));

@@ -10,7 +10,6 @@
 namespace graspkit::cli {
 namespace {
 
-using nlohmann::json;
 
 json json_rows(const Eigen::Matrix3d& m) {
   return json::array(
@@ -132,7 +131,7 @@ void print_result(const json& result, bool as_json, const std::string& text) {
     std::cout << text;
 }
 
-geometry::TriangleMesh cleaned_solid(geometry::TriangleMesh mesh, nlohmann::json& report) {
+geometry::TriangleMesh cleaned_solid(geometry::TriangleMesh mesh, json& report) {
   geometry::ValidityOptions fast;
   fast.check_self_intersections = false;
   const geometry::ValidityReport v = geometry::check_validity(mesh, fast);

@@ -12,15 +12,18 @@
 
 namespace graspkit::cli {
 
+/// The CLI's JSON: keys in the order they are written (a robot's joints in chain order, results in reading order).
+using json = nlohmann::ordered_json;
+
 /// [x, y, z].
-nlohmann::json json_vector(const Eigen::Vector3d& v);
+json json_vector(const Eigen::Vector3d& v);
 
 /// Validity, mass properties and principal axes of a mesh as the JSON object of `inspect`. Mass properties are
 /// given only for closed meshes (null otherwise); `warnings` says when they need care.
-nlohmann::json mesh_report(const geometry::TriangleMesh& mesh);
+json mesh_report(const geometry::TriangleMesh& mesh);
 
 /// The same, for people: a few aligned lines.
-std::string format_mesh_report(const nlohmann::json& report);
+std::string format_mesh_report(const json& report);
 
 /// Options every command that reads a mesh shares.
 struct MeshInput {
@@ -34,9 +37,9 @@ void add_mesh_input(CLI::App& command, MeshInput& input, const std::string& what
 /// triangles. A scan that is not (coincident vertices leave collapsed triangles and zero-volume fins, exporters
 /// leave zero-area triangles or wind every triangle inside out) is repaired first; `report` says what changed
 /// (null when nothing did).
-geometry::TriangleMesh cleaned_solid(geometry::TriangleMesh mesh, nlohmann::json& report);
+geometry::TriangleMesh cleaned_solid(geometry::TriangleMesh mesh, json& report);
 
 /// Prints `result` as JSON (`json`) or through `text`.
-void print_result(const nlohmann::json& result, bool json, const std::string& text);
+void print_result(const json& result, bool json, const std::string& text);
 
 }  // namespace graspkit::cli

@@ -13,7 +13,6 @@
 namespace graspkit::cli {
 namespace {
 
-using nlohmann::json;
 
 geometry::Vec3 vec3(const json& j, const std::string& what) {
   if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() || !j[2].is_number())

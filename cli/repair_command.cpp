@@ -33,7 +33,7 @@ void add_repair_command(CLI::App& app) {
     geometry::RepairReport changes;
     const geometry::TriangleMesh repaired = geometry::repair_mesh(loaded.mesh, options->repair, changes);
     io::write_mesh(options->output, repaired);
-    nlohmann::json changed = {
+    json changed = {
         {"welded_vertices", loaded.welded_vertices + changes.welded_vertices},
         {"collapsed_faces_removed", changes.collapsed_faces_removed},
         {"duplicate_faces_removed", changes.duplicate_faces_removed},
@@ -45,7 +45,7 @@ void add_repair_command(CLI::App& app) {
         {"holes_left", changes.holes_left},
         {"reoriented", changes.reoriented},
         {"components_removed", changes.components_removed}};
-    nlohmann::json result = {{"input", options->input.path}, {"output", options->output}, {"changed", changed},
+    json result = {{"input", options->input.path}, {"output", options->output}, {"changed", changed},
                              {"mesh", mesh_report(repaired)}};
     std::ostringstream text;
     text << "wrote " << options->output << "\nchanged:\n";

@@ -21,7 +21,7 @@ double milliseconds_since(std::chrono::steady_clock::time_point start) {
 }
 
 // Volume, size and topology of a written part, as `split` and `decompose` list them.
-nlohmann::json part_summary(const geometry::TriangleMesh& mesh, const std::string& file) {
+json part_summary(const geometry::TriangleMesh& mesh, const std::string& file) {
   geometry::ValidityOptions fast;
   fast.check_self_intersections = false;
   const geometry::ValidityReport v = geometry::check_validity(mesh, fast);
@@ -31,7 +31,7 @@ nlohmann::json part_summary(const geometry::TriangleMesh& mesh, const std::strin
           {"closed", v.closed},
           {"manifold", v.manifold()},
           {"components", v.components},
-          {"genus", v.genus ? nlohmann::json(*v.genus) : nlohmann::json(nullptr)}};
+          {"genus", v.genus ? json(*v.genus) : json(nullptr)}};
 }
 
 geometry::Plane parse_plane(const std::vector<double>& values) {
@@ -68,7 +68,7 @@ void add_split_command(CLI::App& app) {
   command->add_flag("--json", options->json, "print the result as JSON");
   command->callback([options, axis, plane] {
     if ((axis->count() > 0) == (plane->count() > 0)) throw CLI::ValidationError("split", "give exactly one of --axis or --plane");
-    nlohmann::json repaired;
+    json repaired;
     const geometry::TriangleMesh mesh = cleaned_solid(options->input.load().mesh, repaired);
     geometry::Plane cut_plane;
     if (options->axis >= 0) {
@@ -80,20 +80,20 @@ void add_split_command(CLI::App& app) {
     geometry::SplitResult result = geometry::split(mesh, cut_plane);
     const double time_ms = milliseconds_since(start);
 
-    nlohmann::json parts = nlohmann::json::array();
+    json parts = json::array();
     std::ostringstream text;
     for (auto [side, name] : {std::pair{&result.below, "below"}, std::pair{&result.above, "above"}}) {
       if (side->mesh.empty()) continue;
       const std::string file = options->prefix + "." + name + "." + options->format;
       io::write_mesh(file, side->mesh);
-      nlohmann::json part = part_summary(side->mesh, file);
+      json part = part_summary(side->mesh, file);
       part["side"] = name;
       part["cap_triangles"] = side->cap_triangles;
       text << name << ": " << file << ", " << part["triangles"] << " triangles, volume " << part["volume"] << " m^3, "
            << (part["closed"].get<bool>() ? "closed" : "open") << "\n";
       parts.push_back(part);
     }
-    const nlohmann::json out = {{"input_volume", geometry::mass_properties(mesh).volume},
+    const json out = {{"input_volume", geometry::mass_properties(mesh).volume},
                                 {"repaired", repaired},
                                 {"plane", {{"point", json_vector(cut_plane.point)}, {"normal", json_vector(cut_plane.normal)}}},
                                 {"parts", parts},
@@ -128,7 +128,7 @@ void add_decompose_command(CLI::App& app) {
       ->capture_default_str();
   command->add_flag("--json", options->json, "print the result as JSON");
   command->callback([options] {
-    nlohmann::json repaired;
+    json repaired;
     const geometry::TriangleMesh mesh = cleaned_solid(options->input.load().mesh, repaired);
     decomposition::DecompositionOptions settings;
     settings.depth = options->depth;
@@ -138,19 +138,19 @@ void add_decompose_command(CLI::App& app) {
     const double time_ms = milliseconds_since(start);
 
     std::filesystem::create_directories(options->directory);
-    nlohmann::json components = nlohmann::json::array();
+    json components = json::array();
     std::ostringstream text;
     for (const decomposition::Component* c : tree.leaves()) {
       const std::string file = options->directory + "/component_" + c->path + "." + options->format;
       io::write_mesh(file, c->mesh);
-      nlohmann::json entry = part_summary(c->mesh, file);
+      json entry = part_summary(c->mesh, file);
       entry["path"] = c->path;
       entry["center_of_mass"] = json_vector(c->mass.center_of_mass);
       text << c->path << ": " << file << ", " << entry["triangles"] << " triangles, volume " << entry["volume"]
            << " m^3\n";
       components.push_back(entry);
     }
-    const nlohmann::json out = {{"input_volume", tree.nodes.front().mass.volume},
+    const json out = {{"input_volume", tree.nodes.front().mass.volume},
                                 {"repaired", repaired},
                                 {"components", components},
                                 {"time_ms", time_ms}};

@@ -363,9 +363,14 @@ std::optional<double> approach_until_contact(const HandModel& hand, const std::v
   // ...then the obstacles by exact sphere casts, which a hand sliding along a table needs (advancement would
   // crawl): the approach stops at whichever comes first.
   double t = a.t;
-  for (std::size_t l = 0; l < hand.links.size(); ++l)
+  for (std::size_t l = 0; l < hand.links.size(); ++l) {
+    if (hand.links[l].spheres.empty()) continue;
+    // A link whose bounding sphere sweeps clear of every obstacle up to t needs no test sphere by sphere.
+    const Sphere& bound = hand.links[l].bound();
+    if (world.obstacle_sweep({start_poses[l] * bound.center, bound.radius}, unit, t) >= t) continue;
     for (const Sphere& s : hand.links[l].spheres)
       t = std::min(t, world.obstacle_sweep({start_poses[l] * s.center, s.radius}, unit, t));
+  }
   return t;
 }
 

@@ -11,6 +11,8 @@ namespace {
 
 constexpr int kSurfaceAims = 48;
 constexpr int kDrawsPerAim = 64;  // tries to draw a surface point inside a component's region
+constexpr double kAcrossCut = 0.7;
+constexpr int kExtraPhases = 3;  // the extra directions' turn combs, each shifted by a third of a step  // cosine: approaches from beyond a cut within 45° of its normal are not sampled
 
 void set_frame_and_extent(GraspTarget& t, const geometry::MassProperties& mass, const geometry::TriangleMesh& mesh) {
   t.center_of_mass = mass.center_of_mass;
@@ -66,7 +68,7 @@ Pose GraspFrame::pose(const Vec3& at) const {
 }
 
 CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target, std::uint64_t seed, int rotations,
-                               const std::vector<double>& displacements) {
+                               const std::vector<double>& displacements, const std::vector<Vec3>& extra_directions) {
   const bool gripper = hand.contact_model == ContactModel::gripper3;
   rotations_ = rotations > 0 ? rotations : hand.rotations;
   postures_ = gripper ? 1 : int(hand.postures.size());
@@ -98,36 +100,71 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
       ++i;
     }
   }
+  // The six inertial axis directions, then those the caller adds (an arm's easiest approaches), each with the axis
+  // it runs along (the one its origins are not displaced on) and the reference its turns start from.
+  // The extra directions come kExtraPhases times, their turn combs shifted by a fraction of a step each: an arm
+  // reaches a narrow band of turns (a person's wrist), which a comb of a few turns may straddle.
+  struct Direction {
+    Vec3 approach;
+    int axis;
+    double shift = 0;  // of the turn comb, in steps
+    bool leading = false;
+  };
+  std::vector<Direction> directions;
   for (int k = 0; k < 3; ++k)
-    for (double sign : {1.0, -1.0}) {
-      const Vec3 approach = sign * axes.col(k);
-      const Vec3 reference = axes.col((k + 1) % 3);
-      std::vector<Vec3> origins{target.center_of_mass};  // the first frame at the centre of mass
-      for (int j = 0; j < 3; ++j) {
-        // The palm of an articulated hand slides along the approach line: moving along it changes nothing.
-        if (j == k && !gripper) continue;
-        for (double f : fractions) {
-          const double reach = f < 0 ? target.extent(j, 0) : target.extent(j, 1);
-          const double jitter = 1 + 0.1 * (unit(random) - 0.5);
-          origins.push_back(target.center_of_mass + f * jitter * reach * axes.col(j));
-        }
-      }
-      origins.insert(origins.end(), surface_points.begin(), surface_points.end());
-      origins_ = int(origins.size());  // the same count for every direction
-      for (std::size_t o = 0; o < origins.size(); ++o) {
-        std::vector<int> others;
-        for (std::size_t q = 0; q < origins.size(); ++q)
-          if (q != o) others.push_back(int(q));
-        std::sort(others.begin(), others.end(), [&](int a, int b) {
-          return (origins[a] - origins[o]).squaredNorm() < (origins[b] - origins[o]).squaredNorm();
-        });
-        others.resize(std::min<std::size_t>(2, others.size()));
-        near_origins_.push_back(others);
-      }
-      for (const Vec3& origin : origins)
-        for (int r = 0; r < rotations_; ++r)
-          frames_.push_back({origin, approach, reference, 2 * M_PI * (r + phase) / rotations_});
+    for (double sign : {1.0, -1.0}) directions.push_back({sign * axes.col(k), k});
+  for (int shift = 0; shift < kExtraPhases; ++shift)
+    for (const Vec3& d : extra_directions) {
+      int along = 0;
+      (axes.transpose() * d).cwiseAbs().maxCoeff(&along);
+      directions.push_back({d.normalized(), along, double(shift) / kExtraPhases, shift == 0});
     }
+  for (std::size_t index = 0; index < directions.size(); ++index) {
+    const Vec3& approach = directions[index].approach;
+    const int k = directions[index].axis;
+    const Vec3 reference = axes.col((k + 1) % 3);
+    // A hand coming across one of the component's cuts meets the rest of the object first.
+    if (std::any_of(target.region.begin(), target.region.end(), [&](const geometry::Plane& p) {
+          return -approach.dot(p.normal) > kAcrossCut * p.normal.norm();
+        }))
+      continue;
+    if (directions[index].leading) leading_directions_.push_back(int(frames_.size()) / (origins_ > 0 ? origins_ * rotations_ : 1));
+    std::vector<Vec3> origins{target.center_of_mass};  // the first frame at the centre of mass
+    for (int j = 0; j < 3; ++j) {
+      // The palm of an articulated hand slides along the approach line: moving along it changes nothing.
+      if (j == k && !gripper) continue;
+      for (double f : fractions) {
+        const double reach = f < 0 ? target.extent(j, 0) : target.extent(j, 1);
+        const double jitter = 1 + 0.1 * (unit(random) - 0.5);
+        origins.push_back(target.center_of_mass + f * jitter * reach * axes.col(j));
+      }
+    }
+    origins.insert(origins.end(), surface_points.begin(), surface_points.end());
+    origins_ = int(origins.size());  // the same count for every direction
+    for (std::size_t o = 0; o < origins.size(); ++o) {
+      std::vector<int> others;
+      for (std::size_t q = 0; q < origins.size(); ++q)
+        if (q != o) others.push_back(int(q));
+      std::sort(others.begin(), others.end(), [&](int a, int b) {
+        return (origins[a] - origins[o]).squaredNorm() < (origins[b] - origins[o]).squaredNorm();
+      });
+      others.resize(std::min<std::size_t>(2, others.size()));
+      near_origins_.push_back(others);
+    }
+    for (const Vec3& origin : origins)
+      for (int r = 0; r < rotations_; ++r)
+        frames_.push_back({origin, approach, reference, 2 * M_PI * (r + phase + directions[index].shift) / rotations_});
+  }
+}
+
+std::vector<int> CandidateSpace::leading(std::uint64_t seed) const {
+  // Every turn at the centre of mass of each added direction, with a seeded posture and standoff.
+  std::mt19937_64 random(seed ^ 0xD1B54A32D192ED03ull);
+  std::vector<int> out;
+  for (int direction : leading_directions_)
+    for (int r = 0; r < rotations_; ++r)
+      out.push_back(id({index(direction, 0, r), int(random() % std::uint64_t(postures_)), int(random() % std::uint64_t(standoffs_))}));
+  return out;
 }
 
 std::vector<int> CandidateSpace::neighbours(int id) const {

@@ -51,13 +51,17 @@ struct Candidate {
 };
 
 /// Every candidate of the sampling, numbered frame by frame (frames go direction by direction, origin by origin,
-/// turn by turn), posture by posture, standoff by standoff. Deterministic for a seed.
+/// turn by turn), posture by posture, standoff by standoff. Deterministic for a seed. On a component, directions
+/// that come across one of its cuts (within 45° of the cut's normal) are left out: that hand would meet the other
+/// side of the object first.
 class CandidateSpace {
  public:
   /// `rotations` about each approach axis and `displacements` (fractions of the extent along each axis): the
-  /// hand's sampling where 0 or empty.
+  /// hand's sampling where 0 or empty. `extra_directions` approach too, after the six inertial ones (an arm's
+  /// easiest approaches: ReachabilityFilter::approach_directions), each with three turn combs a third of a step
+  /// apart (what an arm reaches may be a narrow band of turns).
   CandidateSpace(const HandModel& hand, const GraspTarget& target, std::uint64_t seed, int rotations,
-                 const std::vector<double>& displacements);
+                 const std::vector<double>& displacements, const std::vector<Vec3>& extra_directions = {});
 
   int size() const { return int(frames_.size()) * postures_ * standoffs_; }
   int postures() const { return postures_; }
@@ -65,15 +69,25 @@ class CandidateSpace {
   int id(const Candidate& c) const { return (c.frame * postures_ + c.posture) * standoffs_ + c.standoff; }
   const GraspFrame& frame(int index) const { return frames_[index]; }
   int frames() const { return int(frames_.size()); }
+  /// Frames come direction by direction, origin by origin (the centre of mass first), turn by turn.
+  int directions() const { return origins_ ? int(frames_.size()) / (origins_ * rotations_) : 0; }
+  int rotations() const { return rotations_; }
+  int frame_index(int direction, int origin, int rotation) const { return index(direction, origin, rotation); }
+  /// The direction and turn of a frame.
+  std::pair<int, int> direction_and_turn(int frame) const { return {frame / (origins_ * rotations_), frame % rotations_}; }
   /// The candidates next to `id` (next turn either way, neighbouring posture and standoff, the two nearest other
   /// origins), in the order a local search from `id` visits them.
   std::vector<int> neighbours(int id) const;
+  /// What a plan visits first: each turn of each extra direction at the centre of mass (a seeded posture and
+  /// standoff each); empty without extra directions.
+  std::vector<int> leading(std::uint64_t seed) const;
 
  private:
   int index(int direction, int origin, int rotation) const { return (direction * origins_ + origin) * rotations_ + rotation; }
   std::vector<GraspFrame> frames_;
   int origins_ = 0, rotations_ = 0;             // per direction, per origin
   std::vector<std::vector<int>> near_origins_;  // per direction × origin: the two nearest other origins
+  std::vector<int> leading_directions_;         // the extra directions' indices
   int postures_ = 1, standoffs_ = 1;
 };
 

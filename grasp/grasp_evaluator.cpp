@@ -124,7 +124,13 @@ Evaluation GraspEvaluator::evaluate(int id, std::optional<double> threshold, con
     // A passive finger may come to rest on an obstacle (the table); an active one must reach the object.
     if (closing.outcome == FingerOutcome::blocked) return rejected;
     if (hand_.fingers[f].active && closing.outcome != FingerOutcome::touched) return rejected;
-    if (hand_.fingers[f].active) grasp.contacts.insert(grasp.contacts.end(), closing.contacts.begin(), closing.contacts.end());
+    if (!hand_.fingers[f].active) continue;
+    for (const FingerContact& c : closing.contacts)
+      if (!target_.admits_contact(c.contact.position)) {
+        rejected.verdict = Verdict::off_target;  // on another component: the other fingers need not close
+        return rejected;
+      }
+    grasp.contacts.insert(grasp.contacts.end(), closing.contacts.begin(), closing.contacts.end());
   }
   grasp.hand_pose = palm;
   grasp.joints = std::move(values);

@@ -2,6 +2,7 @@
 
 #include "../common/error.h"
 #include "../common/parallel_for.h"
+#include "reachability.h"
 
 #include <algorithm>
 #include <cmath>
@@ -28,6 +29,48 @@ std::vector<Wrench> subspace_directions() {
     }
   return out;
 }
+
+// Whether an arm reaches a candidate's palm orientation: the palm of its frame's direction and turn, with its
+// posture's approach frame, at the target's centre of mass backed off along the approach to just outside the
+// target (its reach that way, and a palm's standoff). One quick probe per direction × turn × approach frame, made
+// when a candidate first asks (postures that share an approach frame, the Barrett's spreads, share it).
+class OrientationProbes {
+ public:
+  OrientationProbes(const HandModel& hand, const GraspTarget& target, const CandidateSpace& candidates,
+                    const ReachabilityFilter& reach)
+      : target_(target), candidates_(candidates), reach_(reach), approach_class_(hand.postures.size(), 0) {
+    for (std::size_t p = 0; p < hand.postures.size(); ++p) {
+      const Pose& a = hand.postures[p].approach;
+      const auto same = std::find_if(approaches_.begin(), approaches_.end(), [&](const Pose& b) { return b.isApprox(a, 1e-12); });
+      approach_class_[p] = int(same - approaches_.begin());
+      if (same == approaches_.end()) approaches_.push_back(a);
+    }
+    known_.assign(std::size_t(candidates.directions()) * candidates.rotations() * approaches_.size(), -1);
+  }
+
+  bool reachable(int id) {
+    const Candidate c = candidates_[id];
+    const auto [direction, turn] = candidates_.direction_and_turn(c.frame);
+    const int approach = candidates_.postures() == int(approach_class_.size()) ? approach_class_[c.posture] : 0;
+    signed char& known = known_[(std::size_t(direction) * candidates_.rotations() + turn) * approaches_.size() + approach];
+    if (known < 0) {
+      const GraspFrame& f = candidates_.frame(candidates_.frame_index(direction, 0, turn));
+      const Vec3 local = target_.frame.axes.transpose() * f.approach;
+      double back = 0.05;
+      for (int k = 0; k < 3; ++k) back += std::abs(local[k]) * (local[k] > 0 ? target_.extent(k, 0) : target_.extent(k, 1));
+      known = reach_.reachable(f.pose(f.origin - back * f.approach) * approaches_[approach].inverse()) ? 1 : 0;
+    }
+    return known == 1;
+  }
+
+ private:
+  const GraspTarget& target_;
+  const CandidateSpace& candidates_;
+  const ReachabilityFilter& reach_;
+  std::vector<int> approach_class_;
+  std::vector<Pose> approaches_;
+  std::vector<signed char> known_;  // -1: not probed yet
+};
 
 }  // namespace
 
@@ -66,6 +109,9 @@ struct GraspPlanner::State {
   std::size_t cursor = 0;
   std::vector<bool> visited;
   std::vector<int> next_up;
+  std::optional<OrientationProbes> probes;  // with an arm
+  std::vector<int> deferred;                // candidates the arm is unlikely to reach: after all others
+  std::size_t deferred_cursor = 0;
   std::size_t unchanged = 0;  // candidates since the best grasp last improved
   std::size_t patience;
   std::size_t batch_size;
@@ -74,7 +120,8 @@ struct GraspPlanner::State {
 
   State(const HandModel& hand, const GraspTarget& target, const Obstacles& obstacles, const PlannerOptions& o)
       : options(o),
-        candidates(hand, target, o.seed, o.rotations, o.displacements),
+        candidates(hand, target, o.seed, o.rotations, o.displacements,
+                   o.reachability ? o.reachability->approach_directions(target.center_of_mass) : std::vector<Vec3>{}),
         evaluator(hand, target, candidates, obstacles, o),
         parallel(o.pool ? *o.pool : own_pool.emplace(o.threads)),
         workspaces(parallel.threads()),
@@ -87,6 +134,12 @@ struct GraspPlanner::State {
         batch_size(patience ? 8 : 64) {
     std::iota(shuffled.begin(), shuffled.end(), 0);
     std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937_64(o.seed ^ 0x9E3779B97F4A7C15ull));
+    if (!o.reachability) return;
+    // With an arm: its easiest approaches first (a stack: the first of them on top); of the rest those whose
+    // orientation it reaches before those it does not.
+    const std::vector<int> leading = candidates.leading(o.seed);
+    next_up.assign(leading.rbegin(), leading.rend());
+    probes.emplace(hand, target, candidates, *o.reachability);
   }
 
   int next_candidate() {
@@ -97,6 +150,15 @@ struct GraspPlanner::State {
     }
     while (cursor < shuffled.size()) {
       const int id = shuffled[cursor++];
+      if (visited[id]) continue;
+      if (probes && !probes->reachable(id)) {
+        deferred.push_back(id);
+        continue;
+      }
+      return id;
+    }
+    while (deferred_cursor < deferred.size()) {
+      const int id = deferred[deferred_cursor++];
       if (!visited[id]) return id;
     }
     return -1;
@@ -153,7 +215,14 @@ bool GraspPlanner::step() {
   std::size_t room = s.batch_size;
   if (s.options.max_candidates)
     room = std::min(room, s.options.max_candidates - std::min(s.options.max_candidates, s.stats.candidates));
-  if (s.patience && !s.ranked.empty()) room = std::min(room, s.patience - std::min(s.patience, s.unchanged));
+  if (s.patience && !s.ranked.empty()) {
+    // Patience, or where grasps are rare (a person's arm and hand) three times what a grasp has cost so far, up
+    // to ten times the patience.
+    const std::size_t rare = 3 * s.stats.candidates / std::max<std::size_t>(1, s.stats.force_closure);
+    const std::size_t wait = std::clamp(rare, s.patience, 10 * s.patience);
+    room = std::min(room, wait - std::min(wait, s.unchanged));
+  }
+  if (s.options.give_up && s.ranked.empty()) room = std::min(room, s.options.give_up - std::min(s.options.give_up, s.stats.candidates));
   s.batch.clear();
   while (s.batch.size() < room) {
     const int id = s.next_candidate();

@@ -11,11 +11,52 @@ double CollisionWorld::object_gap(const Sphere& s, int& hint) const {
   return object->clearance_bound(s.center, s.radius, 0.25, hint);
 }
 
+namespace {
+
+// Calls visit(sphere) for each obstacle sphere under the tree nodes whose spheres pass `near`, and for each sphere
+// the tree does not hold; stops when visit returns false. The nearer child goes first, so that a visit that
+// tightens `near` (the least gap so far) prunes more.
+template <class Near, class Visit>
+bool each_sphere(const Obstacles& o, const Vec3& from, Near near, Visit visit) {
+  int stack[64];
+  int top = 0;
+  if (!o.tree.empty()) stack[top++] = 0;
+  while (top > 0) {
+    const SphereNode& node = o.tree[stack[--top]];
+    if (!near(node.sphere)) continue;
+    if (node.leaf()) {
+      if (!visit(node.sphere)) return false;
+      continue;
+    }
+    const Sphere& a = o.tree[node.children[0]].sphere;
+    const Sphere& b = o.tree[node.children[1]].sphere;
+    const bool a_first = (a.center - from).squaredNorm() - a.radius * a.radius <= (b.center - from).squaredNorm() - b.radius * b.radius;
+    stack[top++] = a_first ? node.children[1] : node.children[0];
+    stack[top++] = a_first ? node.children[0] : node.children[1];
+  }
+  for (std::size_t k = o.tree_spheres; k < o.spheres.size(); ++k)
+    if (!visit(o.spheres[k])) return false;
+  return true;
+}
+
+}  // namespace
+
+void Obstacles::add_spheres(const std::vector<Sphere>& more) {
+  spheres.insert(spheres.end(), more.begin(), more.end());
+  tree = sphere_tree(spheres);
+  tree_spheres = spheres.size();
+}
+
 double CollisionWorld::obstacle_gap(const Sphere& s) const {
   double gap = std::numeric_limits<double>::infinity();
   for (const geometry::SurfaceQueries* mesh : obstacles.meshes)
     gap = std::min(gap, mesh->closest(s.center).distance - s.radius);
-  for (const Sphere& o : obstacles.spheres) gap = std::min(gap, (s.center - o.center).norm() - s.radius - o.radius);
+  each_sphere(
+      obstacles, s.center, [&](const Sphere& bound) { return (s.center - bound.center).norm() - s.radius - bound.radius < gap; },
+      [&](const Sphere& o) {
+        gap = std::min(gap, (s.center - o.center).norm() - s.radius - o.radius);
+        return true;
+      });
   return gap;
 }
 
@@ -29,18 +70,25 @@ double CollisionWorld::obstacle_sweep(const Sphere& s, const Vec3& unit, double 
   double t = max_t;
   for (const geometry::SurfaceQueries* mesh : obstacles.meshes)
     t = std::min(t, mesh->sphere_cast(s.center, s.radius, unit, t).value_or(t));
-  for (const Sphere& o : obstacles.spheres)
-    t = std::min(t, geometry::ray_ball_entry(s.center, unit, o.center, s.radius + o.radius, t));
+  each_sphere(
+      obstacles, s.center,
+      [&](const Sphere& bound) {
+        return geometry::ray_ball_entry(s.center, unit, bound.center, s.radius + bound.radius, t) <= t;
+      },
+      [&](const Sphere& o) {
+        t = std::min(t, geometry::ray_ball_entry(s.center, unit, o.center, s.radius + o.radius, t));
+        return true;
+      });
   return t;
 }
 
-bool CollisionWorld::admits(const Sphere& s) const {
+bool CollisionWorld::admits(const Sphere& s, bool meshes) const {
   if (object->intersects_ball(s.center, s.radius - object_tolerance)) return false;
-  for (const geometry::SurfaceQueries* mesh : obstacles.meshes)
-    if (mesh->intersects_ball(s.center, s.radius - obstacle_tolerance)) return false;
-  for (const Sphere& o : obstacles.spheres)
-    if ((s.center - o.center).norm() < s.radius + o.radius - obstacle_tolerance) return false;
-  return true;
+  if (meshes)
+    for (const geometry::SurfaceQueries* mesh : obstacles.meshes)
+      if (mesh->intersects_ball(s.center, s.radius - obstacle_tolerance)) return false;
+  const auto overlaps = [&](const Sphere& o) { return (s.center - o.center).norm() < s.radius + o.radius - obstacle_tolerance; };
+  return each_sphere(obstacles, s.center, overlaps, [&](const Sphere& o) { return !overlaps(o); });
 }
 
 }  // namespace graspkit::grasp

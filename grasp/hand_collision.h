@@ -1,5 +1,6 @@
 // What a hand must not enter: the object (up to a contact tolerance), the environment's meshes and the spheres of
-// another posed hand. The hand is its links' covering spheres, so each test is one closest-point query per sphere.
+// another posed hand or robot. The hand is its links' covering spheres, so each test is one closest-point query per
+// sphere; obstacle spheres stand in a sphere tree, so a query far from a robot costs a few tests.
 #pragma once
 
 #include "../geometry/surface_queries.h"
@@ -11,7 +12,12 @@ namespace graspkit::grasp {
 
 struct Obstacles {
   std::vector<const geometry::SurfaceQueries*> meshes;  // a table, a shelf (not owned)
-  std::vector<Sphere> spheres;                          // e.g. another hand: posed_spheres()
+  std::vector<Sphere> spheres;                          // e.g. another hand: posed_spheres(), a robot: PosedRobot
+  /// A sphere tree over spheres[0, tree_spheres) (add_spheres builds it); spheres after those are tested one by one.
+  std::vector<SphereNode> tree;
+  std::size_t tree_spheres = 0;
+  /// Appends spheres and builds the tree over all of them (reordering them).
+  void add_spheres(const std::vector<Sphere>& more);
 };
 
 struct CollisionWorld {
@@ -31,8 +37,8 @@ struct CollisionWorld {
   bool inside_obstacle(const Vec3& p) const;
   /// How far the sphere moves along `unit` before it touches an obstacle (max_t if it stays clear).
   double obstacle_sweep(const Sphere& s, const Vec3& unit, double max_t) const;
-  /// Whether the sphere respects both tolerances.
-  bool admits(const Sphere& s) const;
+  /// Whether the sphere respects both tolerances (`meshes`: the obstacle meshes too, not only their spheres).
+  bool admits(const Sphere& s, bool meshes = true) const;
 };
 
 }  // namespace graspkit::grasp

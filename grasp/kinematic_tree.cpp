@@ -75,8 +75,13 @@ void cover_with_spheres(Link& link) {
     for (int k = 0; k <= steps; ++k)
       link.spheres.push_back({steps ? Vec3(c.a + (double(k) / steps) * (c.b - c.a)) : c.a, grown});
   }
-  link.tree.clear();
-  if (!link.spheres.empty()) build_sphere_tree(link.spheres, 0, int(link.spheres.size()), link.tree);
+  link.tree = sphere_tree(link.spheres);
+}
+
+std::vector<SphereNode> sphere_tree(std::vector<Sphere>& spheres) {
+  std::vector<SphereNode> tree;
+  if (!spheres.empty()) build_sphere_tree(spheres, 0, int(spheres.size()), tree);
+  return tree;
 }
 
 int KinematicTree::link_index(const std::string& name) const {

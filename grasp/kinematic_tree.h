@@ -44,6 +44,10 @@ struct Link {
   const Sphere& bound() const { return tree.front().sphere; }  // contains all of `spheres` (needs some)
 };
 
+/// A tree over `spheres` (reordered so that each node's leaves are consecutive), root first: the median split
+/// along the longest extent of the centres; each inner node's sphere contains its leaves, a leaf is one sphere.
+std::vector<SphereNode> sphere_tree(std::vector<Sphere>& spheres);
+
 /// Covers the link's capsules with spheres that stand out of them by at most min(0.5 mm, radius / 4), and builds
 /// their tree. Call it again after changing the capsules.
 void cover_with_spheres(Link& link);

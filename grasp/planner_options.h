@@ -22,10 +22,15 @@ struct PlannerOptions {
   int rotations = 0;                  // about each approach axis; 0: the hand's sampling
   std::vector<double> displacements;  // fractions of the extent along each axis; empty: the hand's sampling
   std::size_t max_candidates = 0;     // 0: every candidate the sampling makes
-  /// Stop once the best grasp has not improved over this many candidates (0: evaluate every candidate; unset:
-  /// the hand's sampling.patience). Candidates are visited in a seeded random order, the neighbours of each grasp
-  /// that enters the best `count` first, so a stopped plan has sampled the whole grid and climbed from its best.
+  /// Stop once the best grasp has not improved over this many candidates, or, where grasps are rare, over three
+  /// times the candidates per grasp so far, up to ten times this (0: evaluate every candidate; unset: the hand's
+  /// sampling.patience).
+  /// Candidates are visited in a seeded random order, the neighbours of each grasp that enters the best `count`
+  /// first, so a stopped plan has sampled the whole grid and climbed from its best.
   std::optional<std::size_t> patience;
+  /// Stop once this many candidates have given no grasp at all (0: never): a target the hand cannot hold, or not
+  /// amid these obstacles, is left early (the interactive planner then tries another pairing).
+  std::size_t give_up = 0;
   WrenchSpaceOptions wrench;          // centre and torque scale of the object held (the whole object's)
   /// Also build the whole hull of each returned grasp for its volume (ε needs only the part around the origin;
   /// a whole hull of 6 Barrett contacts costs about as much as planning 30 candidates).

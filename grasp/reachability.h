@@ -11,7 +11,7 @@
 namespace graspkit::grasp {
 
 struct ArmConfiguration {
-  std::vector<double> joints;      // every joint of the arm's tree
+  std::vector<double> joints;      // the arm's joint values, base first (for a robot: RobotModel::variables)
   Pose flange = Pose::Identity();  // in the world
 };
 
@@ -25,6 +25,12 @@ class ReachabilityFilter {
   /// `world` (the object beyond its tolerance, the obstacles), or nothing. Called from several threads at once,
   /// and must answer the same for the same pose whatever the thread.
   virtual std::optional<ArmConfiguration> reach(const Pose& palm, const CollisionWorld& world) const = 0;
+  /// Whether a configuration within the limits puts the palm at `palm`, collisions aside, as far as a quick search
+  /// tells (the planner probes orientations with it to visit likely reachable candidates first).
+  virtual bool reachable(const Pose& palm) const = 0;
+  /// Directions (unit, world) along which the hand most easily approaches a target at `point`: sampled besides
+  /// the inertial axes, and first. None by default.
+  virtual std::vector<Vec3> approach_directions(const Vec3& point) const { return {}; }
 };
 
 }  // namespace graspkit::grasp

@@ -1,0 +1,55 @@
+// What `plan` and `handover` share on the command line: the environment, the search (seed, count, patience,
+// threads) and the wrench space (μ, cone edges) — options, loading and the planner's settings from them.
+#pragma once
+
+#include "mesh_report.h"
+
+#include <graspkit/common/parallel_for.h>
+#include <graspkit/geometry/surface_queries.h>
+#include <graspkit/grasp/grasp_planner.h>
+#include <graspkit/io/scene_writer.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace graspkit::cli {
+
+struct EnvironmentInput {
+  std::vector<std::string> paths;
+  std::string units = "m";
+  void add_to(CLI::App& command);
+  /// Each mesh read and cleaned into a solid.
+  std::vector<geometry::TriangleMesh> load() const;
+};
+
+/// The environment's queries, built with the planning (inside its time).
+struct Environment {
+  std::vector<geometry::SurfaceQueries> surfaces;
+  grasp::Obstacles obstacles;
+  explicit Environment(const std::vector<geometry::TriangleMesh>& meshes);
+  Environment(const Environment&) = delete;
+  Environment& operator=(const Environment&) = delete;
+};
+
+/// Scene groups `object` and `env<k>`.
+std::vector<io::SceneGroup> object_and_environment(const geometry::TriangleMesh& object,
+                                                   const std::vector<geometry::TriangleMesh>& environment);
+
+struct SearchInput {
+  std::uint64_t seed = 1;
+  int count = 10;
+  std::size_t max_candidates = 0;
+  int threads = 0;
+  std::optional<std::size_t> patience;
+  bool exhaustive = false;
+  double mu = 0.5;
+  int cone_edges = 8;
+  /// `count_help` says what --count counts.
+  void add_to(CLI::App& command, const std::string& count_help);
+  /// `defaults` with what was given: the whole object's SPEC §4 wrench defaults with μ and the cone edges, the pool.
+  grasp::PlannerOptions planner(const geometry::TriangleMesh& object, ParallelFor& pool,
+                                grasp::PlannerOptions defaults = {}) const;
+};
+
+}  // namespace graspkit::cli
