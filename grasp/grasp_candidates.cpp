@@ -11,7 +11,6 @@ namespace {
 
 constexpr int kSurfaceAims = 48;
 constexpr int kDrawsPerAim = 64;  // tries to draw a surface point inside a component's region
-constexpr double kAcrossCut = 0.7;
 constexpr int kExtraPhases = 3;  // the extra directions' turn combs, each shifted by a third of a step  // cosine: approaches from beyond a cut within 45° of its normal are not sampled
 
 void set_frame_and_extent(GraspTarget& t, const geometry::MassProperties& mass, const geometry::TriangleMesh& mesh) {
@@ -123,11 +122,6 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
     const Vec3& approach = directions[index].approach;
     const int k = directions[index].axis;
     const Vec3 reference = axes.col((k + 1) % 3);
-    // A hand coming across one of the component's cuts meets the rest of the object first.
-    if (std::any_of(target.region.begin(), target.region.end(), [&](const geometry::Plane& p) {
-          return -approach.dot(p.normal) > kAcrossCut * p.normal.norm();
-        }))
-      continue;
     if (directions[index].leading) leading_directions_.push_back(int(frames_.size()) / (origins_ > 0 ? origins_ * rotations_ : 1));
     std::vector<Vec3> origins{target.center_of_mass};  // the first frame at the centre of mass
     for (int j = 0; j < 3; ++j) {

@@ -51,9 +51,7 @@ struct Candidate {
 };
 
 /// Every candidate of the sampling, numbered frame by frame (frames go direction by direction, origin by origin,
-/// turn by turn), posture by posture, standoff by standoff. Deterministic for a seed. On a component, directions
-/// that come across one of its cuts (within 45° of the cut's normal) are left out: that hand would meet the other
-/// side of the object first.
+/// turn by turn), posture by posture, standoff by standoff. Deterministic for a seed.
 class CandidateSpace {
  public:
   /// `rotations` about each approach axis and `displacements` (fractions of the extent along each axis): the

@@ -118,6 +118,9 @@ Evaluation GraspEvaluator::evaluate(int id, std::optional<double> threshold, con
     rejected.verdict = Verdict::unreachable;
     return rejected;
   }
+  // Stopped short of the object (by an obstacle), farther than a finger reaches: no finger can touch it.
+  int hint = -1;
+  if (world_.object->clearance_bound((palm * posture.approach).translation(), 0.0, 0.25, hint) > posture.reach) return rejected;
   PlannedGrasp grasp;
   for (std::size_t f = 0; f < hand_.fingers.size(); ++f) {
     const ClosingResult closing = close_finger(hand_, posture, int(f), palm, values, world_);

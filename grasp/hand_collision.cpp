@@ -48,16 +48,30 @@ void Obstacles::add_spheres(const std::vector<Sphere>& more) {
 }
 
 double CollisionWorld::obstacle_gap(const Sphere& s) const {
+  // Like the object's: within a quarter, so that far meshes and far runs of spheres cost a few box and sphere tests.
+  constexpr double kSlack = 0.25;
   double gap = std::numeric_limits<double>::infinity();
-  for (const geometry::SurfaceQueries* mesh : obstacles.meshes)
-    gap = std::min(gap, mesh->closest(s.center).distance - s.radius);
+  for (const geometry::SurfaceQueries* mesh : obstacles.meshes) {
+    int hint = -1;
+    gap = std::min(gap, mesh->clearance_bound(s.center, s.radius, kSlack, hint));
+  }
+  bool loose = false;  // a node was left because its bound kept it within the slack of the least gap
   each_sphere(
-      obstacles, s.center, [&](const Sphere& bound) { return (s.center - bound.center).norm() - s.radius - bound.radius < gap; },
+      obstacles, s.center,
+      [&](const Sphere& bound) {
+        const double g = (s.center - bound.center).norm() - s.radius - bound.radius;
+        if (g >= gap) return false;
+        if (gap > 0 && g >= (1 - kSlack) * gap) {
+          loose = true;
+          return false;
+        }
+        return true;
+      },
       [&](const Sphere& o) {
         gap = std::min(gap, (s.center - o.center).norm() - s.radius - o.radius);
         return true;
       });
-  return gap;
+  return loose && gap > 0 ? (1 - kSlack) * gap : gap;
 }
 
 bool CollisionWorld::inside_obstacle(const Vec3& p) const {

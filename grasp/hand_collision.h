@@ -26,13 +26,14 @@ struct CollisionWorld {
   double object_tolerance = 1e-3;   // how deep a link may enter the object (the contact's compliance)
   double obstacle_tolerance = 0.0;  // how deep into an obstacle
 
-  /// Clearance of a sphere from the object and from the obstacles (negative: it enters that deep); the object's is
-  /// a lower bound within a quarter of it (exact once the sphere touches), what conservative advancement needs. Distances are
+  /// Clearance of a sphere from the object and from the obstacles (negative: it enters that deep): lower bounds
+  /// within a quarter of it (exact once the sphere touches), what conservative advancement needs. Distances are
   /// unsigned: a sphere buried whole would pass, so callers test one point of the hand with inside_obstacle()
   /// (and approach the object from outside). The hand's spheres overlap in a connected chain, so if one point is
   /// outside and no sphere crosses a surface, all are outside.
   /// `hint`: the nearest triangle of a nearby earlier query (-1 if none), updated to this one's.
   double object_gap(const Sphere& s, int& hint) const;
+  /// The same for the obstacles, without a hint.
   double obstacle_gap(const Sphere& s) const;
   bool inside_obstacle(const Vec3& p) const;
   /// How far the sphere moves along `unit` before it touches an obstacle (max_t if it stays clear).

@@ -109,6 +109,27 @@ void parse_gripper3(const json& g, double scale, const std::string& file, Grippe
   if (!(geometry.min_opening < geometry.max_opening)) throw Error(what + ": min_opening must be below max_opening");
 }
 
+// The reach of a posture's active fingers from its approach origin: for each point of a finger link, its distance
+// from the finger's first joint is at most the chain's lengths from that joint to it (the joints turn, the lengths
+// stay), so origin-to-joint plus those lengths bounds it in every configuration.
+double finger_reach(const HandModel& hand, const Posture& posture) {
+  const std::vector<Pose> poses = hand.link_poses(Pose::Identity(), hand.open_configuration(posture));
+  double reach = 0;
+  for (const Finger& f : hand.fingers) {
+    if (!f.active) continue;
+    const Joint& drive = hand.joints[f.joint];
+    const Vec3 base = (poses[drive.parent] * drive.origin).translation();
+    const double to_base = (base - posture.approach.translation()).norm();
+    for (int l : f.links) {
+      double along = 0;  // the chain's lengths from the drive joint's child down to link l
+      for (int k : hand.chain_to(l))
+        if (k > f.joint) along += hand.joints[k].origin.translation().norm();
+      for (const Sphere& s : hand.links[l].spheres) reach = std::max(reach, to_base + along + s.center.norm() + s.radius);
+    }
+  }
+  return reach;
+}
+
 HandModel parse_hand(const json& j, const fs::path& dir, double scale, const std::string& file) {
   if (!j.is_object()) throw Error(file + ": a hand description is a JSON object");
   HandModel hand;
@@ -171,6 +192,7 @@ HandModel parse_hand(const json& j, const fs::path& dir, double scale, const std
   if (j.contains("gripper3")) parse_gripper3(j["gripper3"], scale, file, hand.gripper3);
   if (hand.contact_model == ContactModel::closing_fingers && hand.fingers.empty())
     throw Error(file + ": a closing_fingers hand needs fingers");
+  for (Posture& posture : hand.postures) posture.reach = finger_reach(hand, posture);
   return hand;
 }
 

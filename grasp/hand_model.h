@@ -28,6 +28,9 @@ struct Posture {
   std::vector<std::pair<int, double>> values;       // joint index, value (a finger's drive: where it starts)
   MimicRatios multipliers;                          // joint index, mimic multiplier
   Pose approach = Pose::Identity();                 // in the palm frame; the hand's unless the posture has its own
+  /// No point of an active finger comes farther than this from the approach frame's origin, however it closes
+  /// (made by the loader): an object farther away cannot be touched.
+  double reach = 0;
 };
 
 enum class ContactModel {

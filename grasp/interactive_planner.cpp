@@ -155,36 +155,23 @@ class Handover {
   std::map<std::tuple<int, int, int>, PlanResult> alone_;
 };
 
-// One try of Algorithm 3 on a pairing (robot 0 on `first`, robot 1 on `second`): both robots plan alone, and a
-// pair of their grasps that keeps clear of each other ends the search; otherwise the robot with the rarer grasps
-// holds each of its best in turn (those that reach least into the other's component first) and the other plans
-// around it (UPDATE_ROBOT_CONFIGURATIONS).
+// One try of Algorithm 3 on a pairing (robot 0 on `first`, robot 1 on `second`): robot 0 plans alone and holds
+// each of its best grasps in turn (those that reach least into the other component first) while robot 1 plans
+// around it (UPDATE_ROBOT_CONFIGURATIONS); failing that, the same the other way round.
 bool try_pairing(Handover& h, int first, int second) {
   const HandoverOptions& o = h.options();
   const int component[2] = {first, second};
-  const PlanResult* alone[2] = {&h.plan_alone(0, first, o.first_grasps), nullptr};
-  if (alone[0]->grasps.empty()) return false;
-  alone[1] = &h.plan_alone(1, second, o.first_grasps);
-  if (alone[1]->grasps.empty()) return false;
-  const PlannedGrasp* best[2] = {nullptr, nullptr};
-  for (const PlannedGrasp& g0 : alone[0]->grasps)
-    for (const PlannedGrasp& g1 : alone[1]->grasps)
-      if ((!best[0] ||
-           std::min(g0.quality.epsilon, g1.quality.epsilon) > std::min(best[0]->quality.epsilon, best[1]->quality.epsilon)) &&
-          h.apart(g0, g1))
-        best[0] = &g0, best[1] = &g1;
-  if (best[0]) {
-    h.accept(*best[0], first, *best[1], second);
-    return true;
-  }
-  const auto rarity = [&](int r) { return double(alone[r]->statistics.candidates) / double(alone[r]->grasps.size()); };
-  const int held = rarity(1) > rarity(0) ? 1 : 0, moving = 1 - held;
-  for (const PlannedGrasp* g : h.least_intruding(held, alone[held]->grasps, component[moving])) {
-    const PlanResult other = h.plan(moving, component[moving], h.around(held, *g), 1);
-    if (other.grasps.empty()) continue;
-    if (held == 0) h.accept(*g, first, other.grasps.front(), second);
-    else h.accept(other.grasps.front(), first, *g, second);
-    return true;
+  for (const int held : {0, 1}) {
+    const int moving = 1 - held;
+    const PlanResult& alone = h.plan_alone(held, component[held], o.first_grasps);
+    if (alone.grasps.empty()) return false;  // a component one robot cannot hold at all
+    for (const PlannedGrasp* g : h.least_intruding(held, alone.grasps, component[moving])) {
+      const PlanResult other = h.plan(moving, component[moving], h.around(held, *g), 1);
+      if (other.grasps.empty()) continue;
+      if (held == 0) h.accept(*g, first, other.grasps.front(), second);
+      else h.accept(other.grasps.front(), first, *g, second);
+      return true;
+    }
   }
   return false;
 }
