@@ -155,22 +155,29 @@ class Handover {
   std::map<std::tuple<int, int, int>, PlanResult> alone_;
 };
 
-// One try of Algorithm 3 on a pairing (robot 0 on `first`, robot 1 on `second`): robot 0 plans alone and holds
-// each of its best grasps in turn (those that reach least into the other component first) while robot 1 plans
-// around it (UPDATE_ROBOT_CONFIGURATIONS); failing that, the same the other way round.
+// One try of Algorithm 3 on a pairing (robot 0 on `first`, robot 1 on `second`): robot 0 plans alone and holds its
+// best grasp while robot 1 plans around it; failing that, robot 0's next best grasps (a plan for several: those
+// that reach least into the other component first), then the same the other way round (UPDATE_ROBOT_CONFIGURATIONS).
 bool try_pairing(Handover& h, int first, int second) {
   const HandoverOptions& o = h.options();
   const int component[2] = {first, second};
   for (const int held : {0, 1}) {
     const int moving = 1 - held;
-    const PlanResult& alone = h.plan_alone(held, component[held], o.first_grasps);
-    if (alone.grasps.empty()) return false;  // a component one robot cannot hold at all
-    for (const PlannedGrasp* g : h.least_intruding(held, alone.grasps, component[moving])) {
-      const PlanResult other = h.plan(moving, component[moving], h.around(held, *g), 1);
-      if (other.grasps.empty()) continue;
-      if (held == 0) h.accept(*g, first, other.grasps.front(), second);
-      else h.accept(other.grasps.front(), first, *g, second);
-      return true;
+    std::vector<Pose> held_poses;  // the grasps of `held` tried so far
+    for (const int count : {1, o.first_grasps}) {
+      const PlanResult& alone = h.plan_alone(held, component[held], count);
+      if (alone.grasps.empty()) return false;  // a component one robot cannot hold at all
+      for (const PlannedGrasp* g : h.least_intruding(held, alone.grasps, component[moving])) {
+        if (std::any_of(held_poses.begin(), held_poses.end(), [&](const Pose& p) { return p.isApprox(g->hand_pose, 1e-12); }))
+          continue;
+        held_poses.push_back(g->hand_pose);
+        const PlanResult other = h.plan(moving, component[moving], h.around(held, *g), 1);
+        if (other.grasps.empty()) continue;
+        if (held == 0) h.accept(*g, first, other.grasps.front(), second);
+        else h.accept(other.grasps.front(), first, *g, second);
+        return true;
+      }
+      if (count >= o.first_grasps) break;
     }
   }
   return false;
@@ -266,7 +273,7 @@ void complete(Handover& h, HandoverResult& result) {
 PlannerOptions handover_planner_defaults() {
   PlannerOptions o;
   o.count = 3;
-  o.patience = 24;
+  o.patience = 16;
   o.give_up = 1000;
   return o;
 }

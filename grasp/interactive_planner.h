@@ -23,7 +23,7 @@ namespace graspkit::grasp {
 
 enum class HandoverStrategy { stepwise, complete };
 
-/// The plan options a hand-over starts from: three grasps a plan, patience 24, give up after 1000 candidates without
+/// The plan options a hand-over starts from: three grasps a plan, patience 16, give up after 1000 candidates without
 /// a grasp.
 PlannerOptions handover_planner_defaults();
 
@@ -32,12 +32,12 @@ struct HandoverOptions {
   int max_tries = 24;       // pairings of two components to robots (stepwise) or pairs of components (complete)
   int depth = 2;            // the deepest decomposition: levels of cuts
   double clearance = 0.01;  // the least distance between a link of one robot and a link of the other (m)
-  /// stepwise: robot 1's best grasps, each tried as robot 2's obstacle before the next try, those whose hand reaches
-  /// less into robot 2's component first
+  /// stepwise: how many of the holding robot's best grasps are tried, each as the other's obstacle, before the other
+  /// way round (its best first, then from a plan for this many those that reach least into the other component)
   int first_grasps = 3;
   /// Each robot's plans: seed, grasps per plan (`count`), patience, threads or pool. `wrench` must be the whole
   /// object's (every ε, and epsilon_both, refers to it); the reachability filter is set by the planner. By
-  /// default a plan here stops after 24 candidates without improvement (a hand-over needs a good pair, not each
+  /// default a plan here stops after 16 candidates without improvement (a hand-over needs a good pair, not each
   /// hand's best grasp) and gives up after 1000 without any grasp (another pairing may do better).
   PlannerOptions planner = handover_planner_defaults();
   IkOptions ik;

@@ -30,7 +30,7 @@ class ReachabilityFilter {
   virtual bool reachable(const Pose& palm) const = 0;
   /// Directions (unit, world) along which the hand most easily approaches a target at `point`: sampled besides
   /// the inertial axes, and first. None by default.
-  virtual std::vector<Vec3> approach_directions(const Vec3& point) const { return {}; }
+  virtual std::vector<Vec3> approach_directions(const Vec3& /*point*/) const { return {}; }
 };
 
 }  // namespace graspkit::grasp

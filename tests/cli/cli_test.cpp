@@ -42,7 +42,7 @@ CliRun run_cli(const std::string& args) {
 
 TEST(Cli, VersionAndHelp) {
   EXPECT_EQ(run_cli("--version").status, 0);
-  for (const char* command : {"", "inspect ", "repair ", "split ", "decompose ", "quality "}) {
+  for (const char* command : {"", "inspect ", "repair ", "split ", "decompose ", "quality ", "plan ", "handover "}) {
     const CliRun r = run_cli(std::string(command) + "--help");
     EXPECT_EQ(r.status, 0) << command;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << command;
@@ -240,6 +240,94 @@ TEST(Cli, PlanTurnsAnInsideOutMeshOutwardFirst) {
   EXPECT_EQ(j["repaired"]["reoriented"], true);
   ASSERT_FALSE(j["grasps"].empty());
   EXPECT_TRUE(j["grasps"][0]["force_closure"].get<bool>());
+}
+
+// A robot carries the hand: each grasp has its arm's joints in chain order from the base, within the limits, the
+// base where it was asked to stand, and the hand rigidly on the flange (the same mount in every grasp).
+TEST(Cli, PlanWithARobotReportsItsArm) {
+  const std::string dir = temp_dir("cli-plan-robot");
+  io::write_mesh(dir + "/bottle.off", testing::cylinder(0.03, 0.16, 32));
+  const CliRun r = run_cli("plan " + dir + "/bottle.off --robot ur5e --base -0.45,0,0,0 --count 3 --scene " + dir +
+                           "/scene.obj --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(r.out);  // keys as the CLI wrote them
+  ASSERT_FALSE(j["grasps"].empty());
+  Eigen::Matrix4d first_mount = Eigen::Matrix4d::Zero();
+  for (const auto& g : j["grasps"]) {
+    const auto& robot = g["robot"];
+    EXPECT_EQ(robot["name"], "ur5e");
+    const std::vector<std::string> order = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                                            "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
+    std::vector<std::string> names;
+    for (const auto& [name, value] : robot["arm_joints"].items()) names.push_back(name);
+    EXPECT_EQ(names, order) << "in chain order";
+    EXPECT_NEAR(robot["base_pose"][0][3].get<double>(), -0.45, 1e-15);
+    const auto matrix = [](const nlohmann::ordered_json& rows) {
+      Eigen::Matrix4d m;
+      for (int a = 0; a < 4; ++a)
+        for (int b = 0; b < 4; ++b) m(a, b) = rows[a][b].get<double>();
+      return m;
+    };
+    const Eigen::Matrix4d mount = matrix(robot["flange_pose"]).inverse() * matrix(g["hand_pose"]);
+    if (first_mount.isZero()) first_mount = mount;
+    EXPECT_LE((mount - first_mount).cwiseAbs().maxCoeff(), 1e-9);
+  }
+  std::ifstream scene(dir + "/scene.obj");
+  const std::string text((std::istreambuf_iterator<char>(scene)), {});
+  EXPECT_NE(text.find("o grasp0_upper_arm_link"), std::string::npos);
+  EXPECT_NE(text.find("o grasp0_palm"), std::string::npos);
+}
+
+// SPEC §10: both grasps, each on its own component (given by its cut planes), the pair's clearance and ε, the
+// times, and a scene with groups robot0_ and robot1_.
+TEST(Cli, HandoverAnswersWithTwoGraspsOnTwoComponents) {
+  const std::string dir = temp_dir("cli-handover");
+  io::write_mesh(dir + "/bar.off", testing::translated(testing::cylinder(0.03, 0.4, 48), Vec3(0, 0, 0.1)));
+  const CliRun r = run_cli("handover " + dir + "/bar.off --robots ur5e,panda:barrett --scene " + dir + "/scene.obj --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["status"], "ok");
+  ASSERT_EQ(j["grasps"].size(), 2u);
+  EXPECT_NE(j["grasps"][0]["component"], j["grasps"][1]["component"]);
+  EXPECT_EQ(j["grasps"][0]["robot"]["name"], "ur5e");
+  EXPECT_EQ(j["grasps"][1]["robot"]["name"], "panda");
+  EXPECT_EQ(j["grasps"][1]["robot"]["arm_joints"].size(), 7u);
+  for (const auto& g : j["grasps"]) {
+    const auto& planes = j["components"][g["component"].get<int>()]["planes"];
+    ASSERT_FALSE(planes.empty());
+    for (const auto& c : g["contacts"])
+      for (const auto& plane : planes) {
+        double side = 0;
+        for (int k = 0; k < 3; ++k)
+          side += (c["position"][k].get<double>() - plane["point"][k].get<double>()) * plane["normal"][k].get<double>();
+        EXPECT_LE(side, 1e-12);
+      }
+  }
+  EXPECT_GE(j["pair"]["clearance"].get<double>(), 0.01);
+  EXPECT_GT(j["pair"]["epsilon_both"].get<double>(), 0);
+  EXPECT_GE(j["time_ms"].get<double>(), j["time_cut_ms"].get<double>() + j["time_grasp_ms"].get<double>());
+  std::ifstream scene(dir + "/scene.obj");
+  const std::string text((std::istreambuf_iterator<char>(scene)), {});
+  for (const char* group : {"o object", "o robot0_palm", "o robot1_palm", "o robot0_forearm_link", "o robot1_panda_link4"})
+    EXPECT_NE(text.find(group), std::string::npos) << group;
+  const CliRun unreachable = run_cli("handover " + dir + "/bar.off --robots ur5e,ur5e --bases \"0,0,5,0;5,5,5,0\" --json");
+  ASSERT_EQ(unreachable.status, 0) << unreachable.err;
+  EXPECT_EQ(nlohmann::json::parse(unreachable.out)["status"], "no_pair");
+}
+
+TEST(Cli, BadRobotsAreOneLineAndStatusTwo) {
+  const std::string dir = temp_dir("cli-bad-robot");
+  io::write_mesh(dir + "/bar.off", testing::cylinder(0.03, 0.4, 16));
+  std::ofstream(dir + "/robot.json") << R"({"name": "r", "links": [{"name": "base"}], "joints": [], "flange": {"name": "tip"},
+    "default_hand": "barrett", "rest": []})";
+  for (const std::string& args : {"plan " + dir + "/bar.off --robot " + dir + "/robot.json",
+                                  "plan " + dir + "/bar.off --robot no_such_robot",
+                                  "handover " + dir + "/bar.off --robots ur5e",
+                                  "handover " + dir + "/bar.off --robots ur5e,ur5e --bases 1,2,3"}) {
+    const CliRun r = run_cli(args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
 }
 
 TEST(Cli, OpenTriangleIsInspectedWithoutVolume) {

@@ -376,10 +376,12 @@ TEST(GraspPlanner, PlansAroundAnotherHand) {
       for (const grasp::Sphere& o : other.spheres) ASSERT_GE((s.center - o.center).norm(), s.radius + o.radius - 1e-12);
 }
 
-// The way the interactive planner calls it: one hand on each part of a decomposed bar, the torque reference the
-// whole bar's centre of mass, the second hand avoiding the first one's posed links.
+// The way the interactive planner calls it: one hand on each part of a decomposed bar (frames from the part,
+// collisions and contacts with the whole bar), the torque reference the whole bar's centre of mass, the second
+// hand avoiding the first one's posed links.
 TEST(GraspPlanner, TwoHandsOnTheTwoPartsOfADecomposition) {
   const geometry::TriangleMesh bar = testing::cylinder(0.03, 0.4, 48);
+  const geometry::SurfaceQueries whole(bar);
   decomposition::DecompositionOptions split;
   split.depth = 1;
   const decomposition::Decomposition parts = decomposition::decompose(bar, split);
@@ -391,15 +393,17 @@ TEST(GraspPlanner, TwoHandsOnTheTwoPartsOfADecomposition) {
   options.wrench = grasp::default_wrench_options(bar, parts.nodes.front().mass.center_of_mass);
   grasp::Obstacles obstacles;
   for (const decomposition::Component* leaf : leaves) {
-    const geometry::SurfaceQueries part(leaf->mesh);
-    const grasp::PlanResult plan = grasp::plan_grasps(hand, grasp::GraspTarget::of(part), obstacles, options);
+    const grasp::PlanResult plan = grasp::plan_grasps(hand, grasp::GraspTarget::of_component(whole, *leaf), obstacles, options);
     ASSERT_FALSE(plan.grasps.empty()) << leaf->path;
     const grasp::PlannedGrasp& g = plan.grasps.front();
-    for (const grasp::FingerContact& c : g.contacts) EXPECT_LE(part.closest(c.contact.position).distance, 1e-9);
+    for (const grasp::FingerContact& c : g.contacts) {
+      EXPECT_LE(whole.closest(c.contact.position).distance, 1e-9);
+      for (const geometry::Plane& p : leaf->region) EXPECT_LE(p.normal.dot(c.contact.position - p.point), 0.0);
+    }
     const auto spheres = grasp::posed_spheres(hand, hand.link_poses(g.hand_pose, g.joints));
     for (const grasp::Sphere& s : spheres)
       for (const grasp::Sphere& o : obstacles.spheres) ASSERT_GE((s.center - o.center).norm(), s.radius + o.radius - 1e-12);
-    obstacles.spheres.insert(obstacles.spheres.end(), spheres.begin(), spheres.end());
+    obstacles.add_spheres(spheres);
   }
 }
 
