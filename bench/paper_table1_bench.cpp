@@ -48,11 +48,12 @@ struct Scene {
   }
 };
 
-// The hand-over as `graspkit handover OBJECT --robots ur5e,ur5e` plans it, the threads started once (one per core).
+// The hand-over as `graspkit handover OBJECT --robots ur5e,ur5e` plans it, the threads started once (the second
+// argument: 1 thread, or 0: one per core).
 void BM_TableI_handover(benchmark::State& state) {
   const int which = int(state.range(0));
   const Scene scene(object(which));
-  ParallelFor pool(0);
+  ParallelFor pool(int(state.range(1)));
   grasp::HandoverOptions options;
   options.planner.wrench = scene.wrench;
   options.planner.count = 3;
@@ -72,19 +73,21 @@ void BM_TableI_handover(benchmark::State& state) {
   state.counters["paper_over_graspkit"] =
       benchmark::Counter(kPaperTotalSeconds[which], benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_TableI_handover)->ArgName("glass")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TableI_handover)->ArgNames({"glass", "threads"})->Args({0, 0})->Args({1, 0})->Args({0, 1})->Args({1, 1})
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Baseline: one Barrett plan of the whole object, no arm, the same pool.
+// Baseline: one Barrett plan of the whole object, no arm, as many threads.
 void BM_Baseline_single_hand_plan(benchmark::State& state) {
   const int which = int(state.range(0));
   const Scene scene(object(which));
-  ParallelFor pool(0);
+  ParallelFor pool(int(state.range(1)));
   grasp::PlannerOptions options;
   options.wrench = scene.wrench;
   options.pool = &pool;
   const grasp::GraspTarget target = grasp::GraspTarget::of(scene.surface);
   for (auto _ : state) benchmark::DoNotOptimize(grasp::plan_grasps(scene.first.hand, target, {}, options).grasps.data());
 }
-BENCHMARK(BM_Baseline_single_hand_plan)->ArgName("glass")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Baseline_single_hand_plan)->ArgNames({"glass", "threads"})->Args({0, 0})->Args({1, 0})->Args({0, 1})
+    ->Args({1, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -76,7 +76,8 @@ void add_quality_command(CLI::App& app) {
                                                  "torque_scale}, or a list of such objects")
       ->required();
   command->add_option("--mesh", options->mesh.path,
-                      "object mesh: centre of mass and torque scale (largest centre-vertex distance) by default");
+                      "object mesh, repaired into a solid as plan does: its centre of mass and torque scale (largest "
+                      "centre-vertex distance) by default");
   command->add_option("--units", options->mesh.units, "length unit of the mesh")
       ->check(CLI::IsMember({"m", "cm", "mm"}));
   command->add_option("--mu", options->mu, "default friction coefficient")->capture_default_str();
@@ -99,10 +100,14 @@ void add_quality_command(CLI::App& app) {
     defaults.options.cone_edges = options->cone_edges;
     defaults.options.norm = options->norm == "linf" ? grasp::WrenchNorm::linf : grasp::WrenchNorm::l1;
     if (!options->mesh.path.empty()) {
-      const io::LoadedMesh loaded = options->mesh.load();
-      const geometry::MassProperties mass = geometry::mass_properties(loaded.mesh);
+      // The solid the mesh bounds, repaired as plan and handover repair it (an open scan's holes filled): the
+      // centre of mass of what is held.
+      json repaired;
+      const geometry::TriangleMesh solid = cleaned_solid(options->mesh.load().mesh, repaired);
+      const geometry::MassProperties mass = geometry::mass_properties(solid);
+      if (!(mass.volume > 0)) throw Error(options->mesh.path + ": encloses no volume, even repaired: no centre of mass");
       defaults.from_mesh = true;
-      const grasp::WrenchSpaceOptions from_mesh = grasp::default_wrench_options(loaded.mesh, mass.center_of_mass);
+      const grasp::WrenchSpaceOptions from_mesh = grasp::default_wrench_options(solid, mass.center_of_mass);
       defaults.options.center = from_mesh.center;
       defaults.options.torque_scale = from_mesh.torque_scale;
     }

@@ -14,8 +14,12 @@ execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/build RESULT_VARIAB
 if(rc)
   message(FATAL_ERROR "consumer build failed:\n${out}")
 endif()
-execute_process(COMMAND ${WORK_DIR}/build/consumer ${DATA}/tri_evo_bowl.obj RESULT_VARIABLE rc OUTPUT_VARIABLE volume)
+# The hands and robots the package installed, not the source tree's.
+set(ENV{GRASPKIT_HANDS} ${WORK_DIR}/prefix/share/graspkit/hands)
+set(ENV{GRASPKIT_ROBOTS} ${WORK_DIR}/prefix/share/graspkit/robots)
+execute_process(COMMAND ${WORK_DIR}/build/consumer ${DATA}/ycb_021_bleach_cleanser.obj RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                ERROR_VARIABLE out)
 if(rc)
-  message(FATAL_ERROR "consumer run failed (${rc})")
+  message(FATAL_ERROR "consumer run failed (${rc}):\n${out}")
 endif()
-message(STATUS "consumer read a volume of ${volume}")
+message(STATUS "consumer: ${out}")
