@@ -60,7 +60,7 @@ void add_handover_command(CLI::App& app) {
   command->add_option("--height", options->height, "body height of a human robot (m; default 1.75)");
   options->environment.add_to(*command);
   options->search.add_to(*command, "grasps each robot plans on a component before they are paired (default 3; patience "
-                                    "16)");
+                                    "10)");
   command->add_option("--strategy", options->strategy,
                       "stepwise: cut, plan robot 1, then robot 2 around it, deeper on failure; complete: decompose "
                       "fully, plan both on every component, pair the best")

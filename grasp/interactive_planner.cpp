@@ -273,7 +273,7 @@ void complete(Handover& h, HandoverResult& result) {
 PlannerOptions handover_planner_defaults() {
   PlannerOptions o;
   o.count = 3;
-  o.patience = 16;
+  o.patience = 10;
   o.give_up = 1000;
   return o;
 }

@@ -23,7 +23,7 @@ namespace graspkit::grasp {
 
 enum class HandoverStrategy { stepwise, complete };
 
-/// The plan options a hand-over starts from: three grasps a plan, patience 16, give up after 1000 candidates without
+/// The plan options a hand-over starts from: three grasps a plan, patience 10, give up after 1000 candidates without
 /// a grasp.
 PlannerOptions handover_planner_defaults();
 
@@ -37,7 +37,7 @@ struct HandoverOptions {
   int first_grasps = 3;
   /// Each robot's plans: seed, grasps per plan (`count`), patience, threads or pool. `wrench` must be the whole
   /// object's (every ε, and epsilon_both, refers to it); the reachability filter is set by the planner. By
-  /// default a plan here stops after 16 candidates without improvement (a hand-over needs a good pair, not each
+  /// default a plan here stops after 10 candidates without improvement (a hand-over needs a good pair, not each
   /// hand's best grasp) and gives up after 1000 without any grasp (another pairing may do better).
   PlannerOptions planner = handover_planner_defaults();
   IkOptions ik;
