@@ -31,12 +31,18 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
 # Headers include each other relatively, so the installed tree (include/graspkit/...) and the source tree agree;
-# in the build tree <graspkit/...> resolves through a link to the source root, exactly as a consumer sees it.
+# in the build tree <graspkit/...> resolves through links to the source's module folders, exactly as a consumer
+# sees it (links to the folders, not to the source root: a build tree inside the source would make a loop).
 set(GRASPKIT_BUILD_INCLUDE ${PROJECT_BINARY_DIR}/include)
-file(MAKE_DIRECTORY ${GRASPKIT_BUILD_INCLUDE})
-if(NOT EXISTS ${GRASPKIT_BUILD_INCLUDE}/graspkit)
-  file(CREATE_LINK ${PROJECT_SOURCE_DIR} ${GRASPKIT_BUILD_INCLUDE}/graspkit SYMBOLIC)
+if(IS_SYMLINK ${GRASPKIT_BUILD_INCLUDE}/graspkit)
+  file(REMOVE ${GRASPKIT_BUILD_INCLUDE}/graspkit)  # the single link of earlier builds
 endif()
+file(MAKE_DIRECTORY ${GRASPKIT_BUILD_INCLUDE}/graspkit)
+foreach(entry graspkit.h common geometry io decomposition grasp)
+  if(NOT EXISTS ${GRASPKIT_BUILD_INCLUDE}/graspkit/${entry})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${entry} ${GRASPKIT_BUILD_INCLUDE}/graspkit/${entry} SYMBOLIC)
+  endif()
+endforeach()
 
 if(GRASPKIT_SANITIZE)
   # For every target: library, CLI, tests.

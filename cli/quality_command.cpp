@@ -5,7 +5,9 @@
 #include <graspkit/geometry/mass_properties.h>
 #include <graspkit/grasp/wrench_space.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -25,31 +27,45 @@ struct Defaults {
   bool from_mesh = false;
 };
 
-// One grasp of the input: its contacts and options, the file's values overriding the defaults.
-std::pair<std::vector<grasp::Contact>, grasp::WrenchSpaceOptions> parse_grasp(const json& j, const Defaults& d,
-                                                                              std::size_t index) {
-  const std::string where = "grasp " + std::to_string(index) + ": ";
-  if (!j.is_object() || !j.contains("contacts") || !j["contacts"].is_array())
-    throw Error(where + "needs a \"contacts\" array");
+double finite(const json& j, const std::string& what) {
+  if (!j.is_number()) throw Error(what + " must be a number");
+  const double value = j.get<double>();
+  if (!std::isfinite(value)) throw Error(what + " is not finite");
+  return value;
+}
+
+// One grasp of the input: its contacts and options, the file's values overriding the defaults. The library checks
+// the values (positive torque scale, non-zero normals, ...); this checks types and sizes.
+std::pair<std::vector<grasp::Contact>, grasp::WrenchSpaceOptions> parse_grasp(const json& j, const Defaults& d) {
+  if (!j.is_object() || !j.contains("contacts") || !j["contacts"].is_array()) throw Error("needs a \"contacts\" array");
+  if (j["contacts"].size() > grasp::kMaxWrenches / 3)  // before reading a huge file's contacts one by one
+    throw Error(std::to_string(j["contacts"].size()) + " contacts: a grasp has at most " +
+                std::to_string(grasp::kMaxWrenches / 3));
   std::vector<grasp::Contact> contacts;
   for (std::size_t k = 0; k < j["contacts"].size(); ++k) {
     const json& c = j["contacts"][k];
-    if (!c.is_object() || !c.contains("position") || !c.contains("normal"))
-      throw Error(where + "contact " + std::to_string(k) + " needs a position and a normal");
-    contacts.push_back({vec3(c["position"], where + "position"), vec3(c["normal"], where + "normal")});
+    const std::string what = "contact " + std::to_string(k);
+    if (!c.is_object() || !c.contains("position") || !c.contains("normal")) throw Error(what + " needs a position and a normal");
+    contacts.push_back({vec3(c["position"], what + ": position"), vec3(c["normal"], what + ": normal")});
+    if (!contacts.back().position.allFinite() || !contacts.back().normal.allFinite())
+      throw Error(what + ": position and normal must be finite");
   }
   grasp::WrenchSpaceOptions o = d.options;
-  if (j.contains("mu")) o.mu = j["mu"].get<double>();
-  if (j.contains("cone_edges")) o.cone_edges = j["cone_edges"].get<int>();
+  if (j.contains("mu")) o.mu = finite(j["mu"], "mu");
+  if (j.contains("cone_edges")) {
+    const double edges = finite(j["cone_edges"], "cone_edges");
+    if (edges != std::floor(edges)) throw Error("cone_edges must be a whole number");
+    o.cone_edges = int(std::clamp(edges, -1.0, 1e6));
+  }
   if (j.contains("center")) {
-    o.center = vec3(j["center"], where + "center");
+    o.center = vec3(j["center"], "center");
   } else if (!d.from_mesh && !contacts.empty()) {
     o.center.setZero();  // without a mesh: the contacts' centroid
     for (const auto& c : contacts) o.center += c.position;
     o.center /= double(contacts.size());
   }
   if (j.contains("torque_scale")) {
-    o.torque_scale = j["torque_scale"].get<double>();
+    o.torque_scale = finite(j["torque_scale"], "torque_scale");
   } else if (!d.from_mesh) {  // without a mesh: the largest distance from the centre to a contact
     o.torque_scale = 0;
     for (const auto& c : contacts) o.torque_scale = std::max(o.torque_scale, (c.position - o.center).norm());
@@ -117,17 +133,21 @@ void add_quality_command(CLI::App& app) {
     json results = json::array();
     std::ostringstream text;
     for (std::size_t i = 0; i < items.size(); ++i) {
+      // Every problem of grasp i, in its shape or its values, named by the file and i.
+      const std::string where = options->file + ": grasp " + std::to_string(i) + ": ";
       std::pair<std::vector<grasp::Contact>, grasp::WrenchSpaceOptions> grasp;
+      grasp::GraspQuality q;
+      double us = 0;
       try {
-        grasp = parse_grasp(items[i], defaults, i);
+        grasp = parse_grasp(items[i], defaults);
+        const auto start = std::chrono::steady_clock::now();
+        q = evaluator.evaluate(grasp.first, grasp.second);
+        us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
       } catch (const json::exception& e) {
-        throw Error(options->file + ": grasp " + std::to_string(i) + ": " + e.what());
+        throw Error(where + e.what());
       } catch (const Error& e) {
-        throw Error(options->file + ": " + e.what());
+        throw Error(where + e.what());
       }
-      const auto start = std::chrono::steady_clock::now();
-      const grasp::GraspQuality q = evaluator.evaluate(grasp.first, grasp.second);
-      const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
       results.push_back({{"status", grasp::to_string(q.status)},
                          {"force_closure", q.force_closure},
                          {"epsilon", q.epsilon},

@@ -96,6 +96,7 @@ Finger parse_finger(const json& f, const HandModel& hand, const std::string& fil
 
 void parse_gripper3(const json& g, double scale, const std::string& file, Gripper3Geometry& geometry) {
   const std::string what = file + ": gripper3";
+  if (!g.is_object()) throw Error(what + " must be an object");
   const auto length = [&](const char* key, double fallback) {
     if (!g.contains(key)) return scale * fallback;
     return scale * detail::positive(g[key], what + "." + key);
@@ -176,6 +177,7 @@ HandModel parse_hand(const json& j, const fs::path& dir, double scale, const std
   if (j.contains("sampling")) {
     const json& sampling = j["sampling"];
     const std::string what = file + ": sampling";
+    if (!sampling.is_object()) throw Error(what + " must be an object");
     const double rotations = detail::number(sampling, "rotations", hand.rotations, what);
     if (rotations < 1 || rotations > 360 || rotations != std::floor(rotations))
       throw Error(what + ".rotations must be a whole number from 1 to 360");

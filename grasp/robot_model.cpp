@@ -179,6 +179,7 @@ RobotModel parse_robot(const json& j, const fs::path& dir, const RobotOptions& o
     if (robot.arm.link_index(l.name) >= 0)
       throw Error(file + ": the hand's link " + l.name + " has the name of one of the arm's links");
   Pose adapter = Pose::Identity();  // between the flange and the hand's mount frame
+  if (j.contains("mounts") && !j["mounts"].is_object()) throw Error(file + ": mounts must map hand names to poses");
   if (j.contains("mounts") && j["mounts"].contains(robot.hand.name))
     adapter = detail::pose(j["mounts"][robot.hand.name], scale, file + ": mounts." + robot.hand.name);
   robot.mount = adapter * robot.hand.mount.inverse();

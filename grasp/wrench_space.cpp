@@ -48,6 +48,9 @@ std::vector<Wrench> contact_wrenches(const std::vector<Contact>& contacts, const
 
 void contact_wrenches(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options, std::vector<Wrench>& w) {
   check(options);
+  if (contacts.size() * std::size_t(options.cone_edges) > kMaxWrenches)
+    throw Error(std::to_string(contacts.size()) + " contacts of " + std::to_string(options.cone_edges) +
+                " cone edges: a grasp has at most " + std::to_string(kMaxWrenches) + " edge wrenches");
   w.clear();
   w.reserve(contacts.size() * std::size_t(options.cone_edges));
   for (std::size_t i = 0; i < contacts.size(); ++i) {

@@ -44,12 +44,18 @@ struct GraspQuality {
   double volume = 0.0;   // of the grasp wrench space (0 when degenerate)
 };
 
+/// The most edge wrenches (contacts × cone edges) a grasp may have. The exact 6D hull of n wrenches in general
+/// position has up to O(n³) facets: 1,024 take about 3 s, 2,400 about 15 s, 8,000 exhaust memory. Real grasps are
+/// far below (a parallel jaw's pads bring tens of contacts); more is a mistake, not a grasp.
+constexpr std::size_t kMaxWrenches = 1024;
+
 /// The SPEC §4 defaults for an object: centre = its centre of mass, torque scale = the largest distance from it
 /// to a vertex.
 WrenchSpaceOptions default_wrench_options(const geometry::TriangleMesh& object, const Vec3& center_of_mass);
 
 /// The edge wrenches of every contact: f_j = n + μ (cos θ_j t1 + sin θ_j t2), θ_j = 2πj/m, n the unit inward
-/// normal, w = [f, (p − c) × f / ρ]. Throws graspkit::Error for a zero or non-finite normal or bad options.
+/// normal, w = [f, (p − c) × f / ρ]. Throws graspkit::Error for a zero or non-finite normal, more than kMaxWrenches
+/// edge wrenches or bad options.
 std::vector<Wrench> contact_wrenches(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options);
 /// The same into `out` (its memory reused).
 void contact_wrenches(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options, std::vector<Wrench>& out);

@@ -38,11 +38,12 @@ if(TARGET graspkit_cli)
   add_dependencies(cli_tests graspkit_cli)
 endif()
 
-# The installed package works for a consumer: install into a scratch prefix, build a tiny project against it.
+# The installed package works for a consumer: install into a scratch prefix, build and run the examples against it.
 if(NOT GRASPKIT_SANITIZE)
   add_test(NAME package_consumer
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-test -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
+                   -DEXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
   set_tests_properties(package_consumer PROPERTIES TIMEOUT 300)
 endif()

@@ -48,7 +48,8 @@ double number(const json& j, const std::string& what) {
 }
 
 double number(const json& j, const char* key, double fallback, const std::string& what) {
-  if (!j.is_object() || !j.contains(key)) return fallback;
+  if (!j.is_object()) throw Error(what + " must be an object");
+  if (!j.contains(key)) return fallback;
   return number(j[key], what + "." + key);
 }
 
@@ -64,7 +65,8 @@ std::string text(const json& j, const std::string& what) {
 }
 
 std::string text(const json& j, const char* key, const std::string& fallback, const std::string& what) {
-  if (!j.is_object() || !j.contains(key)) return fallback;
+  if (!j.is_object()) throw Error(what + " must be an object");
+  if (!j.contains(key)) return fallback;
   return text(j[key], what + "." + key);
 }
 

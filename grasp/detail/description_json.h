@@ -32,13 +32,13 @@ json read_description(const std::filesystem::path& file);
 
 /// A finite number (throws naming `what` otherwise).
 double number(const json& j, const std::string& what);
-/// j[key] as a finite number, or `fallback` when absent.
+/// j[key] as a finite number, or `fallback` when absent (j must be an object).
 double number(const json& j, const char* key, double fallback, const std::string& what);
 /// A positive finite number.
 double positive(const json& j, const std::string& what);
 /// A string.
 std::string text(const json& j, const std::string& what);
-/// j[key] as a string, or `fallback` when absent.
+/// j[key] as a string, or `fallback` when absent (j must be an object).
 std::string text(const json& j, const char* key, const std::string& fallback, const std::string& what);
 /// An object or array member that must be there.
 const json& member(const json& j, const char* key, const std::string& what);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -156,10 +157,18 @@ TEST(Cli, QualityOfOneGraspAndOfABatch) {
   ASSERT_EQ(batch.size(), 2u);
   EXPECT_EQ(batch[1]["status"], "ok");
   EXPECT_GT(batch[1]["epsilon"].get<double>(), 0.0);
-  std::ofstream(dir + "/bad.json") << "{\"contacts\": [{\"position\": [0, 0]}]}";
-  const CliRun bad = run_cli("quality " + dir + "/bad.json");
-  EXPECT_EQ(bad.status, 2);
-  EXPECT_NE(bad.err.find("bad.json"), std::string::npos);
+  // Shapes and values alike: exit 2 and one line naming the file and the grasp.
+  const std::string contacts = R"("contacts": [{"position": [1, 0, 0], "normal": [1, 0, 0]}])";
+  for (const std::string& bad : {std::string(R"({"contacts": [{"position": [0, 0]}]})"),
+                                 "{" + contacts + R"(, "cone_edges": 8.5})", "{" + contacts + R"(, "mu": -1})",
+                                 "{" + contacts + R"(, "torque_scale": 0})", "{" + contacts + R"(, "mu": "high"})",
+                                 std::string(R"({"contacts": [{"position": [1, 0, 0], "normal": [0, 0, 0]}]})")}) {
+    std::ofstream(dir + "/bad.json") << bad;
+    const CliRun r = run_cli("quality " + dir + "/bad.json");
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_NE(r.err.find("bad.json: grasp 0: "), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
 }
 
 TEST(Cli, PlanReportsRankedForceClosureGraspsAndWritesTheScene) {

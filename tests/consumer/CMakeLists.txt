@@ -1,6 +1,15 @@
-# A downstream project: finds the installed graspkit and computes a mesh's volume.
+# A downstream project: finds the installed graspkit and builds the examples (examples/*.cpp) against it.
 cmake_minimum_required(VERSION 3.18)
 project(graspkit_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(graspkit 0.1 REQUIRED)
-add_executable(consumer main.cpp)
-target_link_libraries(consumer PRIVATE graspkit::graspkit)
+file(GLOB examples ${EXAMPLES_DIR}/*.cpp)
+if(NOT examples)
+  message(FATAL_ERROR "no examples in ${EXAMPLES_DIR}")
+endif()
+foreach(source ${examples})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE graspkit::graspkit)
+endforeach()

@@ -108,6 +108,10 @@ TEST(WrenchSpace, NoContactsAndBadInput) {
   EXPECT_THROW(grasp_quality(on_sphere({{1, 0, 0}}), options(-1.0)), Error);
   EXPECT_THROW(grasp_quality(on_sphere({{1, 0, 0}}), options(0.5, 2)), Error);
   EXPECT_THROW(grasp_quality(on_sphere({{1, 0, 0}}), options(0.5, 8, 0.0)), Error);
+  // More edge wrenches than an exact hull answers in seconds: refused, not left running.
+  const std::vector<Contact> many(grasp::kMaxWrenches / 8 + 1, on_sphere({{1, 0, 0}})[0]);
+  EXPECT_THROW(grasp_quality(many, options(0.5, 8)), Error);
+  EXPECT_NO_THROW(grasp_quality({many.begin(), many.end() - 1}, options(0.5, 8)));
 }
 
 TEST(WrenchSpace, LInfinitySpaceContainsTheL1One) {
