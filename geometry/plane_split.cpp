@@ -67,7 +67,9 @@ std::uint64_t edge_key(std::int32_t a, std::int32_t b) {
 struct SideBuilder {
   SplitSide& out;
   std::int32_t first_on_plane = 0, first_crossing = 0;
-  std::unordered_set<std::uint64_t> cut_edges;  // directed edges between two cut vertices, (a << 32 | b)
+  // How often each directed edge between two cut vertices, (a << 32 | b), bounds a band triangle (a mesh of
+  // overlapping solids, or a part of one with its caps, has edges more than once).
+  std::unordered_map<std::uint64_t, int> cut_edges;
 
   void add(std::int32_t a, std::int32_t b, std::int32_t c, std::int32_t source) {
     out.mesh.triangles.push_back({a, b, c});
@@ -79,20 +81,21 @@ struct SideBuilder {
     const std::int32_t t[3] = {a, b, c};
     for (int k = 0; k < 3; ++k) {
       const std::int32_t p = t[k], q = t[(k + 1) % 3];
-      if (p >= first_on_plane && q >= first_on_plane) cut_edges.insert(std::uint64_t(p) << 32 | std::uint32_t(q));
+      if (p >= first_on_plane && q >= first_on_plane) ++cut_edges[std::uint64_t(p) << 32 | std::uint32_t(q)];
     }
   }
 
-  // The cut edges with no twin on this side: the boundary the cap must close.
-  std::vector<std::pair<std::int32_t, std::int32_t>> border() const {
-    std::vector<std::pair<std::int32_t, std::int32_t>> edges;
+  // The cut edges not cancelled by their twins, each as often as it is in excess: the boundary the cap must close.
+  std::vector<detail::DirectedEdge> border() const {
+    std::vector<detail::DirectedEdge> edges;
     std::unordered_map<std::int32_t, int> balance;
-    for (std::uint64_t e : cut_edges) {
+    for (const auto& [e, times] : cut_edges) {
       const auto a = std::int32_t(e >> 32), b = std::int32_t(e & 0xffffffffu);
-      if (cut_edges.count(std::uint64_t(b) << 32 | std::uint32_t(a))) continue;
-      edges.emplace_back(a, b);
-      ++balance[a];
-      --balance[b];
+      const auto twin = cut_edges.find(std::uint64_t(b) << 32 | std::uint32_t(a));
+      const int excess = times - (twin == cut_edges.end() ? 0 : twin->second);
+      for (int k = 0; k < excess; ++k) edges.emplace_back(a, b);
+      balance[a] += std::max(excess, 0);
+      balance[b] -= std::max(excess, 0);
     }
     for (const auto& [v, d] : balance)
       if (d != 0) throw Error("the cut's boundary does not close: the mesh is not closed (repair it first)");
@@ -100,9 +103,60 @@ struct SideBuilder {
     return edges;
   }
 
-  // Drops on-plane vertices that no triangle of this side uses (the surface touched the plane from the other
-  // side). Only the band and cap triangles, from `first_band` on, can refer to them.
-  void drop_unused_on_plane(std::size_t first_band) {
+  // Closes this side with a cap computed for it (shift 0) or for the other side, in whose numbering the cut's
+  // vertices lie `shift` further on (turned over, then). The band triangles from `first_band` on are welded
+  // where the cap merged vertices and split where it passes through a vertex inside one of their edges.
+  void close(const detail::Cap& cap, std::int32_t shift, bool turned, std::size_t first_band) {
+    auto& triangles = out.mesh.triangles;
+    auto& vertices = out.mesh.vertices;
+    vertices.insert(vertices.end(), cap.new_vertices.begin(), cap.new_vertices.end());
+    if (!cap.merged.empty() || !cap.subdivided.empty()) {
+      std::unordered_map<std::int32_t, std::int32_t> weld;
+      for (const auto& [from, to] : cap.merged) weld.emplace(from + shift, to + shift);
+      // Undirected edge -> where its vertices start from, and the vertices.
+      std::unordered_map<std::uint64_t, std::pair<std::int32_t, const std::vector<std::int32_t>*>> inside;
+      for (const auto& [edge, path] : cap.subdivided)
+        inside.emplace(edge_key(edge.first + shift, edge.second + shift), std::make_pair(edge.first + shift, &path));
+      std::vector<Triangle> band(triangles.begin() + std::ptrdiff_t(first_band), triangles.end());
+      std::vector<std::int32_t> source(out.source_triangle.begin() + std::ptrdiff_t(first_band), out.source_triangle.end());
+      triangles.resize(first_band);
+      out.source_triangle.resize(first_band);
+      while (!band.empty()) {
+        Triangle t = band.back();
+        const std::int32_t from = source.back();
+        band.pop_back();
+        source.pop_back();
+        for (std::int32_t& x : t)
+          if (const auto w = weld.find(x); w != weld.end()) x = w->second;
+        if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) continue;  // welded flat
+        int k = 0;
+        auto it = inside.end();
+        while (k < 3 && (it = inside.find(edge_key(t[k], t[(k + 1) % 3]))) == inside.end()) ++k;
+        if (it == inside.end()) {
+          add(t[0], t[1], t[2], from);
+          continue;
+        }
+        // A fan from the opposite corner over the edge's vertices, in the edge's direction in this triangle;
+        // each piece is looked at again (a triangle in the plane may have more than one such edge).
+        const std::int32_t a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
+        std::vector<std::int32_t> run{a};
+        for (std::int32_t x : *it->second.second) run.push_back(x + shift);
+        if (it->second.first != a) std::reverse(run.begin() + 1, run.end());
+        run.push_back(b);
+        for (std::size_t i = 0; i + 1 < run.size(); ++i) {
+          band.push_back({run[i], run[i + 1], c});
+          source.push_back(from);
+        }
+      }
+    }
+    out.cap_triangles = cap.triangles.size();
+    for (const Triangle& t : cap.triangles)
+      triangles.push_back(turned ? Triangle{t[0] + shift, t[2] + shift, t[1] + shift} : t);
+  }
+
+  // Drops cut vertices that no triangle of this side uses (the surface touched the plane from the other side, or
+  // the cap welded them). Only the band and cap triangles, from `first_band` on, can refer to them.
+  void drop_unused_cut_vertices(std::size_t first_band) {
     auto& triangles = out.mesh.triangles;
     std::vector<std::int32_t> remap(out.mesh.vertices.size() - first_on_plane, -1);
     for (std::size_t i = first_band; i < triangles.size(); ++i)
@@ -254,27 +308,20 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
     }
   }
 
-  TriangleMesh& up = above.out.mesh;
-  above.out.cap_triangles = detail::triangulate_cap(up.vertices, above.border(), int(axis), up.triangles);
-  if (faces_in_plane) {  // the two sides' borders differ by the faces in the plane: a cap each
-    TriangleMesh& down = below.out.mesh;
-    below.out.cap_triangles = detail::triangulate_cap(down.vertices, below.border(), int(axis), down.triangles);
-  } else {  // the same cap, turned over, in the other side's numbering: only the cut's tail differs
-    const std::int32_t shift = below.first_on_plane - above.first_on_plane;
-    for (std::size_t i = up.triangles.size() - above.out.cap_triangles; i < up.triangles.size(); ++i) {
-      const Triangle& t = up.triangles[i];
-      below.out.mesh.triangles.push_back({t[0] + shift, t[2] + shift, t[1] + shift});
-    }
-    below.out.cap_triangles = above.out.cap_triangles;
-  }
+  const detail::Cap cap = detail::triangulate_cap(above.out.mesh.vertices, above.border(), plane, int(axis));
+  above.close(cap, 0, false, first_band[1]);
+  if (faces_in_plane)  // the two sides' borders differ by the faces in the plane: a cap each
+    below.close(detail::triangulate_cap(below.out.mesh.vertices, below.border(), plane, int(axis)), 0, false, first_band[0]);
+  else  // the same cap, turned over, in the other side's numbering: only the cut's tail differs
+    below.close(cap, below.first_on_plane - above.first_on_plane, true, first_band[0]);
   for (int k = 0; k < 2; ++k) {
     SideBuilder& s = k ? above : below;
     TriangleMesh& m = s.out.mesh;
     s.out.source_triangle.resize(m.triangles.size(), -1);
     if (m.triangles.empty())
       m.vertices.clear();
-    else if (!on_plane.empty())
-      s.drop_unused_on_plane(first_band[k]);
+    else
+      s.drop_unused_cut_vertices(first_band[k]);
   }
   return result;
 }

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
 
 namespace graspkit::testing {
@@ -194,6 +195,94 @@ TEST(Split, SourceTrianglesPointIntoTheInput) {
         EXPECT_NEAR(n.dot(side->mesh.vertices[v] - s.vertices[t[0]]), 0.0, 1e-12);
     }
     EXPECT_EQ(caps, side->cap_triangles);
+  }
+}
+
+// Every directed edge meets its opposite as often as it occurs (SPEC §13: a part of overlapping solids has its
+// cap triangles twice where they overlap, so closedness is counted with multiplicity).
+::testing::AssertionResult edges_balanced(const TriangleMesh& m) {
+  std::map<std::pair<std::int32_t, std::int32_t>, int> net;
+  for (const auto& t : m.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const std::int32_t a = t[k], b = t[(k + 1) % 3];
+      net[{std::min(a, b), std::max(a, b)}] += a < b ? 1 : -1;
+    }
+  for (const auto& [edge, n] : net)
+    if (n != 0) return ::testing::AssertionFailure() << "edge " << edge.first << "-" << edge.second << " off by " << n;
+  if (m.triangles.empty()) return ::testing::AssertionFailure() << "empty";
+  return ::testing::AssertionSuccess();
+}
+
+// A split of solids that overlap, never united: both parts closed, and each part's (winding-number) volume the sum
+// of what the solids on their own leave on that side.
+void expect_overlapping_split(const TriangleMesh& a, const TriangleMesh& b, const Plane& plane) {
+  const auto r = split(merged(a, b), plane);
+  const auto ra = split(a, plane), rb = split(b, plane);
+  EXPECT_TRUE(edges_balanced(r.below.mesh));
+  EXPECT_TRUE(edges_balanced(r.above.mesh));
+  const double scale = volume(a) + volume(b);
+  EXPECT_NEAR(volume(r.below.mesh), volume(ra.below.mesh) + volume(rb.below.mesh), 1e-14 * scale);
+  EXPECT_NEAR(volume(r.above.mesh), volume(ra.above.mesh) + volume(rb.above.mesh), 1e-14 * scale);
+  EXPECT_NEAR(volume(r.below.mesh) + volume(r.above.mesh), scale, 1e-14 * scale);
+}
+
+TEST(Split, NestedShellsAreCappedTwiceWhereTheyOverlap) {
+  // A bar inside a cube, both outward: the section x = 0.75 is the cube's square with the bar's inside it, winding
+  // number 2 there.
+  const TriangleMesh cube = unit_cube(), bar = translated(box(1, 0.5, 0.5), {0.5, 0.25, 0.25});
+  const auto r = split(merged(cube, bar), {{0.75, 0, 0}, {1, 0, 0}});
+  EXPECT_TRUE(edges_balanced(r.below.mesh));
+  EXPECT_EQ(volume(r.below.mesh), 0.75 + 0.25 * 0.25);
+  EXPECT_EQ(volume(r.above.mesh), 0.25 + 0.75 * 0.25);
+  expect_overlapping_split(cube, bar, {{0.7, 0.5, 0.5}, {1, 0.3, 0.2}});
+}
+
+TEST(Split, CrossingSectionsOfOverlappingSolids) {
+  // The bar now leaves the cube through its side y = 1: the two sections cross at two points, which the cap
+  // constructs (exactly, here: y = 1, z = 0.25 and 0.75).
+  const TriangleMesh cube = unit_cube(), bar = translated(box(1, 1, 0.5), {0.5, 0.25, 0.25});
+  const auto r = split(merged(cube, bar), {{0.75, 0, 0}, {1, 0, 0}});
+  EXPECT_TRUE(edges_balanced(r.below.mesh));
+  EXPECT_TRUE(edges_balanced(r.above.mesh));
+  EXPECT_EQ(volume(r.below.mesh), 0.75 + 0.25 * 0.5);
+  EXPECT_EQ(volume(r.above.mesh), 0.25 + 0.75 * 0.5);
+  // Oblique planes, and a cylinder pushed through the cube's wall (a mug's handle).
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> gauss;
+  const TriangleMesh handle = translated(cylinder(0.2, 1, 24), {1.0, 0.5, 0.2});
+  for (int i = 0; i < 8; ++i) {
+    const Vec3 normal(gauss(rng), gauss(rng), gauss(rng));
+    expect_overlapping_split(cube, bar, {{0.8, 0.9, 0.5}, normal});
+    expect_overlapping_split(cube, handle, {{0.95, 0.5, 0.6}, normal});
+  }
+}
+
+TEST(Split, CoincidentShellsAndCutsOfParts) {
+  // The same cube twice: every cut vertex has a twin at the same point, welded into one; the cap is doubled.
+  const auto twice = split(merged(unit_cube(), unit_cube()), {{0.5, 0.5, 0.5}, {1, 0.2, 0.1}});
+  EXPECT_TRUE(edges_balanced(twice.below.mesh));
+  EXPECT_NEAR(volume(twice.below.mesh), 1.0, 1e-15);
+  // A part with a doubled cap is cut again (the decomposition's next level).
+  const TriangleMesh cube = unit_cube(), bar = translated(box(1, 0.5, 0.5), {0.5, 0.25, 0.25});
+  const TriangleMesh part = split(merged(cube, bar), {{0.75, 0, 0}, {1, 0, 0}}).below.mesh;
+  const auto again = split(part, {{0.5, 0.5, 0.5}, {0, 1, 0.1}});
+  EXPECT_TRUE(edges_balanced(again.below.mesh));
+  EXPECT_TRUE(edges_balanced(again.above.mesh));
+  EXPECT_NEAR(volume(again.below.mesh) + volume(again.above.mesh), volume(part), 1e-15);
+}
+
+TEST(Split, OverlappingScanOfAMug) {
+  // The YCB mug: its handle passes through its wall (229 self-intersecting pairs), so the cut through both has
+  // crossing loops.
+  geometry::RepairReport report;
+  const TriangleMesh mug = geometry::repair_mesh(io::read_mesh(data_path("ycb_025_mug.obj")).mesh, {}, report);
+  const auto mass = geometry::mass_properties(mug);
+  const auto axes = geometry::principal_frame(mass.inertia).axes;
+  for (int k = 0; k < 3; ++k) {
+    const auto r = split(mug, {mass.center_of_mass, axes.col(k)});
+    EXPECT_TRUE(edges_balanced(r.below.mesh));
+    EXPECT_TRUE(edges_balanced(r.above.mesh));
+    EXPECT_NEAR(volume(r.below.mesh) + volume(r.above.mesh), mass.volume, 1e-12 * mass.volume);
   }
 }
 
