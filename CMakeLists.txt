@@ -89,6 +89,7 @@ set(GRASPKIT_SOURCES
   geometry/mass_properties.cpp
   geometry/mesh_validity.cpp
   geometry/self_intersections.cpp
+  geometry/self_union.cpp
   geometry/mesh_repair.cpp
   geometry/plane_split.cpp
   geometry/cut_cap.cpp

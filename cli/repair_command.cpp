@@ -1,7 +1,9 @@
 #include "commands.h"
 #include "mesh_report.h"
 
+#include <graspkit/common/error.h>
 #include <graspkit/geometry/mesh_repair.h>
+#include <graspkit/geometry/mesh_validity.h>
 #include <graspkit/io/mesh_writer.h>
 
 #include <memory>
@@ -14,6 +16,7 @@ void add_repair_command(CLI::App& app) {
     MeshInput input;
     std::string output;
     geometry::RepairOptions repair;
+    bool resolve = false;
     bool json = false;
   };
   auto options = std::make_shared<Options>();
@@ -27,11 +30,24 @@ void add_repair_command(CLI::App& app) {
       ->capture_default_str();
   command->add_flag("--keep-largest", options->repair.keep_largest_component,
                     "keep only the connected component with the most triangles");
+  command->add_flag("--resolve-self-intersections", options->resolve,
+                    "then make one solid of the union of parts that overlap (closed input only)");
   command->add_flag("--json", options->json, "print the result as JSON");
   command->callback([options] {
     const io::LoadedMesh loaded = options->input.load();
     geometry::RepairReport changes;
-    const geometry::TriangleMesh repaired = geometry::repair_mesh(loaded.mesh, options->repair, changes);
+    geometry::TriangleMesh repaired = geometry::repair_mesh(loaded.mesh, options->repair, changes);
+    geometry::UnionReport united;
+    if (options->resolve) {
+      geometry::ValidityOptions topology_only;
+      topology_only.check_self_intersections = false;
+      const geometry::ValidityReport v = geometry::check_validity(repaired, topology_only);
+      if (!v.closed || !v.manifold() || !v.oriented)
+        throw Error(options->input.path + ": --resolve-self-intersections needs a closed, manifold mesh; after repair it has " +
+                    std::to_string(v.boundary_edges) + " boundary edges and " + std::to_string(v.non_manifold_vertices) +
+                    " non-manifold vertices (raise --max-hole-edges?)");
+      repaired = geometry::resolve_self_intersections(repaired, united);
+    }
     io::write_mesh(options->output, repaired);
     json changed = {
         {"welded_vertices", loaded.welded_vertices + changes.welded_vertices},
@@ -45,6 +61,10 @@ void add_repair_command(CLI::App& app) {
         {"holes_left", changes.holes_left},
         {"reoriented", changes.reoriented},
         {"components_removed", changes.components_removed}};
+    if (options->resolve) {
+      changed["self_intersecting_pairs_resolved"] = united.self_intersecting_pairs;
+      changed["triangles_added_by_the_union"] = united.triangles_added;
+    }
     json result = {{"input", options->input.path}, {"output", options->output}, {"changed", changed},
                              {"mesh", mesh_report(repaired)}};
     std::ostringstream text;

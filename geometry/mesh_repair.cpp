@@ -11,6 +11,7 @@
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/Polygon_mesh_processing/stitch_borders.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
+#include <CGAL/Side_of_triangle_mesh.h>
 
 #include <algorithm>
 #include <iterator>
@@ -71,6 +72,57 @@ bool same_cyclic_order(const std::array<std::uint32_t, 3>& a, const std::array<s
   for (int shift = 0; shift < 3; ++shift)
     if (a[0] == b[shift] && a[1] == b[(shift + 1) % 3]) return true;
   return false;
+}
+
+// orient_to_bound_a_volume takes a component as nested in another (a cavity, turned inward) when one point of it
+// lies inside; a component that overlaps another, partly in and partly out (a handle pushed through a wall,
+// SPEC §13), is no cavity. Such a component gets back the orientation it had, where that bounded a volume on
+// its own. `before` holds every face's vertices as they were.
+void keep_overlapping_components_outward(SurfaceMesh& sm, const std::vector<std::array<std::uint32_t, 3>>& before) {
+  auto component = sm.add_property_map<SurfaceMesh::Face_index, std::size_t>("f:graspkit_component").first;
+  const std::size_t n = PMP::connected_components(sm, component);
+  if (n < 2) {
+    sm.remove_property_map(component);
+    return;
+  }
+  // Per component: turned by CGAL, and its signed volume (times 6) as it was.
+  std::vector<char> turned(n, 0);
+  std::vector<double> volume(n, 0.0);
+  std::size_t i = 0;
+  for (auto f : sm.faces()) {
+    const auto& t = before[i++];
+    turned[component[f]] |= !same_cyclic_order(t, face_vertices(sm, f));
+    const auto p = [&](int k) { return detail::to_vec(sm.point(SurfaceMesh::Vertex_index(t[k]))); };
+    volume[component[f]] += p(0).dot(p(1).cross(p(2)));
+  }
+  for (std::size_t c = 0; c < n; ++c) {
+    if (!turned[c] || !(volume[c] > 0)) continue;
+    SurfaceMesh others;  // every other component, to test c's vertices against
+    std::vector<SurfaceMesh::Vertex_index> copy(sm.number_of_vertices(), SurfaceMesh::null_vertex());
+    for (auto f : sm.faces()) {
+      if (component[f] == c) continue;
+      std::array<SurfaceMesh::Vertex_index, 3> v;
+      int k = 0;
+      for (auto u : CGAL::vertices_around_face(sm.halfedge(f), sm)) {
+        if (copy[u.idx()] == SurfaceMesh::null_vertex()) copy[u.idx()] = others.add_vertex(sm.point(u));
+        v[k++] = copy[u.idx()];
+      }
+      others.add_face(v[0], v[1], v[2]);
+    }
+    const CGAL::Side_of_triangle_mesh<SurfaceMesh, detail::Kernel> inside(others);
+    bool partly_out = false;
+    for (auto f : sm.faces()) {
+      if (component[f] != c) continue;
+      for (auto u : CGAL::vertices_around_face(sm.halfedge(f), sm)) partly_out |= inside(sm.point(u)) == CGAL::ON_UNBOUNDED_SIDE;
+      if (partly_out) break;
+    }
+    if (!partly_out) continue;
+    std::vector<SurfaceMesh::Face_index> faces;
+    for (auto f : sm.faces())
+      if (component[f] == c) faces.push_back(f);
+    PMP::reverse_face_orientations(faces, sm);
+  }
+  sm.remove_property_map(component);
 }
 
 }  // namespace
@@ -142,6 +194,7 @@ TriangleMesh repair_mesh(TriangleMesh mesh, const RepairOptions& options, Repair
     std::vector<std::array<std::uint32_t, 3>> before;
     for (auto f : sm.faces()) before.push_back(face_vertices(sm, f));
     PMP::orient_to_bound_a_volume(sm);
+    keep_overlapping_components_outward(sm, before);
     std::size_t i = 0;
     for (auto f : sm.faces()) report.reoriented |= !same_cyclic_order(before[i++], face_vertices(sm, f));
   }

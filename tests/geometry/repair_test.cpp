@@ -112,6 +112,42 @@ TEST(Repair, NonManifoldVertexIsSplit) {
   EXPECT_DOUBLE_EQ(mass_properties(fixed).volume, 2.0);
 }
 
+// A cylinder pushed through the top of the unit cube (a mug's handle through its wall): 0.3 of it inside.
+TriangleMesh cube_and_handle() { return merged(unit_cube(), translated(cylinder(0.2, 1, 24), {0.5, 0.5, 0.7})); }
+
+TEST(Repair, OverlappingPartsKeepTheirOrientation) {
+  // CGAL's orientation takes the cylinder as nested in the cube (one point of it is inside) and would turn it
+  // into a cavity; it is partly outside, so it stays outward.
+  RepairReport report;
+  const TriangleMesh two = cube_and_handle();
+  const TriangleMesh fixed = repair_mesh(two, {}, report);
+  EXPECT_FALSE(report.reoriented);
+  EXPECT_DOUBLE_EQ(mass_properties(fixed).volume, mass_properties(two).volume);
+  // Truly nested, it is a cavity.
+  const TriangleMesh hollow = merged(box(2, 2, 2), translated(unit_cube(), {0.5, 0.5, 0.5}));
+  EXPECT_DOUBLE_EQ(mass_properties(repair_mesh(hollow, {}, report)).volume, 7.0);
+  EXPECT_TRUE(report.reoriented);
+}
+
+TEST(Repair, SelfIntersectionsResolvedIntoTheUnion) {
+  geometry::UnionReport report;
+  const TriangleMesh cylinder_part = cylinder(0.2, 1, 24);
+  const TriangleMesh handle = geometry::resolve_self_intersections(cube_and_handle(), report);
+  EXPECT_GT(report.self_intersecting_pairs, 0u);
+  expect_solid(handle);
+  EXPECT_EQ(geometry::count_self_intersections(handle), 0u);
+  EXPECT_NEAR(mass_properties(handle).volume, 1 + 0.7 * mass_properties(cylinder_part).volume, 1e-12);
+  // Two boxes overlapping in [0.5, 1] x [0.25, 0.75] x [0.25, 1]: 1 + 0.5 - 0.1875.
+  const TriangleMesh boxes =
+      geometry::resolve_self_intersections(merged(unit_cube(), translated(box(1, 0.5, 1), {0.5, 0.25, 0.25})), report);
+  expect_solid(boxes);
+  EXPECT_NEAR(mass_properties(boxes).volume, 1.3125, 1e-14);
+  // Nothing to do: the same mesh back.
+  const TriangleMesh sphere = uv_sphere(1, 8, 16);
+  EXPECT_EQ(geometry::resolve_self_intersections(sphere, report).triangles, sphere.triangles);
+  EXPECT_EQ(report.self_intersecting_pairs, 0u);
+}
+
 TEST(Repair, EmptyInputGivesEmptyOutput) {
   RepairReport report;
   EXPECT_TRUE(repair_mesh(TriangleMesh{}, {}, report).empty());
