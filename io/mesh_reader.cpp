@@ -4,6 +4,8 @@
 #include "detail/file_names.h"
 #include "detail/native_readers.h"
 
+#include <cstring>
+
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
@@ -14,6 +16,28 @@ namespace {
 
 bool is_native(const std::string& format) {
   return format == "obj" || format == "off" || format == "ply" || format == "stl";
+}
+
+// The native format the bytes announce, or "" (OBJ has no signature; nor have the formats left to assimp here):
+// a PLY or OFF header, a binary STL whose size matches its triangle count, an ASCII STL's "solid ... facet".
+// Files are read by what they hold, whatever their name says (SPEC §13: a PLY without its extension went to
+// assimp, which crashed on it).
+std::string sniff_native_format(std::string_view bytes) {
+  if (bytes.substr(0, 4) == "ply\n" || bytes.substr(0, 5) == "ply\r\n") return "ply";
+  if (bytes.size() >= 84) {
+    std::uint32_t n = 0;
+    std::memcpy(&n, bytes.data() + 80, sizeof n);
+    if (bytes.size() == 84 + 50 * std::uint64_t(n)) return "stl";
+  }
+  const std::size_t start = bytes.find_first_not_of(" \t\r\n");
+  if (start == std::string_view::npos) return "";
+  const std::string_view head = bytes.substr(start, 4096);
+  if (head.substr(0, 6) == "solid " && head.find("facet") != std::string_view::npos) return "stl";
+  const std::string_view first = head.substr(0, head.find_first_of(" \t\r\n"));
+  if (first.size() >= 3 && first.size() <= 7 && first.substr(first.size() - 3) == "OFF" &&
+      first.find_first_not_of("CNST4nOF") == std::string_view::npos)
+    return "off";
+  return "";
 }
 
 detail::RawMesh parse_native(std::string_view bytes, const std::string& format) {
@@ -91,10 +115,13 @@ LoadedMesh read_mesh(const std::string& path, const ReadOptions& options) {
     struct stat info;
     if (stat(path.c_str(), &info) != 0) throw Error("no such file");
     if (S_ISDIR(info.st_mode)) throw Error("is a directory");
-    const std::string format = detail::lower_extension(path);
-    if (!is_native(format)) return finish(detail::read_with_assimp(path), "assimp:" + format, options);
+    if (!S_ISREG(info.st_mode)) throw Error("not a regular file");
     if (info.st_size == 0) throw Error("empty file");
+    const std::string extension = detail::lower_extension(path);
     const MappedFile file(path, std::size_t(info.st_size));
+    const std::string sniffed = sniff_native_format(file.bytes());
+    const std::string format = sniffed.empty() ? extension : sniffed;
+    if (!is_native(format)) return finish(detail::read_with_assimp(path), "assimp:" + format, options);
     return finish(parse_native(file.bytes(), format), format, options);
   } catch (const Error& e) {
     throw Error(path + ": " + e.what());

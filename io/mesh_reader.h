@@ -26,8 +26,12 @@ struct LoadedMesh {
   bool single_precision = false;  // read through a path that keeps only float precision (binary STL, assimp)
 };
 
-/// Reads a mesh file. Throws graspkit::Error whose message names the file and the problem: missing file,
-/// unknown or corrupt format, non-finite coordinates, a face index out of range, no triangles.
+/// Reads a mesh file, by its content where that names a native format (a PLY or OFF header, a binary STL of its
+/// stated size, an ASCII STL), otherwise by its extension. assimp imports run in a child process, checked by
+/// assimp's validation step and then index by index; a crash or a hang of the importer (more than
+/// GRASPKIT_IMPORT_SECONDS, default 20) is an error about the file. Throws graspkit::Error whose message names
+/// the file and the problem: missing file, unknown or corrupt format, non-finite coordinates, a face index out
+/// of range, no triangles.
 LoadedMesh read_mesh(const std::string& path, const ReadOptions& options = {});
 
 /// Parses the bytes of a file of the given format ("obj", "off", "ply", "stl"): the entry point of the fuzz

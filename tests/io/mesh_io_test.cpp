@@ -10,6 +10,7 @@
 
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <random>
 
 namespace graspkit::testing {
@@ -186,6 +187,45 @@ TEST(AssimpReader, ReadsGltfWithEmbeddedBuffer) {
   EXPECT_EQ(loaded.mesh.vertices.size(), 3u);
 }
 
+std::string random_bytes(std::size_t n) {
+  std::mt19937 rng(1);
+  std::string s(n, '\0');
+  for (char& c : s) c = char(rng());
+  return s;
+}
+
+TEST(ReadMesh, FilesAreReadByWhatTheyHoldWhateverTheirName) {
+  // Regression (assimp's security test PLY/payload_JVN42386607): a PLY without its extension went to assimp,
+  // whose post-processing crashed on it.
+  const std::string dir = temp_dir("sniff");
+  const TriangleMesh cube = unit_cube();
+  for (const char* format : {"ply", "off", "stl"}) {
+    io::write_mesh(dir + "/cube." + format, cube);
+    std::ifstream in(dir + "/cube." + format, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (const std::string name : {"payload", "cube.dae", "cube.obj"}) {
+      write_file(dir + "/" + name, bytes);
+      const auto loaded = read_mesh(dir + "/" + name);
+      EXPECT_EQ(loaded.format, format) << name;
+      EXPECT_EQ(loaded.mesh.triangles.size(), cube.triangles.size()) << name;
+    }
+  }
+}
+
+TEST(AssimpReader, WhatItCannotReadIsAnErrorNamingTheFile) {
+  // The import runs in a child process; its refusals come back as errors of the file.
+  const std::string dir = temp_dir("assimp-bad");
+  for (const std::string name : {"noise.dae", "noise.3ds", "noise.fbx", "noise.glb", "noise"}) {
+    write_file(dir + "/" + name, random_bytes(2048));
+    try {
+      read_mesh(dir + "/" + name);
+      FAIL() << "no error for " << name;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(dir + "/" + name), std::string::npos) << e.what();
+    }
+  }
+}
+
 // Every bad input gives graspkit::Error whose message names the file and the problem.
 struct BadInput {
   const char* name;
@@ -207,13 +247,6 @@ TEST_P(BadInputs, ThrowAnErrorNamingFileAndProblem) {
     EXPECT_NE(message.find(path), std::string::npos) << message;
     EXPECT_NE(message.find(bad.problem), std::string::npos) << message;
   }
-}
-
-std::string random_bytes(std::size_t n) {
-  std::mt19937 rng(1);
-  std::string s(n, '\0');
-  for (char& c : s) c = char(rng());
-  return s;
 }
 
 INSTANTIATE_TEST_SUITE_P(
