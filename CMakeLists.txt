@@ -63,6 +63,7 @@ set(GRASPKIT_PUBLIC_HEADERS
   io/units.h
   decomposition/inertial_decomposition.h
   grasp/wrench_space.h
+  grasp/contact_sets.h
   geometry/surface_queries.h
   grasp/kinematic_tree.h
   grasp/hand_model.h
@@ -98,6 +99,7 @@ set(GRASPKIT_SOURCES
   io/units.cpp
   decomposition/inertial_decomposition.cpp
   grasp/wrench_space.cpp
+  grasp/contact_sets.cpp
   geometry/surface_queries.cpp
   geometry/detail/triangle_bvh.cpp
   grasp/kinematic_tree.cpp
