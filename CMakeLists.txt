@@ -10,6 +10,7 @@ option(GRASPKIT_BUILD_CLI "Build the graspkit command-line tool" ON)
 option(GRASPKIT_BUILD_TESTS "Build the GoogleTest suites" ${GRASPKIT_TOP_LEVEL})
 option(GRASPKIT_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ${GRASPKIT_TOP_LEVEL})
 option(GRASPKIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GRASPKIT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; see scripts/fuzz.sh)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -44,6 +45,11 @@ foreach(entry graspkit.h common geometry io decomposition grasp)
   endif()
 endforeach()
 
+if(GRASPKIT_FUZZ)
+  # The library instrumented for libFuzzer's coverage and under the sanitizers; the targets add libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(GRASPKIT_SANITIZE)
   # For every target: library, CLI, tests.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -150,6 +156,9 @@ if(GRASPKIT_BUILD_TESTS)
 endif()
 if(GRASPKIT_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(GRASPKIT_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # --- installation and the CMake package config -----------------------------------------------------------------

@@ -104,6 +104,7 @@ RawMesh read_off(std::string_view text) {
     Tokens tokens(content());
     long long n = 0;
     if (!parse_number(tokens.next(), n) || n < 3) fail_at_line(lines.number(), "a face needs at least three vertices");
+    if (n > (long long)line.size()) fail_at_line(lines.number(), "a face of more vertices than its line holds");
     polygon.resize(n);
     for (long long& index : polygon)
       if (!parse_number(tokens.next(), index)) fail_at_line(lines.number(), "bad face index");

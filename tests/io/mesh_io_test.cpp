@@ -263,6 +263,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"zero_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "bad face index"},
                       BadInput{"huge_counts.off", "OFF\n999999999 999999999 0\n", "counts"},
                       BadInput{"short_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n", "face index"},
+                      // Found by fuzz_off: a face count that once reserved 4 GB.
+                      BadInput{"huge_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n500500000 0.5\n", "more vertices than its line"},
                       BadInput{"garbage.gltf", "{ not json", ""}),
     [](const auto& info) {
       std::string n = info.param.name;

@@ -1,0 +1,48 @@
+# libFuzzer targets (clang; scripts/fuzz.sh builds them with GRASPKIT_FUZZ=ON and runs each for a while). They
+# link a library of just the sources they reach, so that the instrumented build stays a few minutes on 2 cores.
+set(fuzzed_sources
+  common/parallel_for.cpp
+  geometry/triangle_mesh.cpp
+  geometry/mass_properties.cpp
+  geometry/plane_split.cpp
+  geometry/cut_cap.cpp
+  geometry/convex_hull_6d.cpp
+  geometry/hyperplane_6d.cpp
+  io/units.cpp
+  io/mesh_reader.cpp
+  io/native_readers.cpp
+  io/assimp_reader.cpp
+  grasp/wrench_space.cpp
+  grasp/contact_sets.cpp
+  grasp/kinematic_tree.cpp
+  grasp/detail/description_json.cpp
+  grasp/hand_model.cpp
+  grasp/robot_model.cpp
+)
+list(TRANSFORM fuzzed_sources PREPEND ${PROJECT_SOURCE_DIR}/)
+add_library(graspkit_fuzzed STATIC ${fuzzed_sources})
+target_include_directories(graspkit_fuzzed PUBLIC ${GRASPKIT_BUILD_INCLUDE})
+target_link_libraries(graspkit_fuzzed
+  PUBLIC Eigen3::Eigen CGAL::CGAL assimp::assimp NLopt::nlopt nlohmann_json::nlohmann_json Threads::Threads)
+get_target_property(definitions graspkit COMPILE_DEFINITIONS)
+target_compile_definitions(graspkit_fuzzed PRIVATE ${definitions})
+
+function(graspkit_fuzz_target name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE graspkit_fuzzed)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(${name} PRIVATE ${ARGN})
+  list(APPEND GRASPKIT_FUZZ_TARGETS ${name})
+  set(GRASPKIT_FUZZ_TARGETS ${GRASPKIT_FUZZ_TARGETS} PARENT_SCOPE)
+endfunction()
+
+foreach(format obj off ply stl)
+  graspkit_fuzz_target(fuzz_${format} fuzz_mesh_reader.cpp GRASPKIT_FUZZ_FORMAT="${format}")
+endforeach()
+graspkit_fuzz_target(fuzz_file fuzz_file.cpp)
+graspkit_fuzz_target(fuzz_hand fuzz_description.cpp GRASPKIT_FUZZ_ROBOT=0)
+graspkit_fuzz_target(fuzz_robot fuzz_description.cpp GRASPKIT_FUZZ_ROBOT=1)
+graspkit_fuzz_target(fuzz_contacts fuzz_contacts.cpp)
+graspkit_fuzz_target(fuzz_split fuzz_split.cpp)
+add_custom_target(fuzz_targets DEPENDS ${GRASPKIT_FUZZ_TARGETS})

@@ -1,0 +1,22 @@
+// libFuzzer target: a hand (GRASPKIT_FUZZ_ROBOT 0) or robot (1) description file of arbitrary bytes. Every
+// malformed file must be a graspkit::Error naming it.
+#include "fuzz_files.h"
+
+#include <graspkit/common/error.h>
+#include <graspkit/grasp/hand_model.h>
+#include <graspkit/grasp/robot_model.h>
+
+#include <cstddef>
+#include <cstdint>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string path = graspkit::fuzz::write_input(GRASPKIT_FUZZ_ROBOT ? "robot.json" : "hand.json", data, size);
+  try {
+    if (GRASPKIT_FUZZ_ROBOT)
+      graspkit::grasp::load_robot(path);
+    else
+      graspkit::grasp::load_hand(path);
+  } catch (const graspkit::Error&) {
+  }
+  return 0;
+}
