@@ -10,6 +10,7 @@ option(GRASPKIT_BUILD_CLI "Build the graspkit command-line tool" ON)
 option(GRASPKIT_BUILD_TESTS "Build the GoogleTest suites" ${GRASPKIT_TOP_LEVEL})
 option(GRASPKIT_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ${GRASPKIT_TOP_LEVEL})
 option(GRASPKIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GRASPKIT_WERROR "Treat warnings in graspkit's own code as errors (CI)" OFF)
 option(GRASPKIT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; see scripts/fuzz.sh)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -22,6 +23,13 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 find_program(GRASPKIT_CCACHE ccache)
 if(GRASPKIT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${GRASPKIT_CCACHE})
+endif()
+
+# The warnings of graspkit's own targets (the libraries' headers come in as system headers). -Wshadow: names
+# hiding names make one line mean two things (it found a crossing parameter named like its triangle).
+set(GRASPKIT_WARNINGS -Wall -Wextra -Wshadow)
+if(GRASPKIT_WERROR)
+  list(APPEND GRASPKIT_WARNINGS -Werror)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -143,7 +151,7 @@ target_compile_definitions(graspkit PRIVATE
   GRASPKIT_HANDS_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/graspkit/hands"
   GRASPKIT_ROBOTS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/grasp/robots"
   GRASPKIT_ROBOTS_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/graspkit/robots")
-target_compile_options(graspkit PRIVATE -Wall -Wextra -Wno-unused-parameter)
+target_compile_options(graspkit PRIVATE ${GRASPKIT_WARNINGS} -Wno-unused-parameter)
 set_target_properties(graspkit PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 

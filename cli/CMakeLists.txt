@@ -16,6 +16,6 @@ add_executable(graspkit_cli
 set_target_properties(graspkit_cli PROPERTIES OUTPUT_NAME graspkit)
 target_link_libraries(graspkit_cli PRIVATE graspkit::graspkit CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(graspkit_cli PRIVATE GRASPKIT_VERSION="${PROJECT_VERSION}")
-target_compile_options(graspkit_cli PRIVATE -Wall -Wextra)
+target_compile_options(graspkit_cli PRIVATE ${GRASPKIT_WARNINGS})
 target_precompile_headers(graspkit_cli PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp>)
 install(TARGETS graspkit_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -209,12 +209,12 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
       for (int k = 0; k < 3; ++k) {
         const std::int32_t a = std::min(t[k], t[(k + 1) % 3]), b = std::max(t[k], t[(k + 1) % 3]);
         if (side[a] * side[b] >= 0 || crossing_of.count(edge_key(a, b))) continue;
-        const double t = crossing_parameter(position[a], position[b], plane);
-        if (t <= kSnap || t >= 1 - kSnap) {
-          side[t <= kSnap ? a : b] = 0;
+        const double along = crossing_parameter(position[a], position[b], plane);
+        if (along <= kSnap || along >= 1 - kSnap) {
+          side[along <= kSnap ? a : b] = 0;
           snapped = true;
         }
-        const Vec3 x = position[a] + t * (position[b] - position[a]);
+        const Vec3 x = position[a] + along * (position[b] - position[a]);
         crossing_of.emplace(edge_key(a, b), std::int32_t(crossings.size()));
         crossings.push_back(x);
       }

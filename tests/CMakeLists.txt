@@ -11,7 +11,7 @@ target_compile_definitions(graspkit_test_support PUBLIC GRASPKIT_TEST_DATA_DIR="
 function(graspkit_test_suite name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE graspkit_test_support GTest::gtest GTest::gtest_main)
-  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  target_compile_options(${name} PRIVATE ${GRASPKIT_WARNINGS})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

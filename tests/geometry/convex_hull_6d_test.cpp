@@ -94,7 +94,7 @@ TEST(ConvexHull6, AroundTheOriginDecidesAsTheWholeHull) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Predicates, BothModes, ::testing::Values(false, true),
-                         [](const auto& info) { return info.param ? "exact" : "filtered"; });
+                         [](const auto& test) { return test.param ? "exact" : "filtered"; });
 
 TEST(ConvexHull6, FlatAndTooFewPoints) {
   std::vector<Point6> flat;

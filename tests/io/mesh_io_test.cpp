@@ -266,8 +266,8 @@ INSTANTIATE_TEST_SUITE_P(
                       // Found by fuzz_off: a face count that once reserved 4 GB.
                       BadInput{"huge_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n500500000 0.5\n", "more vertices than its line"},
                       BadInput{"garbage.gltf", "{ not json", ""}),
-    [](const auto& info) {
-      std::string n = info.param.name;
+    [](const auto& test) {
+      std::string n = test.param.name;
       for (char& c : n)
         if (!std::isalnum((unsigned char)c)) c = '_';
       return n;
