@@ -98,7 +98,8 @@ void keep_overlapping_components_outward(SurfaceMesh& sm, const std::vector<std:
   for (std::size_t c = 0; c < n; ++c) {
     if (!turned[c] || !(volume[c] > 0)) continue;
     SurfaceMesh others;  // every other component, to test c's vertices against
-    std::vector<SurfaceMesh::Vertex_index> copy(sm.number_of_vertices(), SurfaceMesh::null_vertex());
+    std::vector<SurfaceMesh::Vertex_index> copy(sm.number_of_vertices() + sm.number_of_removed_vertices(),
+                                               SurfaceMesh::null_vertex());
     for (auto f : sm.faces()) {
       if (component[f] == c) continue;
       std::array<SurfaceMesh::Vertex_index, 3> v;

@@ -9,7 +9,8 @@ dir=build
 flags=(-DCMAKE_BUILD_TYPE=Release -DGRASPKIT_WERROR=ON)
 if [ "${1:-}" = "--sanitize" ]; then
   dir=build-sanitize
-  # This build is for the sanitizers; the one above holds the warnings to -Werror.
+  # Warnings stay warnings here: with the sanitizers' instrumentation GCC warns of maybe-uninitialized values
+  # inside CGAL's headers (Side_of_triangle_mesh); the build above holds graspkit's own code to -Werror.
   flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRASPKIT_SANITIZE=ON -DGRASPKIT_BUILD_BENCHMARKS=OFF -DGRASPKIT_WERROR=OFF)
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 fi

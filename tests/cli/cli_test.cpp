@@ -85,6 +85,28 @@ TEST(Cli, RepairWritesAClosedOutwardMeshAndReportsChanges) {
   EXPECT_EQ(back["volume"], j["mesh"]["volume"]);
 }
 
+TEST(Cli, OverlappingSolidsSplitAndResolveIntoTheirUnion) {
+  // A cube and a bar through its side, never united (SPEC §13).
+  const std::string dir = temp_dir("cli-overlap");
+  io::write_mesh(dir + "/two.off", testing::merged(testing::unit_cube(), testing::translated(testing::box(1, 1, 0.5), Vec3(0.5, 0.25, 0.25))));
+  const CliRun cut = run_cli("split " + dir + "/two.off --plane 0.75,0.5,0.5,1,0.2,0.1 -o " + dir + "/cut --json");
+  ASSERT_EQ(cut.status, 0) << cut.err;
+  const auto parts = nlohmann::json::parse(cut.out);
+  double sum = 0;
+  for (const auto& part : parts["parts"]) {
+    EXPECT_TRUE(part["closed"].get<bool>());
+    sum += part["volume"].get<double>();
+  }
+  EXPECT_NEAR(sum, 1.5, 1e-14);
+  const CliRun r = run_cli("repair " + dir + "/two.off --resolve-self-intersections -o " + dir + "/union.off --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_GT(j["changed"]["self_intersecting_pairs_resolved"].get<int>(), 0);
+  EXPECT_EQ(j["mesh"]["self_intersections"], 0);
+  EXPECT_TRUE(j["mesh"]["outward"].get<bool>());
+  EXPECT_NEAR(j["mesh"]["volume"].get<double>(), 1.5 - 0.5 * 0.75 * 0.5, 1e-14);
+}
+
 TEST(Cli, SplitWritesClosedPartsWhoseVolumesAddUp) {
   const std::string dir = temp_dir("cli-split");
   io::write_mesh(dir + "/glass.off", glass(32, 20));
