@@ -38,6 +38,7 @@ find_package(assimp REQUIRED)
 find_package(NLopt REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(urdfdom REQUIRED)
 
 # Headers include each other relatively, so the installed tree (include/graspkit/...) and the source tree agree;
 # in the build tree <graspkit/...> resolves through links to the source's module folders, exactly as a consumer
@@ -85,6 +86,7 @@ set(GRASPKIT_PUBLIC_HEADERS
   grasp/finger_contacts.h
   grasp/reachability.h
   grasp/robot_model.h
+  grasp/urdf_import.h
   grasp/inverse_kinematics.h
   grasp/robot_reach.h
   grasp/planner_options.h
@@ -122,6 +124,7 @@ set(GRASPKIT_SOURCES
   grasp/hand_collision.cpp
   grasp/finger_contacts.cpp
   grasp/robot_model.cpp
+  grasp/urdf_import.cpp
   grasp/inverse_kinematics.cpp
   grasp/detail/ur_kinematics.cpp
   grasp/robot_reach.cpp
@@ -143,7 +146,7 @@ target_include_directories(graspkit PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(graspkit
   PUBLIC Eigen3::Eigen
-  PRIVATE CGAL::CGAL assimp::assimp NLopt::nlopt nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE CGAL::CGAL assimp::assimp NLopt::nlopt nlohmann_json::nlohmann_json Threads::Threads urdfdom::urdfdom_model)
 include(GNUInstallDirs)
 # Shipped hands and robots: found in the source tree when run from the build, in share/graspkit/{hands,robots} when installed.
 target_compile_definitions(graspkit PRIVATE

@@ -24,6 +24,7 @@
 #include "grasp/reachability.h"
 #include "grasp/robot_model.h"
 #include "grasp/robot_reach.h"
+#include "grasp/urdf_import.h"
 #include "grasp/contact_sets.h"
 #include "grasp/wrench_space.h"
 #include "io/mesh_reader.h"

@@ -11,6 +11,7 @@ add_executable(graspkit_cli
   quality_command.cpp
   plan_command.cpp
   handover_command.cpp
+  hand_command.cpp
   planning_options.cpp
 )
 set_target_properties(graspkit_cli PROPERTIES OUTPUT_NAME graspkit)

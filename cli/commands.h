@@ -12,5 +12,6 @@ void add_decompose_command(CLI::App& app);
 void add_quality_command(CLI::App& app);
 void add_plan_command(CLI::App& app);
 void add_handover_command(CLI::App& app);
+void add_hand_command(CLI::App& app);
 
 }  // namespace graspkit::cli

@@ -15,12 +15,15 @@ json pose_json(const grasp::Pose& pose) {
 
 json grasp_json(const grasp::HandModel& hand, const grasp::PlannedGrasp& g, bool volume, const grasp::RobotModel* robot) {
   json joints = json::object();
-  for (std::size_t k = 0; k < hand.joints.size(); ++k) joints[hand.joints[k].name] = g.joints[k];
+  for (std::size_t k = 0; k < hand.joints.size(); ++k)
+    if (hand.joints[k].type != grasp::JointType::fixed) joints[hand.joints[k].name] = g.joints[k];
   json contacts = json::array();
   for (const grasp::FingerContact& c : g.contacts) {
     json contact = {{"position", json_vector(c.contact.position)},
                     {"normal", json_vector(c.contact.normal)},
-                    {"finger", hand.fingers[c.finger].name}};
+                    {"finger", hand.fingers[c.finger].name},
+                    {"model", c.contact.soft() ? "soft" : "hard"}};
+    if (c.contact.soft()) contact["torsion"] = c.contact.torsion;
     if (c.link >= 0) contact["link"] = hand.links[c.link].name;
     contacts.push_back(contact);
   }
@@ -61,9 +64,11 @@ void append_grasp_groups(const grasp::HandModel& hand, const grasp::PlannedGrasp
                         {0.6f * color[0] + 0.2f, 0.6f * color[1] + 0.2f, 0.6f * color[2] + 0.2f}});
 }
 
-grasp::RobotModel load_robot_spec(const std::string& spec, double height) {
+grasp::RobotModel load_robot_spec(const std::string& spec, double height, const DescriptionInput& descriptions) {
   grasp::RobotOptions options;
   options.height = height;
+  options.package_paths = descriptions.package_paths;
+  options.hand_config = descriptions.hand_config;
   std::string robot = spec;
   const std::size_t colon = spec.rfind(':');
   if (colon != std::string::npos) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "mesh_report.h"
+#include "planning_options.h"
 
 #include <graspkit/grasp/grasp_planner.h>
 #include <graspkit/grasp/robot_model.h>
@@ -28,7 +29,7 @@ void append_grasp_groups(const grasp::HandModel& hand, const grasp::PlannedGrasp
                          const std::string& prefix, const std::array<float, 3>& color, std::vector<io::SceneGroup>& groups);
 
 /// "NAME|FILE[:HAND]": a robot and the hand on its flange (its default hand without one).
-grasp::RobotModel load_robot_spec(const std::string& spec, double height);
+grasp::RobotModel load_robot_spec(const std::string& spec, double height, const DescriptionInput& descriptions);
 
 /// "x,y,z,yaw" as a base pose.
 grasp::Pose parse_base(const std::string& text);

@@ -38,6 +38,7 @@ void add_handover_command(CLI::App& app) {
     std::string bases;
     double height = 0;
     EnvironmentInput environment;
+    DescriptionInput descriptions;
     SearchInput search;
     std::string strategy = "stepwise";
     int max_tries = 24;
@@ -59,6 +60,7 @@ void add_handover_command(CLI::App& app) {
                       "where they stand: x,y,z,yaw;x,y,z,yaw (default: facing the object from -x and from +x)");
   command->add_option("--height", options->height, "body height of a human robot (m; default 1.75)");
   options->environment.add_to(*command);
+  options->descriptions.add_to(*command);
   options->search.add_to(*command, "grasps each robot plans on a component before they are paired (default 3; patience "
                                     "10)");
   command->add_option("--strategy", options->strategy,
@@ -80,7 +82,7 @@ void add_handover_command(CLI::App& app) {
     const std::vector<std::string> specs = split(options->robots, ',');
     if (specs.size() != 2) throw Error("--robots takes two robots: A[:HAND],B[:HAND]");
     std::vector<grasp::RobotModel> robots;
-    for (const std::string& spec : specs) robots.push_back(load_robot_spec(spec, options->height));
+    for (const std::string& spec : specs) robots.push_back(load_robot_spec(spec, options->height, options->descriptions));
     ParallelFor threads(options->search.threads);  // started with the I/O, outside the planning's time
     const io::LoadedMesh loaded = options->input.load();
     json repaired;

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   graspkit::cli::add_quality_command(app);
   graspkit::cli::add_plan_command(app);
   graspkit::cli::add_handover_command(app);
+  graspkit::cli::add_hand_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

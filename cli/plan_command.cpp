@@ -26,6 +26,7 @@ void add_plan_command(CLI::App& app) {
     std::string base;
     double height = 0;
     EnvironmentInput environment;
+    DescriptionInput descriptions;
     SearchInput search;
     bool volumes = false;
     std::string scene;
@@ -35,26 +36,28 @@ void add_plan_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand("plan", "plan grasps of one hand on an object (paper Algorithm 1)");
   add_mesh_input(*command, options->input, "object mesh (closed; repaired first when it is not)");
   auto* hand_option = command->add_option("--hand", options->hand,
-                                          "gripper3, barrett (the default), human, or a hand description file (JSON)");
+                                          "gripper3, barrett (the default), human, or a hand file: JSON, or URDF "
+                                          "(FILE.urdf, FILE.urdf#LINK for the subtree at LINK)");
   command->add_option("--hand-scale", options->hand_scale, "scale every length of the hand (human: hand length / 0.19 m)")
       ->capture_default_str();
   auto* robot_option = command->add_option("--robot", options->robot,
-                                           "plan for the hand on this arm: ur5e, panda, human or a robot file, with :HAND "
-                                           "for another hand than its own (the arm must reach each grasp)");
+                                           "plan for the hand on this arm: ur5e, panda, human or a robot file (JSON, "
+                                           "URDF), with :HAND for another hand than its own (the arm must reach each grasp)");
   robot_option->excludes(hand_option);
   command->add_option("--base", options->base, "where the robot stands: x,y,z,yaw (default: facing the object from -x)")
       ->needs(robot_option);
   command->add_option("--height", options->height, "body height of a human robot (m; default 1.75)")->needs(robot_option);
   options->environment.add_to(*command);
+  options->descriptions.add_to(*command);
   options->search.add_to(*command, "grasps to report, best first");
   command->add_flag("--volume", options->volumes, "also report each grasp's wrench-hull volume (the whole 6D hull)");
   command->add_option("--scene", options->scene, "write the object, environment and posed hands (.obj, .glb, .ply)");
   command->add_flag("--json", options->json, "print the result as JSON");
   command->callback([options] {
     std::optional<grasp::RobotModel> robot;
-    if (!options->robot.empty()) robot = load_robot_spec(options->robot, options->height);
+    if (!options->robot.empty()) robot = load_robot_spec(options->robot, options->height, options->descriptions);
     const grasp::HandModel hand = robot ? robot->hand : grasp::load_hand(options->hand.empty() ? "barrett" : options->hand,
-                                                                        options->hand_scale);
+                                                                        options->descriptions.hand(options->hand_scale));
     ParallelFor threads(options->search.threads);  // started with the I/O, outside the planning's time
     const io::LoadedMesh loaded = options->input.load();
     json repaired;

@@ -34,6 +34,20 @@ std::vector<io::SceneGroup> object_and_environment(const geometry::TriangleMesh&
   return groups;
 }
 
+void DescriptionInput::add_to(CLI::App& command) {
+  command.add_option("--package-path", package_paths, "where a URDF's package://NAME/... files are: DIR/NAME/... or DIR/... "
+                                                      "(repeatable)");
+  command.add_option("--hand-config", hand_config, "a URDF hand's sidecar JSON (default: FILE.urdf.json beside it, if any)");
+}
+
+grasp::HandOptions DescriptionInput::hand(double scale) const {
+  grasp::HandOptions options;
+  options.scale = scale;
+  options.package_paths = package_paths;
+  options.config = hand_config;
+  return options;
+}
+
 void SearchInput::add_to(CLI::App& command, const std::string& count_help) {
   command.add_option("--seed", seed, "sampling seed")->capture_default_str();
   command.add_option("--count", count, count_help)->capture_default_str()->check(CLI::Range(1, 1000000));
@@ -47,6 +61,13 @@ void SearchInput::add_to(CLI::App& command, const std::string& count_help) {
   command.add_flag("--exhaustive", exhaustive, "evaluate every candidate of the sampling (no --patience)");
   command.add_option("--mu", mu, "friction coefficient")->capture_default_str()->check(CLI::NonNegativeNumber);
   command.add_option("--cone-edges", cone_edges, "friction cone edges")->capture_default_str()->check(CLI::Range(3, 64));
+  command.add_option("--contact", contact, "contact model: auto (pads soft, points hard), hard, or soft (every contact "
+                                           "with torsional friction)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "hard", "soft"}));
+  command.add_option("--torsion", torsion, "a soft contact's torsional friction coefficient (m)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
 }
 
 grasp::PlannerOptions SearchInput::planner(const geometry::TriangleMesh& object, ParallelFor& pool,
@@ -60,6 +81,9 @@ grasp::PlannerOptions SearchInput::planner(const geometry::TriangleMesh& object,
   planner.wrench = grasp::default_wrench_options(object, geometry::mass_properties(object).center_of_mass);
   planner.wrench.mu = mu;
   planner.wrench.cone_edges = cone_edges;
+  using Soft = grasp::PlannerOptions::SoftContacts;
+  planner.soft_contacts = contact == "soft" ? Soft::all : contact == "hard" ? Soft::none : Soft::pads;
+  planner.torsion = torsion;
   return planner;
 }
 

@@ -36,6 +36,15 @@ struct Environment {
 std::vector<io::SceneGroup> object_and_environment(const geometry::TriangleMesh& object,
                                                    const std::vector<geometry::TriangleMesh>& environment);
 
+/// Where URDF descriptions find what they refer to: --package-path (package://NAME/...) and --hand-config (a URDF
+/// hand's sidecar).
+struct DescriptionInput {
+  std::vector<std::string> package_paths;
+  std::string hand_config;
+  void add_to(CLI::App& command);
+  grasp::HandOptions hand(double scale = 1.0) const;
+};
+
 struct SearchInput {
   std::uint64_t seed = 1;
   int count = 10;
@@ -45,6 +54,8 @@ struct SearchInput {
   bool exhaustive = false;
   double mu = 0.5;
   int cone_edges = 8;
+  std::string contact = "auto";
+  double torsion = grasp::kDefaultTorsion;
   /// `count_help` says what --count counts.
   void add_to(CLI::App& command, const std::string& count_help);
   /// `defaults` with what was given: the whole object's SPEC §4 wrench defaults with μ and the cone edges, the pool.

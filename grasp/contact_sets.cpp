@@ -35,7 +35,14 @@ ContactSet parse_set(const json& j, const WrenchSpaceOptions& defaults, bool obj
     const json& c = list[k];
     const std::string what = "contact " + std::to_string(k);
     if (!c.is_object() || !c.contains("position") || !c.contains("normal")) throw Error(what + " needs a position and a normal");
-    set.contacts.push_back({vec3(c["position"], what + ": position"), vec3(c["normal"], what + ": normal")});
+    Contact contact{vec3(c["position"], what + ": position"), vec3(c["normal"], what + ": normal")};
+    const std::string model = c.contains("model") && c["model"].is_string() ? c["model"].get<std::string>() : "hard";
+    if (c.contains("model") && model != "hard" && model != "soft") throw Error(what + ": model must be \"hard\" or \"soft\"");
+    if (model == "soft") {
+      contact.torsion = c.contains("torsion") ? finite(c["torsion"], what + ": torsion") : kDefaultTorsion;
+      if (!(contact.torsion > 0)) throw Error(what + ": a soft contact's torsion must be positive");
+    }
+    set.contacts.push_back(contact);
   }
   WrenchSpaceOptions& o = set.options;
   o = defaults;

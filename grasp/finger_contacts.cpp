@@ -12,8 +12,13 @@ namespace graspkit::grasp {
 namespace {
 
 constexpr double kTouch = 1e-6;  // a sphere this close to the surface touches it (then refined by eq. 7)
-constexpr int kMaxSteps = 400;
+constexpr int kMaxSteps = 400;  // motions of conservative advancement before it gives up (a miss)
 constexpr double kOvershoot = 0.25;  // of the object tolerance: how deep a sphere may go before eq. 7 takes over
+// A pad (HandModel::pads) touches wherever its proxies come within this of the surface once one touches: the
+// give of a rubber pad, and the proxies' own waviness.
+constexpr double kPadBand = 5e-4;
+constexpr std::size_t kPadContacts = 4;
+constexpr double kJawTouch = 1e-6;  // a jaw this close to the surface when the other touches touches too  // at most, per touching link: the corners of the area, as far as they go
 
 // Joint values driven by dt from `base`, every joint at its rate (the mimics are linear), into `out` (which may be
 // `base` itself: element by element).
@@ -145,7 +150,8 @@ Advance advance(const HandModel& hand, const Motion& motion, double t0, double t
   motion.pose(t0, poses);
   bool at_limit = false;
   const double direction = t1 >= t0 ? 1.0 : -1.0;
-  for (int step = 0; step < kMaxSteps; ++step) {
+  // Steps count motions only: between two, each sphere is queried at most once and each tree node split once.
+  for (int step = 0; step < kMaxSteps;) {
     int best = -1;
     double best_key = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < spheres.size(); ++i) {
@@ -185,6 +191,7 @@ Advance advance(const HandModel& hand, const Motion& motion, double t0, double t
       return out;
     }
     if (at_limit) return out;  // every clearance is positive at the limit: nothing touched
+    ++step;
     double delta = best_key;
     const double remaining = std::abs(t1 - out.t);
     if (delta >= remaining) {
@@ -287,10 +294,48 @@ void refine(const HandModel& hand, const Pose& palm, const std::vector<int>& cha
   values = r.values(outside);
 }
 
-}  // namespace
+// The contacts of a link lying against the object: the closest surface points of its proxies within kPadBand of
+// it, thinned to the few that span them most (farthest-point order from the first touch). Appended after the
+// first touch; the first touch itself becomes a pad contact when any other joins it.
+void add_pad_contacts(const HandModel& hand, const Pose& link_pose, int link, int finger, const CollisionWorld& world,
+                      std::vector<FingerContact>& contacts) {
+  const Link& l = hand.links[link];
+  std::vector<Vec3> centres;
+  std::vector<int> stack{0};
+  while (!stack.empty()) {
+    const SphereNode& node = l.tree[stack.back()];
+    stack.pop_back();
+    const Vec3 centre = link_pose * node.sphere.center;
+    if (world.object->closest(centre).distance - node.sphere.radius > kPadBand) continue;
+    if (node.leaf()) centres.push_back(centre);
+    else stack.insert(stack.end(), {node.children[0], node.children[1]});
+  }
+  std::vector<FingerContact> candidates;
+  for (const Vec3& c : centres) candidates.push_back(contact_of(world, c, finger, link));
+  std::vector<Vec3> chosen{contacts.back().contact.position};
+  const double spacing = 0.5 * l.spheres.front().radius;  // closer ones add nothing an ε notices
+  std::vector<FingerContact> added;
+  while (chosen.size() < kPadContacts) {
+    double farthest = spacing;
+    int best = -1;
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const Vec3& p : chosen) nearest = std::min(nearest, (candidates[i].contact.position - p).norm());
+      if (nearest > farthest) farthest = nearest, best = int(i);
+    }
+    if (best < 0) break;
+    chosen.push_back(candidates[best].contact.position);
+    added.push_back(candidates[best]);
+  }
+  if (added.empty()) return;
+  contacts.back().pad = true;
+  for (FingerContact& c : added) c.pad = true, contacts.push_back(c);
+}
 
-ClosingResult close_finger(const HandModel& hand, const Posture& posture, int finger_index, const Pose& palm,
-                           std::vector<double>& values, const CollisionWorld& world) {
+// The closing of `links` (all of a finger's, or one jaw's) by the finger's drive until one of them touches;
+// `values` comes back at the touch (or the limit). `touching` is the touching link.
+ClosingResult close_links(const HandModel& hand, const Posture& posture, int finger_index, const std::vector<int>& links,
+                          const Pose& palm, std::vector<double>& values, const CollisionWorld& world, int& touching_link) {
   const Finger& finger = hand.fingers[finger_index];
   ClosingResult result;
   // Rates of every joint per unit of the driving joint (the mimics are linear).
@@ -313,7 +358,7 @@ ClosingResult close_finger(const HandModel& hand, const Posture& posture, int fi
   const double end = values[finger.joint] + direction * std::max(room, 0.0);
 
   std::vector<MovingSphere> spheres;
-  const Advance closing = advance(hand, finger_motion(hand, palm, finger.links, finger.joint, rates, values),
+  const Advance closing = advance(hand, finger_motion(hand, palm, links, finger.joint, rates, values),
                                   values[finger.joint], end, world, spheres);
   drive_joints(values, rates, closing.t - values[finger.joint], values);
   if (closing.blocked || closing.obstructed) {
@@ -324,23 +369,117 @@ ClosingResult close_finger(const HandModel& hand, const Posture& posture, int fi
   const MovingSphere s = spheres[closing.touching];
   refine(hand, palm, hand.chain_to(s.link), rates, finger.joint, closing.previous, end, s, values, world);
   result.outcome = FingerOutcome::touched;
-  result.contacts.push_back(contact_of(world, hand.link_poses(palm, values)[s.link] * s.local.center, finger_index, s.link));
+  const Pose touching = hand.link_poses(palm, values)[s.link];
+  result.contacts.push_back(contact_of(world, touching * s.local.center, finger_index, s.link));
+  touching_link = s.link;
+  return result;
+}
 
+// The jaw (branch of `finger`) that `link` belongs to.
+int branch_of(const Finger& finger, int link) {
+  for (std::size_t b = 0; b < finger.branches.size(); ++b)
+    if (std::find(finger.branches[b].begin(), finger.branches[b].end(), link) != finger.branches[b].end()) return int(b);
+  return -1;
+}
+
+}  // namespace
+
+ClosingResult close_finger(const HandModel& hand, const Posture& posture, int finger_index, const Pose& palm,
+                           std::vector<double>& values, const CollisionWorld& world) {
+  const Finger& finger = hand.fingers[finger_index];
+  int link = -1;
+  ClosingResult result = close_links(hand, posture, finger_index, finger.links, palm, values, world, link);
+  if (result.outcome != FingerOutcome::touched) return result;
+  const std::vector<Pose> poses = hand.link_poses(palm, values);
+  if (hand.pads) add_pad_contacts(hand, poses[link], link, finger_index, world, result.contacts);
+  // A parallel gripper's other jaws: they touch too when the hand is centred on the object (centre_jaws).
+  const int first = branch_of(finger, link);
+  for (std::size_t b = 0; finger.branches.size() > 1 && b < finger.branches.size(); ++b) {
+    if (int(b) == first) continue;
+    double best = std::numeric_limits<double>::infinity();
+    Vec3 centre = Vec3::Zero();
+    int touching = -1;
+    for (int l : finger.branches[b])
+      for (const Sphere& sphere : hand.links[l].spheres) {
+        const Vec3 c = poses[l] * sphere.center;
+        const double gap = world.object->closest(c).distance - sphere.radius;
+        if (gap < best) best = gap, centre = c, touching = l;
+      }
+    if (touching < 0 || best > kJawTouch) continue;
+    result.contacts.push_back(contact_of(world, centre, finger_index, touching));
+    if (hand.pads) add_pad_contacts(hand, poses[touching], touching, finger_index, world, result.contacts);
+  }
   const int tip = finger.links.back();
-  if (!finger.breakaway || s.link == tip) return result;
+  if (!finger.breakaway || link == tip) return result;
+  std::vector<MovingSphere> spheres;
   // Breakaway: the inner link is stopped, the tip joint alone keeps closing.
-  const Joint& tip_joint = hand.joints[finger.tip_joint];
   std::vector<double> tip_rates(values.size(), 0.0);
   tip_rates[finger.tip_joint] = 1;
   const Advance tip_closing = advance(hand, finger_motion(hand, palm, {tip}, finger.tip_joint, tip_rates, values),
-                                      values[finger.tip_joint], tip_joint.upper, world, spheres);
+                                      values[finger.tip_joint], finger.tip_closed, world, spheres);
   if (tip_closing.blocked || tip_closing.obstructed || tip_closing.touching < 0) return result;  // the inner link's contact stands alone
   drive_joints(values, tip_rates, tip_closing.t - values[finger.tip_joint], values);
-  refine(hand, palm, hand.chain_to(tip), tip_rates, finger.tip_joint, tip_closing.previous, tip_joint.upper,
+  refine(hand, palm, hand.chain_to(tip), tip_rates, finger.tip_joint, tip_closing.previous, finger.tip_closed,
          spheres[tip_closing.touching], values, world);
-  result.contacts.push_back(contact_of(world, hand.link_poses(palm, values)[tip] * spheres[tip_closing.touching].local.center,
-                                       finger_index, tip));
+  const Pose tip_pose = hand.link_poses(palm, values)[tip];
+  result.contacts.push_back(contact_of(world, tip_pose * spheres[tip_closing.touching].local.center, finger_index, tip));
+  if (hand.pads) add_pad_contacts(hand, tip_pose, tip, finger_index, world, result.contacts);
   return result;
+}
+
+std::optional<Pose> centre_jaws(const HandModel& hand, const Posture& posture, int finger_index, const Pose& palm,
+                                const std::vector<double>& values, const CollisionWorld& world) {
+  const Finger& finger = hand.fingers[finger_index];
+  if (finger.branches.size() != 2) return palm;
+  // How far each jaw alone closes, in drive units, with the palm moved by δ along u (from jaw 1 to jaw 0).
+  const auto travel = [&](double delta, const Vec3& u, int branch) -> std::optional<double> {
+    std::vector<double> v = values;
+    int link = -1;
+    const Pose moved = Eigen::Translation3d(delta * u) * palm;
+    if (close_links(hand, posture, finger_index, finger.branches[branch], moved, v, world, link).outcome != FingerOutcome::touched)
+      return std::nullopt;
+    return std::abs(v[finger.joint] - values[finger.joint]);
+  };
+  // The jaws' tips: their proxies farthest along the approach, and how fast they close.
+  const auto tip = [&](const std::vector<double>& v, int branch) {
+    const std::vector<Pose> poses = hand.link_poses(palm, v);
+    Vec3 sum = Vec3::Zero();
+    int count = 0;
+    for (int l : finger.branches[branch])
+      for (const Sphere& s : hand.links[l].spheres) sum += poses[l] * s.center, ++count;
+    return count ? Vec3(sum / count) : Vec3(poses[finger.branches[branch].front()].translation());
+  };
+  Vec3 u = tip(values, 0) - tip(values, 1);
+  const double opening = u.norm();
+  if (!(opening > 0)) return std::nullopt;
+  u /= opening;
+  std::vector<double> nudged = values;
+  const double h = 1e-3 * (finger.closed - finger.open);
+  nudged[finger.joint] += h;
+  hand.apply_mimics(posture, nudged);
+  const double speed = (tip(nudged, 0) - tip(values, 0)).norm() / std::abs(h);  // metres per drive unit
+  if (!(speed > 0)) return std::nullopt;
+  // g(δ) = travel₀ − travel₁ grows by about 2/speed per metre of δ: secant steps from Newton's first guess.
+  const auto g = [&](double delta) -> std::optional<double> {
+    const auto a = travel(delta, u, 0), b = travel(delta, u, 1);
+    if (!a || !b) return std::nullopt;
+    return *a - *b;
+  };
+  double d0 = 0;
+  std::optional<double> g0 = g(d0);
+  if (!g0) return std::nullopt;
+  double d1 = -*g0 * speed / 2;
+  for (int k = 0; k < 12 && std::abs(*g0) * speed > 1e-10; ++k) {
+    if (std::abs(d1) > opening / 2) return std::nullopt;
+    const std::optional<double> g1 = g(d1);
+    if (!g1) return std::nullopt;
+    const double slope = (*g1 - *g0) / (d1 - d0);
+    d0 = d1, g0 = g1;
+    if (!(std::abs(slope) > 1e-12)) break;
+    d1 = d0 - *g0 / slope;
+  }
+  if (std::abs(*g0) * speed > 1e-8) return std::nullopt;
+  return Pose(Eigen::Translation3d(d0 * u) * palm);
 }
 
 std::optional<double> approach_until_contact(const HandModel& hand, const std::vector<double>& values, const Pose& start,

@@ -23,6 +23,7 @@ struct FingerContact {
   Contact contact;
   int finger = -1;  // index into HandModel::fingers
   int link = -1;    // the link that touches
+  bool pad = false;  // one of several contacts of a link face lying against the object (HandModel::pads)
 };
 
 enum class FingerOutcome {
@@ -38,9 +39,17 @@ struct ClosingResult {
 };
 
 /// Closes finger `finger` of `hand` (palm at `palm`) from `values` until it touches; `values` comes back with the
-/// finger's joints at the touch (or at the limit).
+/// finger's joints at the touch (or at the limit). A pad touches along its area (HandModel::pads); a second jaw
+/// that is then within 1e-6 m of the surface touches too.
 ClosingResult close_finger(const HandModel& hand, const Posture& posture, int finger, const Pose& palm,
                            std::vector<double>& values, const CollisionWorld& world);
+
+/// A parallel gripper (a finger whose drive moves two jaws, the second by mimic joints): the palm moved along the
+/// line between the jaws so that both close onto the object at the same drive value, as a gripper centres itself
+/// on what it holds (to 1e-8 m). The palm itself for other fingers; empty when a jaw misses or is stopped, or no
+/// shift within half the opening makes them meet.
+std::optional<Pose> centre_jaws(const HandModel& hand, const Posture& posture, int finger, const Pose& palm,
+                                const std::vector<double>& values, const CollisionWorld& world);
 
 /// How far the whole hand, its joints at `values`, can move from `start` along `direction` (up to `travel`) before
 /// a link touches the object or an obstacle (the approach of a real hand: no link passes through anything on the

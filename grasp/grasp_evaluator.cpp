@@ -19,14 +19,26 @@ GraspEvaluator::GraspEvaluator(const HandModel& hand, const GraspTarget& target,
   approach_travel_.assign(std::size_t(candidates.frames()) * candidates.postures(), std::numeric_limits<double>::quiet_NaN());
 }
 
-// Every sphere of the links no finger moves (the palm, the Barrett knuckles) and, for gripper3, of all links.
+// Every sphere of the links no finger moves (the palm, the Barrett knuckles) and, for gripper3, of all links: down
+// each link's sphere tree, a node that keeps clear clearing all below it.
 bool GraspEvaluator::links_admitted(const std::vector<Pose>& poses) const {
-  if (world_.inside_obstacle(poses[0] * hand_.links[0].spheres.front().center)) return false;
+  for (std::size_t l = 0; l < hand_.links.size(); ++l)  // one point of the hand outside the obstacles (see admits)
+    if (!hand_.links[l].spheres.empty()) {
+      if (world_.inside_obstacle(poses[l] * hand_.links[l].spheres.front().center)) return false;
+      break;
+    }
+  std::vector<int> stack;
   for (std::size_t l = 0; l < hand_.links.size(); ++l) {
     if (moved_by_fingers_[l] || hand_.links[l].spheres.empty()) continue;
-    if (world_.admits({poses[l] * hand_.links[l].bound().center, hand_.links[l].bound().radius})) continue;  // all clear
-    for (const Sphere& s : hand_.links[l].spheres)
-      if (!world_.admits({poses[l] * s.center, s.radius})) return false;
+    const std::vector<SphereNode>& tree = hand_.links[l].tree;
+    stack.assign(1, 0);
+    while (!stack.empty()) {
+      const SphereNode& node = tree[stack.back()];
+      stack.pop_back();
+      if (world_.admits({poses[l] * node.sphere.center, node.sphere.radius})) continue;
+      if (node.leaf()) return false;
+      stack.insert(stack.end(), {node.children[0], node.children[1]});
+    }
   }
   return true;
 }
@@ -37,6 +49,9 @@ bool GraspEvaluator::links_admitted(const std::vector<Pose>& poses) const {
 Evaluation GraspEvaluator::judge(PlannedGrasp&& grasp, std::optional<double> threshold,
                                  const std::vector<Wrench>& directions, Workspace& workspace) const {
   Evaluation out;
+  using Soft = PlannerOptions::SoftContacts;
+  for (FingerContact& c : grasp.contacts)
+    c.contact.torsion = options_.soft_contacts == Soft::all || (options_.soft_contacts == Soft::pads && c.pad) ? options_.torsion : 0.0;
   for (const FingerContact& c : grasp.contacts)
     if (!target_.admits_contact(c.contact.position)) {
       out.verdict = Verdict::off_target;
@@ -109,7 +124,12 @@ Evaluation GraspEvaluator::evaluate(int id, std::optional<double> threshold, con
     rejected.travel = travel =
         approach_until_contact(hand_, values, start, frame.approach, 2 * target_.far, world_).value_or(-1.0);
   if (travel < 0) return rejected;
-  const Pose palm = Eigen::Translation3d((travel - hand_.standoffs[candidate.standoff]) * frame.approach) * start;
+  Pose palm = Eigen::Translation3d((travel - hand_.standoffs[candidate.standoff]) * frame.approach) * start;
+  for (std::size_t f = 0; f < hand_.fingers.size(); ++f) {  // a parallel gripper centres itself on the object
+    const std::optional<Pose> centred = centre_jaws(hand_, posture, int(f), palm, values, world_);
+    if (!centred) return rejected;
+    palm = *centred;
+  }
   if (!links_admitted(hand_.link_poses(palm, values))) {
     rejected.verdict = Verdict::collision;
     return rejected;
@@ -124,9 +144,10 @@ Evaluation GraspEvaluator::evaluate(int id, std::optional<double> threshold, con
   PlannedGrasp grasp;
   for (std::size_t f = 0; f < hand_.fingers.size(); ++f) {
     const ClosingResult closing = close_finger(hand_, posture, int(f), palm, values, world_);
-    // A passive finger may come to rest on an obstacle (the table); an active one must reach the object.
+    // A passive finger may come to rest on an obstacle (the table); an active one must reach the object unless the
+    // hand lets a finger close past it (HandModel::fingers_must_touch).
     if (closing.outcome == FingerOutcome::blocked) return rejected;
-    if (hand_.fingers[f].active && closing.outcome != FingerOutcome::touched) return rejected;
+    if (hand_.fingers[f].active && closing.outcome != FingerOutcome::touched && hand_.fingers_must_touch) return rejected;
     if (!hand_.fingers[f].active) continue;
     for (const FingerContact& c : closing.contacts)
       if (!target_.admits_contact(c.contact.position)) {

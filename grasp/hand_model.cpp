@@ -2,11 +2,14 @@
 
 #include "../common/error.h"
 #include "detail/description_json.h"
+#include "detail/hand_description.h"
+#include "urdf_import.h"
 
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #ifndef GRASPKIT_HANDS_SOURCE_DIR
 #define GRASPKIT_HANDS_SOURCE_DIR ""
@@ -78,19 +81,71 @@ Finger parse_finger(const json& f, const HandModel& hand, const std::string& fil
   if (finger.joint < 0) throw Error(what + " names an unknown joint " + joint);
   const Joint& drive = hand.joints[finger.joint];
   if (drive.type == JointType::fixed) throw Error(what + ": its joint " + joint + " is fixed");
-  finger.open = detail::number(f, "open", drive.lower, what);
-  finger.closed = detail::number(f, "closed", drive.upper, what);
+  // "closing": +1 closes towards the upper limit, -1 towards the lower; "open" and "closed" say where exactly.
+  const double closing = detail::number(f, "closing", 1.0, what);
+  if (closing != 1 && closing != -1) throw Error(what + ".closing must be 1 or -1");
+  finger.open = detail::number(f, "open", closing > 0 ? drive.lower : drive.upper, what);
+  finger.closed = detail::number(f, "closed", closing > 0 ? drive.upper : drive.lower, what);
   finger.active = f.value("active", true);
   finger.breakaway = f.value("breakaway", false);
-  // The links the driving joint moves: its child and every descendant (joints are ordered parents first).
-  finger.links.push_back(drive.child);
-  for (std::size_t k = finger.joint + 1; k < hand.joints.size(); ++k)
-    if (std::find(finger.links.begin(), finger.links.end(), hand.joints[k].parent) != finger.links.end()) {
-      finger.links.push_back(hand.joints[k].child);
-      finger.tip_joint = int(k);
-    }
+  // The links the driving joint moves: its child and every descendant, and those of the joints that follow it
+  // (a parallel gripper's second jaw); joints are ordered parents first.
+  const auto follows = [&](std::size_t k) {
+    for (int m = hand.joints[k].mimic, depth = 0; m >= 0 && depth < int(hand.joints.size()); m = hand.joints[m].mimic, ++depth)
+      if (m == finger.joint) return true;
+    return false;
+  };
+  for (std::size_t k = finger.joint; k < hand.joints.size(); ++k) {
+    const bool moved = int(k) == finger.joint || follows(k) ||
+                       std::find(finger.links.begin(), finger.links.end(), hand.joints[k].parent) != finger.links.end();
+    if (!moved) continue;
+    finger.links.push_back(hand.joints[k].child);
+    if (int(k) != finger.joint && hand.joints[k].type != JointType::fixed) finger.tip_joint = int(k);
+  }
   if (finger.tip_joint < 0) finger.tip_joint = finger.joint;
-  if (hand.links[finger.links.back()].capsules.empty()) throw Error(what + ": its last link needs a capsule (the fingertip)");
+  const Joint& tip = hand.joints[finger.tip_joint];
+  const double tip_closing = detail::number(f, "tip_closing", 1.0, what);
+  if (tip_closing != 1 && tip_closing != -1) throw Error(what + ".tip_closing must be 1 or -1");
+  finger.tip_closed = tip_closing > 0 ? tip.upper : tip.lower;
+  std::map<int, std::vector<int>> branches;  // by the joint that first moves them out of the palm
+  for (int l : finger.links)
+    for (int k : hand.chain_to(l))
+      if (k == finger.joint || follows(k)) {
+        branches[k].push_back(l);
+        break;
+      }
+  for (auto& [k, links] : branches) finger.branches.push_back(links);
+  if (finger.branches.size() > 2) {
+    // A linkage's jaw is several branches (a Robotiq's knuckles and fingers): they go together by the way their
+    // proxies move as the drive closes, with or against the fastest one.
+    std::vector<double> values(hand.joints.size(), 0.0), moved;
+    for (std::size_t k = 0; k < values.size(); ++k) values[k] = std::clamp(0.0, hand.joints[k].lower, hand.joints[k].upper);
+    values[finger.joint] = finger.open;
+    hand.apply_mimics(values);
+    moved = values;
+    moved[finger.joint] += 1e-3 * (finger.closed - finger.open);
+    hand.apply_mimics(moved);
+    const std::vector<Pose> before = hand.link_poses(Pose::Identity(), values), after = hand.link_poses(Pose::Identity(), moved);
+    std::vector<Vec3> velocity;
+    for (const std::vector<int>& branch : finger.branches) {
+      Vec3 v = Vec3::Zero();
+      for (int l : branch)
+        for (const Sphere& sphere : hand.links[l].spheres) v += after[l] * sphere.center - before[l] * sphere.center;
+      velocity.push_back(v);
+    }
+    std::size_t fastest = 0;
+    for (std::size_t b = 1; b < velocity.size(); ++b)
+      if (velocity[b].norm() > velocity[fastest].norm()) fastest = b;
+    std::vector<std::vector<int>> jaws(2);
+    for (std::size_t b = 0; b < velocity.size(); ++b) {
+      auto& jaw = jaws[velocity[b].dot(velocity[fastest]) >= 0 ? 0 : 1];
+      jaw.insert(jaw.end(), finger.branches[b].begin(), finger.branches[b].end());
+    }
+    if (!jaws[1].empty()) finger.branches = jaws;
+  }
+  // The fingertip: the last moved link with collision geometry.
+  while (!finger.links.empty() && hand.links[finger.links.back()].spheres.empty()) finger.links.pop_back();
+  if (finger.links.empty()) throw Error(what + ": no link it moves has collision geometry (a fingertip)");
   return finger;
 }
 
@@ -131,11 +186,13 @@ double finger_reach(const HandModel& hand, const Posture& posture) {
   return reach;
 }
 
-HandModel parse_hand(const json& j, const fs::path& dir, double scale, const std::string& file) {
+}  // namespace
+
+HandModel detail::hand_from_description(const json& j, KinematicTree tree, double scale, const std::string& file) {
   if (!j.is_object()) throw Error(file + ": a hand description is a JSON object");
   HandModel hand;
-  static_cast<KinematicTree&>(hand) = detail::parse_tree(detail::member(j, "links", file), j.value("joints", json::array()),
-                                                          dir, scale, file);
+  static_cast<KinematicTree&>(hand) = std::move(tree);
+  hand.source = file;
   hand.name = detail::text(detail::member(j, "name", file), file + ": name");
   const std::string model = detail::text(j, "contact_model", "closing_fingers", file);
   if (model == "gripper3") hand.contact_model = ContactModel::gripper3;
@@ -192,13 +249,13 @@ HandModel parse_hand(const json& j, const fs::path& dir, double scale, const std
     hand.patience = std::size_t(patience);
   }
   if (j.contains("gripper3")) parse_gripper3(j["gripper3"], scale, file, hand.gripper3);
+  hand.pads = j.value("pads", false);
+  hand.fingers_must_touch = j.value("fingers_must_touch", true);
   if (hand.contact_model == ContactModel::closing_fingers && hand.fingers.empty())
     throw Error(file + ": a closing_fingers hand needs fingers");
   for (Posture& posture : hand.postures) posture.reach = finger_reach(hand, posture);
   return hand;
 }
-
-}  // namespace
 
 void HandModel::apply_mimics(const Posture& posture, std::vector<double>& values) const {
   KinematicTree::apply_mimics(values, posture.multipliers);
@@ -214,13 +271,25 @@ std::vector<double> HandModel::open_configuration(const Posture& posture) const 
 }
 
 HandModel load_hand(const std::string& name_or_path, double scale) {
-  if (!(scale > 0) || !std::isfinite(scale)) throw Error("hand scale must be a positive number");
+  HandOptions options;
+  options.scale = scale;
+  return load_hand(name_or_path, options);
+}
+
+HandModel load_hand(const std::string& name_or_path, const HandOptions& options) {
+  if (!(options.scale > 0) || !std::isfinite(options.scale)) throw Error("hand scale must be a positive number");
+  if (is_urdf(name_or_path)) return load_urdf_hand(name_or_path, options);
+  if (!options.config.empty()) throw Error("--hand-config goes with a URDF hand, not " + name_or_path);
   const fs::path file = detail::find_description(name_or_path, kHandDirectories);
-  const json description = detail::read_description(file);
+  const json j = detail::read_description(file);
+  const std::string where = file.string();
   try {
-    return parse_hand(description, file.parent_path(), scale, file.string());
+    if (!j.is_object()) throw Error(where + ": a hand description is a JSON object");
+    KinematicTree tree = detail::parse_tree(detail::member(j, "links", where), j.value("joints", json::array()),
+                                            file.parent_path(), options.scale, where);
+    return detail::hand_from_description(j, std::move(tree), options.scale, where);
   } catch (const json::exception& e) {
-    throw Error(file.string() + ": not a valid hand description (" + e.what() + ")");
+    throw Error(where + ": not a valid hand description (" + e.what() + ")");
   }
 }
 

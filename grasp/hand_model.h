@@ -15,8 +15,10 @@ struct Finger {
   std::string name;
   int joint = -1;           // driving joint
   int tip_joint = -1;       // the joint that moves the last link (breakaway drives it alone)
-  std::vector<int> links;   // links the driving joint moves, base first
+  std::vector<int> links;   // links the driving joint moves (and those of the joints that follow it), base first
+  std::vector<std::vector<int>> branches;  // `links` by the joint that moves them out of the palm: a jaw each
   double open = 0, closed = 0;
+  double tip_closed = 0;    // where a breakaway tip joint closes to
   bool active = true;       // contributes contacts (the human ring and little fingers do not)
   bool breakaway = false;   // once an inner link is stopped the tip link keeps closing (Barrett)
 };
@@ -63,6 +65,14 @@ struct HandModel : KinematicTree {
   std::vector<double> displacements{-0.25, 0.25};  // frame offsets along the axes, fractions of the extent
   std::size_t patience = 40;  // the planner's default stop (PlannerOptions::patience); 0: every candidate
   Gripper3Geometry gripper3;
+  /// A link face that comes to lie against the object along an area (a parallel jaw's pad) contributes contacts
+  /// spanning it, soft ones (SPEC §14); otherwise a link touches at one point.
+  bool pads = false;
+  /// Whether a grasp needs every active finger on the object. When not (a URDF hand's default), a finger that
+  /// closes to its limit or onto an obstacle stays there, and the others' contacts decide.
+  bool fingers_must_touch = true;
+  std::string source;   // the file it was read from
+  std::string sidecar;  // the file that overrode what a URDF implies; empty: none
 
   /// Joint values of a posture with every finger open.
   std::vector<double> open_configuration(const Posture& posture) const;
@@ -71,11 +81,18 @@ struct HandModel : KinematicTree {
   using KinematicTree::apply_mimics;
 };
 
-/// Reads a hand description. `name_or_path` is a file, or the name of a shipped hand (gripper3, barrett, human)
-/// looked up in $GRASPKIT_HANDS, then the source tree, then the installed share/graspkit/hands. `scale`
-/// multiplies every length (the human hand's reference length is 0.19 m). Throws graspkit::Error naming the
-/// file and the problem.
+struct HandOptions {
+  double scale = 1.0;                      // multiplies every length of a JSON hand
+  std::vector<std::string> package_paths;  // where a URDF's package://NAME/... meshes are: DIR/NAME/... or DIR/...
+  std::string config;                      // a URDF hand's sidecar; empty: FILE.urdf.json beside it, if any
+};
+
+/// Reads a hand description. `name_or_path` is a file — JSON, or URDF (`FILE.urdf`, `FILE.urdf#LINK` for the
+/// subtree rooted at LINK; urdf_import.h) — or the name of a shipped hand (gripper3, barrett, human) looked up in
+/// $GRASPKIT_HANDS, then the source tree, then the installed share/graspkit/hands. `scale` multiplies every
+/// length (the human hand's reference length is 0.19 m). Throws graspkit::Error naming the file and the problem.
 HandModel load_hand(const std::string& name_or_path, double scale = 1.0);
+HandModel load_hand(const std::string& name_or_path, const HandOptions& options);
 
 /// The names of the shipped hands.
 std::vector<std::string> shipped_hands();

@@ -97,14 +97,20 @@ int KinematicTree::joint_index(const std::string& name) const {
 }
 
 void KinematicTree::apply_mimics(std::vector<double>& values, const MimicRatios& ratios) const {
-  for (std::size_t k = 0; k < joints.size(); ++k) {
+  // A joint may follow one that follows another (URDF allows it, in any order): each is computed after the joint
+  // it follows, at most once; loaders refuse cycles.
+  std::vector<char> done(joints.size(), 0);
+  const auto compute = [&](auto&& self, std::size_t k, std::size_t depth) -> double {
     const Joint& joint = joints[k];
-    if (joint.mimic < 0) continue;
+    if (joint.mimic < 0 || done[k] || depth > joints.size()) return values[k];
     double multiplier = joint.multiplier;
     for (const auto& [index, m] : ratios)
       if (index == int(k)) multiplier = m;
-    values[k] = multiplier * values[joint.mimic] + joint.offset;
-  }
+    values[k] = multiplier * self(self, std::size_t(joint.mimic), depth + 1) + joint.offset;
+    done[k] = 1;
+    return values[k];
+  };
+  for (std::size_t k = 0; k < joints.size(); ++k) compute(compute, k, 0);
 }
 
 std::vector<Pose> KinematicTree::link_poses(const Pose& root, const std::vector<double>& values) const {

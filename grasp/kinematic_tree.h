@@ -61,8 +61,9 @@ struct Joint {
   Vec3 axis = Vec3::UnitZ();       // unit, in the child frame
   JointType type = JointType::revolute;
   double lower = 0, upper = 0;     // a fixed joint's are 0
-  int mimic = -1;  // value = multiplier · value[mimic] + offset when set
+  int mimic = -1;  // value = multiplier · value[mimic] + offset when set (it may follow a joint that follows)
   double multiplier = 1, offset = 0;
+  bool continuous = false;  // URDF's continuous: a revolute joint whose limits [-2π, 2π] the file does not state
 };
 
 /// Coupling ratios that replace some joints' mimic multipliers (a hand posture's τ): joint index, multiplier.

@@ -45,6 +45,9 @@ struct PlannerOptions {
   /// The arm that carries the hand (not owned; none: the hand alone). A force-closure grasp that would enter the
   /// ranking is kept only if the arm reaches it; the returned grasps carry the arm's configuration.
   const ReachabilityFilter* reachability = nullptr;
+  /// Which contacts are soft (torsional friction, SPEC §14): those of pads (HandModel::pads), every one, or none.
+  enum class SoftContacts { pads, all, none } soft_contacts = SoftContacts::pads;
+  double torsion = kDefaultTorsion;   // a soft contact's torsional friction coefficient γ (m)
   double object_tolerance = 1e-3;     // how deep a link may enter the object
   double obstacle_tolerance = 0.0;
 };

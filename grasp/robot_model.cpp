@@ -2,6 +2,9 @@
 
 #include "../common/error.h"
 #include "detail/description_json.h"
+#include "urdf_import.h"
+
+#include <algorithm>
 
 #include <cmath>
 #include <set>
@@ -146,6 +149,14 @@ RobotModel parse_robot(const json& j, const fs::path& dir, const RobotOptions& o
     throw Error(file + ": dh must be \"standard\" or \"modified\"");
   }
   if (ik == "ur" && robot.ur_lengths.empty()) throw Error(file + ": the closed-form \"ur\" inverse kinematics needs a DH table");
+  detail::complete_robot(robot, j, options, scale, file);
+  return robot;
+}
+
+}  // namespace
+
+void detail::complete_robot(RobotModel& robot, const json& j, const RobotOptions& options, double scale,
+                            const std::string& file) {
   robot.chain = robot.arm.chain_to(robot.flange);
   for (int k : robot.chain) {
     const Joint& joint = robot.arm.joints[k];
@@ -156,7 +167,9 @@ RobotModel parse_robot(const json& j, const fs::path& dir, const RobotOptions& o
   }
   if (robot.variables.empty()) throw Error(file + ": the arm has no joint between its base and its flange");
 
-  const json& rest = detail::member(j, "rest", file);
+  json rest = j.value("rest", json());
+  if (rest.is_null() && j.value("rest_optional", false))  // a URDF's arm: at its zero posture, within the limits
+    for (int k : robot.variables) rest.push_back(std::clamp(0.0, robot.arm.joints[k].lower, robot.arm.joints[k].upper));
   if (!rest.is_array() || rest.size() != robot.variables.size())
     throw Error(file + ": rest must give one value per arm joint (" + std::to_string(robot.variables.size()) + ")");
   for (std::size_t v = 0; v < robot.variables.size(); ++v) {
@@ -170,10 +183,15 @@ RobotModel parse_robot(const json& j, const fs::path& dir, const RobotOptions& o
   const std::string hand = options.hand.empty() ? detail::text(detail::member(j, "default_hand", file), file + ": default_hand")
                                                 : options.hand;
   double hand_scale = options.hand_scale > 0 ? options.hand_scale : 1.0;
-  robot.hand = load_hand(hand, hand_scale);
+  HandOptions hand_options;
+  hand_options.scale = hand_scale;
+  hand_options.package_paths = options.package_paths;
+  hand_options.config = options.hand_config;
+  robot.hand = load_hand(hand, hand_options);
   if (options.hand_scale == 0 && j.contains("hand_length") && robot.hand.length > 0) {
     hand_scale = scale * detail::positive(j["hand_length"], file + ": hand_length") / robot.hand.length;
-    if (std::abs(hand_scale - 1) > 1e-12) robot.hand = load_hand(hand, hand_scale);
+    hand_options.scale = hand_scale;
+    if (std::abs(hand_scale - 1) > 1e-12) robot.hand = load_hand(hand, hand_options);
   }
   for (const Link& l : robot.hand.links)
     if (robot.arm.link_index(l.name) >= 0)
@@ -189,10 +207,7 @@ RobotModel parse_robot(const json& j, const fs::path& dir, const RobotOptions& o
     robot.placement_distance = scale * detail::number(p, "distance", robot.placement_distance, file + ": placement");
     robot.placement_height = scale * detail::number(p, "height", robot.placement_height, file + ": placement");
   }
-  return robot;
 }
-
-}  // namespace
 
 std::vector<double> RobotModel::joint_values(const std::vector<double>& values) const {
   std::vector<double> all(arm.joints.size(), 0.0);
@@ -208,6 +223,7 @@ std::vector<Pose> RobotModel::link_poses(const std::vector<double>& values) cons
 Pose RobotModel::flange_pose(const std::vector<double>& values) const { return link_poses(values)[flange]; }
 
 RobotModel load_robot(const std::string& name_or_path, const RobotOptions& options) {
+  if (is_urdf(name_or_path)) return load_urdf_robot(name_or_path, options);
   const fs::path file = detail::find_description(name_or_path, kRobotDirectories);
   const json description = detail::read_description(file);
   try {

@@ -34,7 +34,12 @@ IkOptions quick(IkOptions o) {
 }  // namespace
 
 RobotReach::RobotReach(const RobotModel& robot, const IkOptions& options)
-    : robot_(robot), ik_(robot, options), probe_(robot, quick(options)), mount_inverse_(robot.mount.inverse()) {}
+    : robot_(robot), ik_(robot, options), probe_(robot, quick(options)), mount_inverse_(robot.mount.inverse()),
+      standing_(robot.arm.links.size(), false) {
+  standing_[0] = true;
+  for (const Joint& j : robot.arm.joints)  // parents first
+    if (j.type == JointType::fixed && standing_[j.parent]) standing_[j.child] = true;
+}
 
 bool RobotReach::may_reach(const Pose& palm) const {
   return ((palm * mount_inverse_).translation() - robot_.base.translation()).norm() <= robot_.reach * (1 + 1e-12);
@@ -44,7 +49,7 @@ bool RobotReach::arm_clear(const std::vector<Pose>& poses, const CollisionWorld&
   for (std::size_t l = 0; l < robot_.arm.links.size(); ++l) {
     const Link& link = robot_.arm.links[l];
     if (link.spheres.empty()) continue;
-    const bool environment = l != 0;  // the base may stand on the table
+    const bool environment = !standing_[l];
     if (world.admits({poses[l] * link.bound().center, link.bound().radius}, environment)) continue;
     for (const Sphere& s : link.spheres)
       if (!world.admits({poses[l] * s.center, s.radius}, environment)) return false;

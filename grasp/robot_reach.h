@@ -34,6 +34,7 @@ class RobotReach : public ReachabilityFilter {
   InverseKinematics ik_;
   InverseKinematics probe_;  // quick: two starts, no fallback (reachable())
   Pose mount_inverse_;
+  std::vector<bool> standing_;  // the base and what is fixed to it: they may rest on the table
 };
 
 /// A robot holding a grasp: its arm's and its hand's links, posed in the world.

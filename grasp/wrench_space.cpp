@@ -48,15 +48,19 @@ std::vector<Wrench> contact_wrenches(const std::vector<Contact>& contacts, const
 
 void contact_wrenches(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options, std::vector<Wrench>& w) {
   check(options);
-  if (contacts.size() * std::size_t(options.cone_edges) > kMaxWrenches)
-    throw Error(std::to_string(contacts.size()) + " contacts of " + std::to_string(options.cone_edges) +
-                " cone edges: a grasp has at most " + std::to_string(kMaxWrenches) + " edge wrenches");
+  std::size_t count = 0;
+  for (const Contact& c : contacts) count += std::size_t(options.cone_edges) + (c.soft() ? 2 : 0);
+  if (count > kMaxWrenches)
+    throw Error(std::to_string(contacts.size()) + " contacts of " + std::to_string(options.cone_edges) + " cone edges make " +
+                std::to_string(count) + " wrenches: a grasp has at most " + std::to_string(kMaxWrenches));
   w.clear();
-  w.reserve(contacts.size() * std::size_t(options.cone_edges));
+  w.reserve(count);
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const Contact& c = contacts[i];
     if (!c.position.allFinite() || !c.normal.allFinite() || c.normal.norm() == 0)
       throw Error("contact " + std::to_string(i) + " has a non-finite position or a zero normal");
+    if (!(c.torsion >= 0) || !std::isfinite(c.torsion))
+      throw Error("contact " + std::to_string(i) + " has a negative or non-finite torsion coefficient");
     const Vec3 n = -c.normal.normalized();  // the finger pushes inward
     Vec3 t1, t2;
     tangents(n, t1, t2);
@@ -66,6 +70,12 @@ void contact_wrenches(const std::vector<Contact>& contacts, const WrenchSpaceOpt
       const Vec3 f = n + options.mu * (std::cos(theta) * t1 + std::sin(theta) * t2);
       Wrench e;
       e << f, arm.cross(f);
+      w.push_back(e);
+    }
+    for (const double sense : {1.0, -1.0}) {
+      if (!c.soft()) break;
+      Wrench e;
+      e << n, arm.cross(n) + sense * c.torsion / options.torque_scale * n;
       w.push_back(e);
     }
   }
@@ -91,13 +101,15 @@ std::optional<GraspQuality> WrenchSpaceEvaluator::evaluate(const std::vector<Con
     // The Minkowski sum of the contacts' force sets, each the hull of its cone edges and zero (a normal force
     // of at most 1 at every contact): every combination of one edge or none per contact.
     sums_.assign(1, Wrench::Zero());
-    const std::size_t m = std::size_t(options.cone_edges);
-    for (std::size_t c = 0; c < contacts.size(); ++c) {
+    std::size_t first = 0;  // the contact's first wrench
+    for (const Contact& c : contacts) {
+      const std::size_t m = std::size_t(options.cone_edges) + (c.soft() ? 2 : 0);
       if (sums_.size() * (m + 1) > 65535)
         throw Error("L-infinity wrench space of more than 65535 sums: use fewer contacts or cone edges");
       const std::size_t n = sums_.size();
       for (std::size_t s = 0; s < n; ++s)
-        for (std::size_t j = 0; j < m; ++j) sums_.push_back(sums_[s] + wrenches_[c * m + j]);
+        for (std::size_t j = 0; j < m; ++j) sums_.push_back(sums_[s] + wrenches_[first + j]);
+      first += m;
     }
     wrenches_.swap(sums_);
   }

@@ -1,5 +1,6 @@
-// The grasp wrench space of hard-finger contacts with Coulomb friction (paper §III.A, SPEC §4): friction cones,
-// contact wrenches, the exact force-closure decision and the Ferrari–Canny quality ε.
+// The grasp wrench space of point contacts with Coulomb friction (paper §III.A, SPEC §4), hard or soft (torsional
+// friction about the normal, SPEC §14): friction cones, contact wrenches, the exact force-closure decision and the
+// Ferrari–Canny quality ε.
 #pragma once
 
 #include "../geometry/convex_hull_6d.h"
@@ -15,10 +16,16 @@ using geometry::Vec3;
 using Wrench = geometry::Point6;  // [force; torque / ρ]
 
 /// A point contact on the object's surface. `normal` is the outward surface normal; the finger pushes along
-/// its opposite.
+/// its opposite. A soft contact (torsion γ > 0, metres) also resists a torque about the normal of up to γ times
+/// its normal force (a pad, a rubber fingertip); a hard one (γ = 0) does not.
+/// SPEC §14's torsional friction coefficient γ of a soft contact unless one is given (metres).
+constexpr double kDefaultTorsion = 0.005;
+
 struct Contact {
   Vec3 position = Vec3::Zero();
   Vec3 normal = Vec3::UnitZ();
+  double torsion = 0;
+  bool soft() const { return torsion > 0; }
 };
 
 enum class WrenchNorm {
@@ -44,7 +51,7 @@ struct GraspQuality {
   double volume = 0.0;   // of the grasp wrench space (0 when degenerate)
 };
 
-/// The most edge wrenches (contacts × cone edges) a grasp may have. The exact 6D hull of n wrenches in general
+/// The most edge wrenches (contacts × cone edges, and two more per soft contact) a grasp may have. The exact 6D hull of n wrenches in general
 /// position has up to O(n³) facets: 1,024 take about 3 s, 2,400 about 15 s, 8,000 exhaust memory. Real grasps are
 /// far below (a parallel jaw's pads bring tens of contacts); more is a mistake, not a grasp.
 constexpr std::size_t kMaxWrenches = 1024;
@@ -54,8 +61,9 @@ constexpr std::size_t kMaxWrenches = 1024;
 WrenchSpaceOptions default_wrench_options(const geometry::TriangleMesh& object, const Vec3& center_of_mass);
 
 /// The edge wrenches of every contact: f_j = n + μ (cos θ_j t1 + sin θ_j t2), θ_j = 2πj/m, n the unit inward
-/// normal, w = [f, (p − c) × f / ρ]. Throws graspkit::Error for a zero or non-finite normal, more than kMaxWrenches
-/// edge wrenches or bad options.
+/// normal, w = [f, (p − c) × f / ρ]; after a soft contact's m edges its two torsion wrenches
+/// [n, ((p − c) × n ± γ n) / ρ]. Throws graspkit::Error for a zero or non-finite normal, a negative or non-finite
+/// torsion, more than kMaxWrenches edge wrenches or bad options.
 std::vector<Wrench> contact_wrenches(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options);
 /// The same into `out` (its memory reused).
 void contact_wrenches(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options, std::vector<Wrench>& out);

@@ -48,6 +48,9 @@ RawMesh import(const std::string& path) {
   Assimp::Importer importer;
   // Points and lines are not surfaces: let assimp drop them rather than hand back two-index faces.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  // COLLADA's <up_axis> is not turned into assimp's y-up: graspkit's world is z-up, and a URDF's meshes mean their
+  // coordinates as written (with their node transforms and <unit>, which are applied).
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   // Node transforms are applied so that multi-part scenes (glTF, DAE) come out assembled; no vertex joining
   // here, graspkit welds by exact position itself.
   const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate |

@@ -29,7 +29,8 @@ struct LoadedMesh {
 /// Reads a mesh file, by its content where that names a native format (a PLY or OFF header, a binary STL of its
 /// stated size, an ASCII STL), otherwise by its extension. assimp imports run in a child process, checked by
 /// assimp's validation step and then index by index; a crash or a hang of the importer (more than
-/// GRASPKIT_IMPORT_SECONDS, default 20) is an error about the file. Throws graspkit::Error whose message names
+/// GRASPKIT_IMPORT_SECONDS, default 20) is an error about the file. Node transforms and COLLADA's <unit> are
+/// applied, COLLADA's <up_axis> is not (graspkit's world is z-up; URDF meshes mean their coordinates as written). Throws graspkit::Error whose message names
 /// the file and the problem: missing file, unknown or corrupt format, non-finite coordinates, a face index out
 /// of range, no triangles.
 LoadedMesh read_mesh(const std::string& path, const ReadOptions& options = {});

@@ -5,7 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make ccache libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev libnlopt-cxx-dev
-          libassimp-dev libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libqhull-dev)
+          libassimp-dev libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libqhull-dev
+          liburdfdom-dev)
 sudo=""
 [ "$(id -u)" -eq 0 ] || sudo="sudo"
 installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
@@ -16,6 +17,6 @@ if [ ${#needed[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${needed[@]}"
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DGRASPKIT_WERROR=ON  # the flags of scripts/test.sh: one build
 cmake --build build -j"$(nproc)"
 build/cli/graspkit inspect tests/data/ycb_006_mustard_bottle.obj

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "../kinematic_tree.h"
+#include "../robot_model.h"
 
 #include <nlohmann/json.hpp>
 
@@ -57,5 +58,10 @@ KinematicTree parse_tree(const json& links, const json& joints, const std::files
 Link parse_link(const json& j, const std::filesystem::path& dir, double scale, const std::string& where);
 /// One joint of `tree`, whose links exist; appended by the caller after its checks.
 Joint parse_joint(const json& j, const KinematicTree& tree, double scale, const std::string& where);
+
+/// The rest of a robot once its arm and flange are set: the chain, its variables and reach, the rest posture
+/// (j["rest"]; the arm's zero posture clamped to the limits when absent and j["rest_optional"]), the hand
+/// (options.hand, else j["default_hand"]) mounted by j["mounts"], the placement. `scale` is the body height's.
+void complete_robot(RobotModel& robot, const json& j, const RobotOptions& options, double scale, const std::string& file);
 
 }  // namespace graspkit::grasp::detail

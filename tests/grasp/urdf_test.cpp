@@ -1,0 +1,312 @@
+// Hands and robots from URDF, and soft contacts (SPEC §14): a fixture gripper read as its URDF, parallel jaws holding
+// a box in force closure only with their pads' soft contacts, sidecars, bad files, and the shipped DH arms against
+// their URDFs at random joint values.
+#include <graspkit/common/error.h>
+#include <graspkit/geometry/mass_properties.h>
+#include <graspkit/geometry/surface_queries.h>
+#include <graspkit/grasp/grasp_planner.h>
+#include <graspkit/grasp/inverse_kinematics.h>
+#include <graspkit/grasp/urdf_import.h>
+
+#include "support/mesh_generators.h"
+#include "support/qhull_reference.h"
+#include "support/test_paths.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <set>
+
+namespace graspkit {
+namespace {
+
+using geometry::Vec3;
+using grasp::Pose;
+
+const std::string kGripper = testing::data_path("urdf/jaw_gripper.urdf");
+
+std::string write(const std::string& dir, const std::string& name, const std::string& text) {
+  const std::string path = dir + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(SoftContacts, TwoAntipodalSoftFingersHoldWhatTwoHardOnesCannot) {
+  // Two hard point contacts leave the rotation about the line through them free; torsional friction holds it.
+  std::vector<grasp::Contact> contacts{{Vec3(0.05, 0, 0), Vec3(1, 0, 0)}, {Vec3(-0.05, 0, 0), Vec3(-1, 0, 0)}};
+  grasp::WrenchSpaceOptions options;
+  options.torque_scale = 0.05;
+  EXPECT_FALSE(grasp::grasp_quality(contacts, options).force_closure);
+  for (grasp::Contact& c : contacts) c.torsion = grasp::kDefaultTorsion;
+  const grasp::GraspQuality soft = grasp::grasp_quality(contacts, options);
+  ASSERT_TRUE(soft.force_closure);
+  const testing::QhullAnswer reference = testing::qhull_epsilon(grasp::contact_wrenches(contacts, options));
+  ASSERT_EQ(reference.status, "ok");
+  EXPECT_NEAR(soft.epsilon, reference.epsilon, 1e-9);
+  // The two torsion wrenches follow each soft contact's cone edges: [n, ((p - c) x n +- g n) / rho].
+  const auto w = grasp::contact_wrenches(contacts, options);
+  ASSERT_EQ(w.size(), 2u * (8 + 2));
+  EXPECT_NEAR(w[8].tail<3>().x(), -grasp::kDefaultTorsion / 0.05, 1e-15);
+  EXPECT_NEAR(w[9].tail<3>().x(), grasp::kDefaultTorsion / 0.05, 1e-15);
+  contacts[0].torsion = -1;
+  EXPECT_THROW(grasp::contact_wrenches(contacts, options), Error);
+}
+
+TEST(SoftContacts, RandomSoftGraspsAgreeWithQhull) {
+  std::mt19937_64 random(7);
+  std::normal_distribution<double> gauss;
+  std::uniform_real_distribution<double> torsion(0.001, 0.02);
+  int force_closure = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<grasp::Contact> contacts;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 n = Vec3(gauss(random), gauss(random), gauss(random)).normalized();
+      contacts.push_back({0.05 * n, n, k == 0 ? 0.0 : torsion(random)});
+    }
+    grasp::WrenchSpaceOptions options;
+    options.torque_scale = 0.05;
+    const grasp::GraspQuality q = grasp::grasp_quality(contacts, options);
+    const testing::QhullAnswer reference = testing::qhull_epsilon(grasp::contact_wrenches(contacts, options));
+    EXPECT_EQ(q.force_closure, reference.status == "ok");
+    if (q.force_closure) {
+      EXPECT_NEAR(q.epsilon, reference.epsilon, 1e-9 * (1 + reference.epsilon));
+      ++force_closure;
+    }
+  }
+  EXPECT_GT(force_closure, 3);
+}
+
+TEST(Urdf, TheFixtureGripperIsReadAsItsUrdf) {
+  const grasp::HandModel hand = grasp::load_hand(kGripper);
+  EXPECT_EQ(hand.name, "jaw_gripper");
+  EXPECT_EQ(hand.links.front().name, "palm");
+  ASSERT_EQ(hand.links.size(), 4u);
+  const grasp::Joint& right = hand.joints[hand.joint_index("right_slide")];
+  EXPECT_EQ(right.type, grasp::JointType::prismatic);
+  EXPECT_EQ(right.mimic, hand.joint_index("left_slide"));
+  EXPECT_EQ(right.multiplier, 1);  // URDF's defaults
+  EXPECT_EQ(right.offset, 0);
+  EXPECT_EQ(right.upper, 0.05);
+  EXPECT_TRUE(right.axis.isApprox(Vec3(0, -1, 0)));
+  // One finger, both jaws, closing towards each other from the open 0.05 m.
+  ASSERT_EQ(hand.fingers.size(), 1u);
+  const grasp::Finger& f = hand.fingers.front();
+  EXPECT_EQ(hand.joints[f.joint].name, "left_slide");
+  EXPECT_EQ(f.open, 0.05);
+  EXPECT_EQ(f.closed, 0.0);
+  EXPECT_EQ(f.branches.size(), 2u);
+  // The approach leaves the palm along +z from its face (0.04 m up, plus the proxies' margin).
+  EXPECT_GT(hand.approach.linear().col(2).dot(Vec3::UnitZ()), 0.9999);  // the proxies' grid: not exactly symmetric
+  EXPECT_NEAR(hand.approach.translation().z(), 0.04, 0.005);
+  EXPECT_TRUE(hand.pads);
+  // Proxies cover the collision boxes: every box corner within a sphere, none farther than 0.6 cell out.
+  const grasp::Link& jaw = hand.links[hand.link_index("left_jaw")];
+  for (double x : {-0.01, 0.01})
+    for (double y : {0.0, 0.01})
+      for (double z : {0.0, 0.06}) {
+        const Vec3 corner(x, y, z);
+        bool covered = false;
+        for (const grasp::Sphere& s : jaw.spheres) covered = covered || (s.center - corner).norm() <= s.radius;
+        EXPECT_TRUE(covered) << corner.transpose();
+      }
+  // The visual geometry is what scenes draw: the right jaw's cylinder, the left jaw's collision box (no visual).
+  EXPECT_FALSE(hand.links[hand.link_index("right_jaw")].mesh.empty());
+  EXPECT_EQ(hand.links[hand.link_index("left_jaw")].mesh.triangles.size(), 12u);
+  EXPECT_TRUE(hand.links[hand.link_index("tcp")].mesh.empty());
+}
+
+struct JawPlan {
+  grasp::PlanResult result;
+  grasp::WrenchSpaceOptions wrench;
+};
+
+JawPlan plan_box(const grasp::HandModel& hand, const geometry::SurfaceQueries& object, grasp::PlannerOptions options) {
+  options.wrench = grasp::default_wrench_options(object.mesh(), geometry::mass_properties(object.mesh()).center_of_mass);
+  options.count = 4;
+  options.threads = 1;
+  return {grasp::plan_grasps(hand, grasp::GraspTarget::of(object), {}, options), options.wrench};
+}
+
+TEST(Urdf, ParallelJawsHoldABoxOnlyWithTheirPads) {
+  const grasp::HandModel hand = grasp::load_hand(kGripper);
+  const geometry::SurfaceQueries box(testing::translated(testing::box(0.04, 0.05, 0.12), Vec3(-0.02, -0.025, 0)));
+  const JawPlan pads = plan_box(hand, box, {});
+  ASSERT_FALSE(pads.result.grasps.empty());
+  for (const grasp::PlannedGrasp& g : pads.result.grasps) {
+    ASSERT_TRUE(g.quality.force_closure);
+    // The mimic jaw at exactly the driving one's value; both jaws touch, each along its pad.
+    EXPECT_EQ(g.joints[hand.joint_index("right_slide")], g.joints[hand.joint_index("left_slide")]);
+    std::set<std::string> links;
+    std::vector<grasp::Contact> contacts;
+    for (const grasp::FingerContact& c : g.contacts) {
+      links.insert(hand.links[c.link].name);
+      EXPECT_TRUE(c.pad);
+      EXPECT_EQ(c.contact.torsion, grasp::kDefaultTorsion);
+      EXPECT_LE(box.closest(c.contact.position).distance, 1e-12);
+      contacts.push_back(c.contact);
+    }
+    EXPECT_EQ(links, (std::set<std::string>{"left_jaw", "right_jaw"}));
+    EXPECT_GT(g.contacts.size(), 2u);
+    const testing::QhullAnswer reference = testing::qhull_epsilon(grasp::contact_wrenches(contacts, pads.wrench));
+    EXPECT_NEAR(g.quality.epsilon, reference.epsilon, 1e-9);
+  }
+  // Hard contacts of the same pads still hold (several points per pad); one point per jaw never does.
+  grasp::PlannerOptions hard;
+  hard.soft_contacts = grasp::PlannerOptions::SoftContacts::none;
+  EXPECT_FALSE(plan_box(hand, box, hard).result.grasps.empty());
+  grasp::HandModel points = hand;
+  points.pads = false;
+  EXPECT_TRUE(plan_box(points, box, hard).result.grasps.empty());
+  // A soft point per jaw does.
+  grasp::PlannerOptions soft;
+  soft.soft_contacts = grasp::PlannerOptions::SoftContacts::all;
+  EXPECT_FALSE(plan_box(points, box, soft).result.grasps.empty());
+}
+
+TEST(Urdf, SubtreesAndSidecars) {
+  const std::string dir = testing::temp_dir("urdf-sidecar");
+  std::ifstream in(kGripper);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // The jaw alone as a (sub)tree has no moving joint: no finger.
+  EXPECT_THROW(grasp::load_hand(kGripper + "#left_jaw"), Error);
+  EXPECT_THROW(grasp::load_hand(kGripper + "#no_such_link"), Error);
+  // A sidecar turns the mimic into an independent jaw's coupling with another ratio, and renames the finger.
+  const std::string urdf = write(dir, "g.urdf", text);
+  write(dir, "g.urdf.json", R"({"couplings": {"right_slide": {"joint": "left_slide", "multiplier": 0.5}},
+                                "fingers": [{"name": "jaws", "joint": "left_slide", "closing": -1}]})");
+  const grasp::HandModel hand = grasp::load_hand(urdf);
+  EXPECT_EQ(hand.sidecar, urdf + ".json");
+  EXPECT_EQ(hand.fingers.front().name, "jaws");
+  EXPECT_EQ(hand.joints[hand.joint_index("right_slide")].multiplier, 0.5);
+  write(dir, "bad.json", R"({"couplings": {"right_slide": {"joint": "right_slide"}}})");
+  grasp::HandOptions options;
+  options.config = dir + "/bad.json";
+  try {
+    grasp::load_hand(urdf, options);
+    FAIL() << "a joint coupled to itself was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Urdf, BadFilesAreOneErrorNamingTheFile) {
+  const std::string dir = testing::temp_dir("urdf-bad");
+  const std::string head = R"(<?xml version="1.0"?><robot name="r"><link name="a"><collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision></link>)";
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"garbage", "\x01\x02 not xml at all"},
+      {"not_robot", "<?xml version=\"1.0\"?><scene/>"},
+      {"missing_child", head + R"(<joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)"},
+      {"nan_origin", head + R"(<link name="b"><collision><geometry><sphere radius="0.01"/></geometry></collision></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><origin xyz="nan 0 0"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)"},
+      {"negative_box", head + R"(<link name="b"><collision><geometry><box size="-0.1 0.1 0.1"/></geometry></collision></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)"},
+      {"missing_mesh", head + R"(<link name="b"><visual><geometry><mesh filename="nowhere.stl"/></geometry></visual></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)"},
+      {"mimic_cycle", head + R"(<link name="b"><collision><geometry><sphere radius="0.01"/></geometry></collision></link><link name="c"><collision><geometry><sphere radius="0.01"/></geometry></collision></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/><mimic joint="k"/></joint><joint name="k" type="revolute"><parent link="a"/><child link="c"/><limit lower="0" upper="1" effort="1" velocity="1"/><mimic joint="j"/></joint></robot>)"},
+      {"package_unresolved", head + R"(<link name="b"><visual><geometry><mesh filename="package://p/m.stl"/></geometry></visual></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)"},
+  };
+  for (const auto& [name, text] : cases) {
+    const std::string path = write(dir, name + ".urdf", text);
+    try {
+      grasp::load_hand(path);
+      ADD_FAILURE() << name << " was accepted";
+    } catch (const Error& e) {
+      const std::string message = e.what();
+      EXPECT_EQ(message.rfind(path, 0), 0u) << name << ": " << message;
+      EXPECT_EQ(message.find('\n'), std::string::npos) << name << ": " << message;
+    }
+  }
+  grasp::RobotOptions robot;
+  robot.hand = "barrett";
+  EXPECT_THROW(grasp::load_robot(dir + "/garbage.urdf", robot), Error);
+}
+
+// The rigid motion A with F_urdf(q) = A · F_dh(q) · B for constant A, B, fitted from relative motions (whose
+// rotation axes A turns and whose translations it conjugates), then B from one configuration.
+void expect_same_chain(const grasp::RobotModel& dh, const grasp::RobotModel& urdf, std::uint64_t seed) {
+  ASSERT_EQ(dh.variables.size(), urdf.variables.size());
+  std::mt19937_64 random(seed);
+  const auto sample = [&]() {
+    std::vector<double> q;
+    for (int k : dh.variables) {
+      const grasp::Joint& j = dh.arm.joints[k];
+      q.push_back(std::uniform_real_distribution<double>(std::max(j.lower, -3.0), std::min(j.upper, 3.0))(random));
+    }
+    return q;
+  };
+  const std::vector<double> q0 = sample();
+  const Pose d0 = dh.flange_pose(q0), u0 = urdf.flange_pose(q0);
+  std::vector<std::pair<Pose, Pose>> motions;  // (urdf, dh) relative motions from q0
+  for (int k = 0; k < 12; ++k) {
+    const std::vector<double> q = sample();
+    motions.push_back({urdf.flange_pose(q) * u0.inverse(), dh.flange_pose(q) * d0.inverse()});
+  }
+  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+  for (const auto& [u, d] : motions) {
+    const Eigen::AngleAxisd au(u.linear()), ad(d.linear());
+    h += (ad.angle() * ad.axis()) * (au.angle() * au.axis()).transpose();
+  }
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d r = svd.matrixV() * svd.matrixU().transpose();
+  if (r.determinant() < 0) {
+    Eigen::Matrix3d v = svd.matrixV();
+    v.col(2) *= -1;
+    r = v * svd.matrixU().transpose();
+  }
+  Eigen::MatrixXd lhs(3 * motions.size(), 3);
+  Eigen::VectorXd rhs(3 * motions.size());
+  for (std::size_t k = 0; k < motions.size(); ++k) {
+    lhs.block<3, 3>(3 * k, 0) = Eigen::Matrix3d::Identity() - motions[k].first.linear();
+    rhs.segment<3>(3 * k) = motions[k].first.translation() - r * motions[k].second.translation();
+  }
+  Pose a = Pose::Identity();
+  a.linear() = r;
+  a.translation() = lhs.colPivHouseholderQr().solve(rhs);
+  const Pose b = d0.inverse() * a.inverse() * u0;
+  for (int k = 0; k < 20; ++k) {
+    const std::vector<double> q = sample();
+    const Pose expected = a * dh.flange_pose(q) * b, got = urdf.flange_pose(q);
+    EXPECT_LT((expected.translation() - got.translation()).norm(), 1e-9);
+    EXPECT_LT((expected.linear() - got.linear()).norm(), 1e-9);
+  }
+}
+
+TEST(Urdf, TheShippedArmsAreTheirUrdfsUpToFixedBaseAndFlangeFrames) {
+  grasp::RobotOptions options;
+  options.hand = "gripper3";
+  const grasp::RobotModel ur5e = grasp::load_robot(testing::data_path("urdf/ur5e_kinematics.urdf"), options);
+  EXPECT_EQ(ur5e.arm.links[ur5e.flange].name, "tool0");
+  expect_same_chain(grasp::load_robot("ur5e", options), ur5e, 1);
+  const grasp::RobotModel panda = grasp::load_robot(testing::data_path("urdf/panda_kinematics.urdf"), options);
+  EXPECT_EQ(panda.arm.links[panda.flange].name, "panda_hand_tcp");  // ties with the fingers, fewer moving joints
+  EXPECT_EQ(panda.variables.size(), 7u);
+  expect_same_chain(grasp::load_robot("panda", options), panda, 2);
+}
+
+TEST(Urdf, AUrdfArmReachesRandomPosesWithinItsLimits) {
+  grasp::RobotOptions options;
+  options.hand = kGripper;
+  const grasp::RobotModel robot = grasp::load_robot(testing::data_path("urdf/ur5e_kinematics.urdf"), options);
+  EXPECT_EQ(robot.hand.name, "jaw_gripper");
+  const grasp::InverseKinematics ik(robot);
+  std::mt19937_64 random(3);
+  int solved = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    std::vector<double> q;
+    for (int k : robot.variables)
+      q.push_back(std::uniform_real_distribution<double>(-2.5, 2.5)(random) * (robot.arm.joints[k].upper > 3 ? 1 : 0.5));
+    const Pose target = robot.flange_pose(q);
+    const auto solution = ik.solve(robot.base, target);
+    if (!solution) continue;
+    ++solved;
+    const Pose reached = robot.flange_pose(*solution);
+    EXPECT_LT((reached.translation() - target.translation()).norm(), 1e-9);
+    for (std::size_t v = 0; v < solution->size(); ++v) {
+      EXPECT_GE((*solution)[v], robot.arm.joints[robot.variables[v]].lower);
+      EXPECT_LE((*solution)[v], robot.arm.joints[robot.variables[v]].upper);
+    }
+  }
+  EXPECT_GE(solved, 8);
+}
+
+}  // namespace
+}  // namespace graspkit
