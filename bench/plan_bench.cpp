@@ -11,6 +11,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
 namespace {
 
 using namespace graspkit;
@@ -44,7 +48,12 @@ const Scene& scene() {
 
 // The argument is the thread count (1: one core, as the throughput target is stated; 0: one per core); rates are
 // per second of wall time.
-void BM_PlanCandidates(benchmark::State& state, const char* hand_name) {
+void BM_PlanCandidates(benchmark::State& state, const std::string& hand_name) {
+  const std::string file = hand_name.substr(0, hand_name.find('#'));
+  if (file.find('/') != std::string::npos && !std::filesystem::exists(file)) {
+    state.SkipWithError(("no " + file + " (set GRASPKIT_PANDA_URDF)").c_str());
+    return;
+  }
   const grasp::HandModel hand = grasp::load_hand(hand_name);
   grasp::PlannerOptions options;
   options.count = 5;
@@ -62,6 +71,15 @@ void BM_PlanCandidates(benchmark::State& state, const char* hand_name) {
 BENCHMARK_CAPTURE(BM_PlanCandidates, gripper3, "gripper3")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_PlanCandidates, barrett, "barrett")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 BENCHMARK_CAPTURE(BM_PlanCandidates, human, "human")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+
+// Parallel jaws from URDF (pads, soft contacts, the jaws centring themselves): the Franka hand out of the whole
+// Panda ($GRASPKIT_PANDA_URDF, else the workplace's data beside the source tree), and the tests' fixture gripper.
+std::string franka_hand() {
+  const char* given = std::getenv("GRASPKIT_PANDA_URDF");
+  return given ? given : std::string(GRASPKIT_SHARED_DATA_DIR) + "/urdf/franka_panda/panda.urdf#panda_hand";
+}
+BENCHMARK_CAPTURE(BM_PlanCandidates, franka_urdf, franka_hand())->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK_CAPTURE(BM_PlanCandidates, jaw_fixture_urdf, testing::data_path("urdf/jaw_gripper.urdf"))->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 
 // The paper's objects (Table I) planned with the Barrett hand and the planner's defaults, as `graspkit plan` does:
 // the 80-facet bottle (paper: 42.86 s on a 500 MHz SunBlade; target 10 ms) and a glass of 2688 facets (paper's

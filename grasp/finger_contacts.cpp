@@ -396,16 +396,23 @@ ClosingResult close_finger(const HandModel& hand, const Posture& posture, int fi
   const int first = branch_of(finger, link);
   for (std::size_t b = 0; finger.branches.size() > 1 && b < finger.branches.size(); ++b) {
     if (int(b) == first) continue;
-    double best = std::numeric_limits<double>::infinity();
+    double best = kJawTouch;
     Vec3 centre = Vec3::Zero();
     int touching = -1;
-    for (int l : finger.branches[b])
-      for (const Sphere& sphere : hand.links[l].spheres) {
-        const Vec3 c = poses[l] * sphere.center;
-        const double gap = world.object->closest(c).distance - sphere.radius;
-        if (gap < best) best = gap, centre = c, touching = l;
+    for (int l : finger.branches[b]) {
+      if (hand.links[l].tree.empty()) continue;
+      std::vector<int> stack{0};  // down the link's sphere tree, past nodes farther than the touch tolerance
+      while (!stack.empty()) {
+        const SphereNode& node = hand.links[l].tree[stack.back()];
+        stack.pop_back();
+        const Vec3 c = poses[l] * node.sphere.center;
+        const double gap = world.object->closest(c).distance - node.sphere.radius;
+        if (gap > best) continue;
+        if (!node.leaf()) stack.insert(stack.end(), {node.children[0], node.children[1]});
+        else best = gap, centre = c, touching = l;
       }
-    if (touching < 0 || best > kJawTouch) continue;
+    }
+    if (touching < 0) continue;
     result.contacts.push_back(contact_of(world, centre, finger_index, touching));
     if (hand.pads) add_pad_contacts(hand, poses[touching], touching, finger_index, world, result.contacts);
   }

@@ -208,6 +208,7 @@ class GeometryReader {
     const std::string key = path.lexically_normal().string();
     auto it = cache_.find(key);
     if (it == cache_.end()) {
+      if (!fs::is_regular_file(path)) throw Error(what + ": " + key + " is not a file");
       try {
         it = cache_.emplace(key, io::read_mesh(key).mesh).first;
       } catch (const Error& e) {

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of tests/fuzz with clang (build-fuzz/, instrumented, under ASan and UBSan) and
-# runs each for SECONDS (default 60) on a corpus seeded from tests/data, the shipped hands and robots, and
+# runs each for SECONDS (default 60) on a corpus seeded from tests/data (its URDFs too), the shipped hands and robots, and
 # assimp's test models (../shared/data/assimp-test-models or $GRASPKIT_FUZZ_SEEDS, when there). Exits non-zero
 # when a target crashes, trips a sanitizer or hangs; the input that did it is left in build-fuzz/crashes/.
 # Needs clang and libFuzzer (Debian: clang, libclang-rt-14-dev) besides the packages of scripts/setup.sh.
@@ -34,6 +34,7 @@ done
 seed fuzz_file "$models"/**/*
 seed fuzz_hand grasp/hands/*.json
 seed fuzz_robot grasp/robots/*.json
+seed fuzz_urdf tests/data/urdf/*.urdf
 mkdir -p "$out/corpus/fuzz_contacts" "$out/corpus/fuzz_split"
 echo '{"contacts": [{"position": [1, 0, 0], "normal": [1, 0, 0]}, {"position": [-0.5, 0.866, 0], "normal": [-0.5, 0.866, 0]}, {"position": [-0.5, -0.866, 0], "normal": [-0.5, -0.866, 0]}], "mu": 0.5, "cone_edges": 8}' \
   >"$out/corpus/fuzz_contacts/three.json"
@@ -42,7 +43,7 @@ shopt -u nocaseglob
 
 mkdir -p "$out/crashes"
 status=0
-for target in fuzz_obj fuzz_off fuzz_ply fuzz_stl fuzz_file fuzz_hand fuzz_robot fuzz_contacts fuzz_split; do
+for target in fuzz_obj fuzz_off fuzz_ply fuzz_stl fuzz_file fuzz_hand fuzz_robot fuzz_urdf fuzz_contacts fuzz_split; do
   log="$out/$target.log"
   if ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     "$out/tests/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \

@@ -43,7 +43,7 @@ CliRun run_cli(const std::string& args) {
 
 TEST(Cli, VersionAndHelp) {
   EXPECT_EQ(run_cli("--version").status, 0);
-  for (const char* command : {"", "inspect ", "repair ", "split ", "decompose ", "quality ", "plan ", "handover "}) {
+  for (const char* command : {"", "inspect ", "repair ", "split ", "decompose ", "quality ", "plan ", "handover ", "hand "}) {
     const CliRun r = run_cli(std::string(command) + "--help");
     EXPECT_EQ(r.status, 0) << command;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << command;
@@ -219,6 +219,49 @@ TEST(Cli, PlanReportsRankedForceClosureGraspsAndWritesTheScene) {
   const CliRun bad = run_cli("plan " + data_path("ycb_006_mustard_bottle.obj") + " --hand no_such_hand");
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("no_such_hand"), std::string::npos);
+}
+
+TEST(Cli, HandDescribesAUrdfHandAndPlanReportsItsSoftPadContacts) {
+  const std::string urdf = data_path("urdf/jaw_gripper.urdf");
+  const CliRun r = run_cli("hand " + urdf + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto h = nlohmann::json::parse(r.out);
+  EXPECT_EQ(h["palm"], "palm");
+  EXPECT_TRUE(h["sidecar"].is_null());
+  ASSERT_EQ(h["fingers"].size(), 1u);
+  EXPECT_EQ(h["fingers"][0]["joint"], "left_slide");
+  EXPECT_EQ(h["fingers"][0]["closing"], -1);
+  bool mimic = false;
+  for (const auto& j : h["joints"])
+    if (j["name"] == "right_slide") mimic = j["mimic"]["joint"] == "left_slide" && j["mimic"]["multiplier"] == 1.0;
+  EXPECT_TRUE(mimic);
+
+  const std::string dir = temp_dir("cli-urdf");
+  io::write_mesh(dir + "/box.off", testing::translated(testing::box(0.04, 0.05, 0.12), Vec3(-0.02, -0.025, 0)));
+  const CliRun plan = run_cli("plan " + dir + "/box.off --hand " + urdf + " --count 2 --threads 1 --scene " + dir +
+                              "/scene.obj --json");
+  ASSERT_EQ(plan.status, 0) << plan.err;
+  const auto j = nlohmann::json::parse(plan.out);
+  ASSERT_FALSE(j["grasps"].empty());
+  for (const auto& g : j["grasps"]) {
+    EXPECT_FALSE(g["joints"].contains("tcp_joint"));  // fixed joints are not configuration
+    EXPECT_EQ(g["joints"]["left_slide"], g["joints"]["right_slide"]);
+    for (const auto& c : g["contacts"]) {
+      EXPECT_EQ(c["model"], "soft");
+      EXPECT_EQ(c["torsion"], 0.005);
+    }
+  }
+  std::ifstream scene(dir + "/scene.obj");
+  const std::string text((std::istreambuf_iterator<char>(scene)), {});
+  EXPECT_NE(text.find("o grasp0_right_jaw"), std::string::npos);
+  const CliRun hard = run_cli("plan " + dir + "/box.off --hand " + urdf + " --count 1 --contact hard --json");
+  ASSERT_EQ(hard.status, 0) << hard.err;
+  for (const auto& g : nlohmann::json::parse(hard.out)["grasps"])
+    for (const auto& c : g["contacts"]) EXPECT_EQ(c["model"], "hard");
+  std::ofstream(dir + "/broken.urdf") << "<robot name='x'><link name='a'/><joint name='j' type='fixed'><parent link='a'/></joint></robot>";
+  const CliRun bad = run_cli("hand " + dir + "/broken.urdf");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("broken.urdf"), std::string::npos) << bad.err;
 }
 
 // An object in millimetres on a table in metres (--units is the object's, --env-units the table's, metres by

@@ -18,12 +18,14 @@ set(fuzzed_sources
   grasp/detail/description_json.cpp
   grasp/hand_model.cpp
   grasp/robot_model.cpp
+  grasp/urdf_import.cpp
 )
 list(TRANSFORM fuzzed_sources PREPEND ${PROJECT_SOURCE_DIR}/)
 add_library(graspkit_fuzzed STATIC ${fuzzed_sources})
 target_include_directories(graspkit_fuzzed PUBLIC ${GRASPKIT_BUILD_INCLUDE})
 target_link_libraries(graspkit_fuzzed
-  PUBLIC Eigen3::Eigen CGAL::CGAL assimp::assimp NLopt::nlopt nlohmann_json::nlohmann_json Threads::Threads)
+  PUBLIC Eigen3::Eigen CGAL::CGAL assimp::assimp NLopt::nlopt nlohmann_json::nlohmann_json Threads::Threads
+         urdfdom::urdfdom_model)
 get_target_property(definitions graspkit COMPILE_DEFINITIONS)
 target_compile_definitions(graspkit_fuzzed PRIVATE ${definitions})
 
@@ -43,6 +45,7 @@ endforeach()
 graspkit_fuzz_target(fuzz_file fuzz_file.cpp)
 graspkit_fuzz_target(fuzz_hand fuzz_description.cpp GRASPKIT_FUZZ_ROBOT=0)
 graspkit_fuzz_target(fuzz_robot fuzz_description.cpp GRASPKIT_FUZZ_ROBOT=1)
+graspkit_fuzz_target(fuzz_urdf fuzz_description.cpp GRASPKIT_FUZZ_ROBOT=2)
 graspkit_fuzz_target(fuzz_contacts fuzz_contacts.cpp)
 graspkit_fuzz_target(fuzz_split fuzz_split.cpp)
 add_custom_target(fuzz_targets DEPENDS ${GRASPKIT_FUZZ_TARGETS})

@@ -1,5 +1,5 @@
-// libFuzzer target: a hand (GRASPKIT_FUZZ_ROBOT 0) or robot (1) description file of arbitrary bytes. Every
-// malformed file must be a graspkit::Error naming it.
+// libFuzzer target: a hand (GRASPKIT_FUZZ_ROBOT 0), robot (1) or URDF hand (2) description file of arbitrary
+// bytes. Every malformed file must be a graspkit::Error naming it.
 #include "fuzz_files.h"
 
 #include <graspkit/common/error.h>
@@ -10,9 +10,10 @@
 #include <cstdint>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string path = graspkit::fuzz::write_input(GRASPKIT_FUZZ_ROBOT ? "robot.json" : "hand.json", data, size);
+  const char* name = GRASPKIT_FUZZ_ROBOT == 2 ? "hand.urdf" : GRASPKIT_FUZZ_ROBOT ? "robot.json" : "hand.json";
+  const std::string path = graspkit::fuzz::write_input(name, data, size);
   try {
-    if (GRASPKIT_FUZZ_ROBOT)
+    if (GRASPKIT_FUZZ_ROBOT == 1)
       graspkit::grasp::load_robot(path);
     else
       graspkit::grasp::load_hand(path);
