@@ -13,5 +13,12 @@ void add_quality_command(CLI::App& app);
 void add_plan_command(CLI::App& app);
 void add_handover_command(CLI::App& app);
 void add_hand_command(CLI::App& app);
+void add_batch_command(CLI::App& app);
+void add_export_command(CLI::App& app);
+
+/// Thrown by a command that ran to its end but must exit with this status (a batch with bad meshes: 1).
+struct ExitCode {
+  int value;
+};
 
 }  // namespace graspkit::cli

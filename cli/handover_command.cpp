@@ -1,6 +1,7 @@
 #include "commands.h"
 #include "grasp_report.h"
 #include "mesh_report.h"
+#include "jobs.h"
 #include "planning_options.h"
 
 #include <graspkit/common/error.h>
@@ -31,24 +32,97 @@ json component_json(const grasp::HandoverComponent& c) {
 
 }  // namespace
 
+json run_handover(const HandoverJob& job, std::string* text_out) {
+  const std::vector<std::string> specs = split(job.robots, ',');
+  if (specs.size() != 2) throw Error("--robots takes two robots: A[:HAND],B[:HAND]");
+  std::vector<grasp::RobotModel> robots;
+  for (const std::string& spec : specs) robots.push_back(load_robot_spec(spec, job.height, job.descriptions));
+  ParallelFor threads(job.search.threads);  // started with the I/O, outside the planning's time
+  json repaired, ignored;
+  geometry::TriangleMesh object = cleaned_solid(job.mesh ? *job.mesh : job.input.load().mesh, repaired);
+  std::vector<geometry::TriangleMesh> env = job.environment.load();
+  for (const geometry::TriangleMesh& m : job.environment_meshes) env.push_back(cleaned_solid(m, ignored));
+  std::vector<grasp::Pose> bases;
+  if (!job.bases.empty()) {
+    for (const std::string& b : split(job.bases, ';')) bases.push_back(parse_base(b));
+    if (bases.size() != 2) throw Error("--bases takes two poses: x,y,z,yaw;x,y,z,yaw");
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  grasp::HandoverOptions handover;
+  // The whole solid's centre and torque scale; a hand-over's patience unless one is given.
+  handover.planner = job.search.planner(object, threads, grasp::handover_planner_defaults());
+  handover.strategy = job.strategy == "complete" ? grasp::HandoverStrategy::complete : grasp::HandoverStrategy::stepwise;
+  handover.max_tries = job.max_tries;
+  handover.depth = job.depth;
+  handover.clearance = job.clearance;
+  const geometry::SurfaceQueries surface(std::move(object));
+  const Environment environment(env);
+  for (int r = 0; r < 2; ++r) robots[r].base = bases.empty() ? grasp::facing_base(robots[r], surface.bounds(), 2 * r - 1) : bases[r];
+  grasp::HandoverResult result;
+  try {
+    result = grasp::plan_handover(robots[0], robots[1], surface, environment.obstacles, handover);
+  } catch (const Error& e) {
+    throw Error(job.input.path + ": " + e.what());
+  }
+  const double time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+  json grasps = json::array();
+  json components = json::array();
+  for (const grasp::HandoverComponent& c : result.components) components.push_back(component_json(c));
+  if (result.found)
+    for (int r = 0; r < 2; ++r) {
+      json g = grasp_json(robots[r].hand, result.grasps[r], false, &robots[r]);
+      g["component"] = result.component[r];
+      grasps.push_back(g);
+    }
+  json out = {{"status", result.found ? "ok" : "no_pair"},
+              {"strategy", grasp::to_string(handover.strategy)},
+              {"robots", {robots[0].name, robots[1].name}},
+              {"grasps", grasps},
+              {"components", components},
+              {"pair", result.found ? json{{"clearance", result.clearance},
+                                           {"epsilon_both", result.both.epsilon},
+                                           {"force_closure_both", result.both.force_closure}}
+                                    : json(nullptr)},
+              {"tries", result.tries},
+              {"candidates", result.statistics.candidates},
+              {"rejected", rejected_json(result.statistics)},
+              {"time_cut_ms", result.time_cut_ms},
+              {"time_grasp_ms", result.time_grasp_ms},
+              {"time_ms", time_ms},
+              {"repaired", repaired}};
+
+  if (!job.scene.empty()) {
+    std::vector<io::SceneGroup> groups = object_and_environment(surface.mesh(), env);
+    const std::array<float, 3> colors[2] = {{0.3f, 0.4f, 0.8f}, {0.3f, 0.7f, 0.4f}};
+    if (result.found)
+      for (int r = 0; r < 2; ++r)
+        append_grasp_groups(robots[r].hand, result.grasps[r], &robots[r], "robot" + std::to_string(r) + "_", colors[r], groups);
+    io::write_scene(job.scene, groups);
+    out["scene"] = job.scene;
+  }
+
+  std::ostringstream text;
+  if (result.found) {
+    text << "hand-over: " << robots[0].name << " on component " << result.components[result.component[0]].path << " (epsilon "
+         << result.grasps[0].quality.epsilon << "), " << robots[1].name << " on "
+         << result.components[result.component[1]].path << " (epsilon " << result.grasps[1].quality.epsilon
+         << "); both " << result.both.epsilon << ", robots " << 1000 * result.clearance << " mm apart\n";
+  } else {
+    text << "no pair of grasps found in " << result.tries << " tries\n";
+  }
+  text << result.tries << " tries, " << result.statistics.candidates << " candidates, cut " << result.time_cut_ms
+       << " ms, grasps " << result.time_grasp_ms << " ms, total " << time_ms << " ms\n";
+  if (text_out) *text_out = text.str();
+  return out;
+}
+
 void add_handover_command(CLI::App& app) {
-  struct Options {
-    MeshInput input;
-    std::string robots;
-    std::string bases;
-    double height = 0;
-    EnvironmentInput environment;
-    DescriptionInput descriptions;
-    SearchInput search;
-    std::string strategy = "stepwise";
-    int max_tries = 24;
-    int depth = 2;
-    double clearance = 0.01;
-    std::string scene;
+  struct Options : HandoverJob {
     bool json = false;
   };
   auto options = std::make_shared<Options>();
-  options->search.count = 3;
   CLI::App* command = app.add_subcommand(
       "handover", "plan two grasps on two components of an object, one per robot, held at once (paper Algorithm 3)");
   add_mesh_input(*command, options->input, "object mesh (closed; repaired first when it is not)");
@@ -79,88 +153,9 @@ void add_handover_command(CLI::App& app) {
                       "write the object, environment and both robots (groups robot<r>_<link>; .obj, .glb, .ply)");
   command->add_flag("--json", options->json, "print the result as JSON");
   command->callback([options] {
-    const std::vector<std::string> specs = split(options->robots, ',');
-    if (specs.size() != 2) throw Error("--robots takes two robots: A[:HAND],B[:HAND]");
-    std::vector<grasp::RobotModel> robots;
-    for (const std::string& spec : specs) robots.push_back(load_robot_spec(spec, options->height, options->descriptions));
-    ParallelFor threads(options->search.threads);  // started with the I/O, outside the planning's time
-    const io::LoadedMesh loaded = options->input.load();
-    json repaired;
-    geometry::TriangleMesh object = cleaned_solid(loaded.mesh, repaired);
-    const std::vector<geometry::TriangleMesh> env = options->environment.load();
-    std::vector<grasp::Pose> bases;
-    if (!options->bases.empty()) {
-      for (const std::string& b : split(options->bases, ';')) bases.push_back(parse_base(b));
-      if (bases.size() != 2) throw Error("--bases takes two poses: x,y,z,yaw;x,y,z,yaw");
-    }
-
-    const auto start = std::chrono::steady_clock::now();
-    grasp::HandoverOptions handover;
-    // The whole solid's centre and torque scale; a hand-over's patience unless one is given.
-    handover.planner = options->search.planner(object, threads, grasp::handover_planner_defaults());
-    handover.strategy = options->strategy == "complete" ? grasp::HandoverStrategy::complete : grasp::HandoverStrategy::stepwise;
-    handover.max_tries = options->max_tries;
-    handover.depth = options->depth;
-    handover.clearance = options->clearance;
-    const geometry::SurfaceQueries surface(std::move(object));
-    const Environment environment(env);
-    for (int r = 0; r < 2; ++r) robots[r].base = bases.empty() ? grasp::facing_base(robots[r], surface.bounds(), 2 * r - 1) : bases[r];
-    grasp::HandoverResult result;
-    try {
-      result = grasp::plan_handover(robots[0], robots[1], surface, environment.obstacles, handover);
-    } catch (const Error& e) {
-      throw Error(options->input.path + ": " + e.what());
-    }
-    const double time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-
-    json grasps = json::array();
-    json components = json::array();
-    for (const grasp::HandoverComponent& c : result.components) components.push_back(component_json(c));
-    if (result.found)
-      for (int r = 0; r < 2; ++r) {
-        json g = grasp_json(robots[r].hand, result.grasps[r], false, &robots[r]);
-        g["component"] = result.component[r];
-        grasps.push_back(g);
-      }
-    json out = {{"status", result.found ? "ok" : "no_pair"},
-                {"strategy", grasp::to_string(handover.strategy)},
-                {"robots", {robots[0].name, robots[1].name}},
-                {"grasps", grasps},
-                {"components", components},
-                {"pair", result.found ? json{{"clearance", result.clearance},
-                                             {"epsilon_both", result.both.epsilon},
-                                             {"force_closure_both", result.both.force_closure}}
-                                      : json(nullptr)},
-                {"tries", result.tries},
-                {"candidates", result.statistics.candidates},
-                {"rejected", rejected_json(result.statistics)},
-                {"time_cut_ms", result.time_cut_ms},
-                {"time_grasp_ms", result.time_grasp_ms},
-                {"time_ms", time_ms},
-                {"repaired", repaired}};
-
-    if (!options->scene.empty()) {
-      std::vector<io::SceneGroup> groups = object_and_environment(surface.mesh(), env);
-      const std::array<float, 3> colors[2] = {{0.3f, 0.4f, 0.8f}, {0.3f, 0.7f, 0.4f}};
-      if (result.found)
-        for (int r = 0; r < 2; ++r)
-          append_grasp_groups(robots[r].hand, result.grasps[r], &robots[r], "robot" + std::to_string(r) + "_", colors[r], groups);
-      io::write_scene(options->scene, groups);
-      out["scene"] = options->scene;
-    }
-
-    std::ostringstream text;
-    if (result.found) {
-      text << "hand-over: " << robots[0].name << " on component " << result.components[result.component[0]].path << " (epsilon "
-           << result.grasps[0].quality.epsilon << "), " << robots[1].name << " on "
-           << result.components[result.component[1]].path << " (epsilon " << result.grasps[1].quality.epsilon
-           << "); both " << result.both.epsilon << ", robots " << 1000 * result.clearance << " mm apart\n";
-    } else {
-      text << "no pair of grasps found in " << result.tries << " tries\n";
-    }
-    text << result.tries << " tries, " << result.statistics.candidates << " candidates, cut " << result.time_cut_ms
-         << " ms, grasps " << result.time_grasp_ms << " ms, total " << time_ms << " ms\n";
-    print_result(out, options->json, text.str());
+    std::string text;
+    const json out = run_handover(*options, &text);
+    print_result(out, options->json, text);
   });
 }
 

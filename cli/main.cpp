@@ -18,10 +18,15 @@ int main(int argc, char** argv) {
   graspkit::cli::add_plan_command(app);
   graspkit::cli::add_handover_command(app);
   graspkit::cli::add_hand_command(app);
+  graspkit::cli::add_batch_command(app);
+  graspkit::cli::add_export_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    const int code = app.exit(e);  // help and version: 0; a usage error: 2, like any bad input
+    return code == 0 ? 0 : 2;
+  } catch (const graspkit::cli::ExitCode& e) {
+    return e.value;
   } catch (const graspkit::Error& e) {
     // Bad input: the message names the file and the problem.
     std::fprintf(stderr, "graspkit: error: %s\n", e.what());

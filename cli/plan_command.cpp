@@ -1,6 +1,7 @@
 #include "commands.h"
 #include "grasp_report.h"
 #include "mesh_report.h"
+#include "jobs.h"
 #include "planning_options.h"
 
 #include <graspkit/common/error.h>
@@ -17,19 +18,71 @@
 
 namespace graspkit::cli {
 
+json run_plan(const PlanJob& job, std::string* text_out) {
+  json ignored;
+  std::optional<grasp::RobotModel> robot;
+  if (!job.robot.empty()) robot = load_robot_spec(job.robot, job.height, job.descriptions);
+  const grasp::HandModel hand = robot ? robot->hand : grasp::load_hand(job.hand.empty() ? "barrett" : job.hand,
+                                                                      job.descriptions.hand(job.hand_scale));
+  ParallelFor threads(job.search.threads);  // started with the I/O, outside the planning's time
+  json repaired;
+  geometry::TriangleMesh object = cleaned_solid(job.mesh ? *job.mesh : job.input.load().mesh, repaired);  // moved below
+  std::vector<geometry::TriangleMesh> env = job.environment.load();
+  for (const geometry::TriangleMesh& m : job.environment_meshes) env.push_back(cleaned_solid(m, ignored));
+
+  const auto start = std::chrono::steady_clock::now();
+  grasp::PlannerOptions planner = job.search.planner(object, threads);  // the solid's centre and torque scale
+  planner.volumes = job.volumes;
+  const geometry::SurfaceQueries surface(std::move(object));
+  const Environment environment(env);
+  grasp::GraspTarget target;
+  try {
+    target = grasp::GraspTarget::of(surface);
+  } catch (const Error& e) {
+    throw Error(job.input.path + ": " + e.what());
+  }
+  std::optional<grasp::RobotReach> reach;
+  if (robot) {
+    robot->base = job.base.empty() ? grasp::facing_base(*robot, surface.bounds(), -1) : parse_base(job.base);
+    reach.emplace(*robot);
+    planner.reachability = &*reach;
+  }
+  const grasp::PlanResult result = grasp::plan_grasps(hand, target, environment.obstacles, planner);
+  const double time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+  json grasps = json::array();
+  for (const auto& g : result.grasps) grasps.push_back(grasp_json(hand, g, job.volumes, robot ? &*robot : nullptr));
+  const grasp::PlanStatistics& s = result.statistics;
+  json out = {{"hand", hand.name},
+              {"grasps", grasps},
+              {"candidates", s.candidates},
+              {"rejected", rejected_json(s)},
+              {"force_closure_candidates", s.force_closure},
+              {"time_ms", time_ms},
+              {"repaired", repaired}};
+  if (robot) out["robot"] = robot->name;
+
+  if (!job.scene.empty()) {
+    std::vector<io::SceneGroup> groups = object_and_environment(surface.mesh(), env);
+    for (std::size_t i = 0; i < result.grasps.size(); ++i)
+      append_grasp_groups(hand, result.grasps[i], robot ? &*robot : nullptr, "grasp" + std::to_string(i) + "_",
+                          {0.3f, 0.4f, 0.8f}, groups);
+    io::write_scene(job.scene, groups);
+    out["scene"] = job.scene;
+  }
+
+  std::ostringstream text;
+  text << hand.name << (robot ? " on " + robot->name : "") << ": " << result.grasps.size()
+       << " force-closure grasps from " << s.candidates << " candidates in " << time_ms << " ms\n";
+  for (std::size_t i = 0; i < result.grasps.size(); ++i)
+    text << "  " << i << ": epsilon " << result.grasps[i].quality.epsilon << ", " << result.grasps[i].contacts.size()
+         << " contacts, " << result.grasps[i].posture << "\n";
+  if (text_out) *text_out = text.str();
+  return out;
+}
+
 void add_plan_command(CLI::App& app) {
-  struct Options {
-    MeshInput input;
-    std::string hand;
-    double hand_scale = 1.0;
-    std::string robot;
-    std::string base;
-    double height = 0;
-    EnvironmentInput environment;
-    DescriptionInput descriptions;
-    SearchInput search;
-    bool volumes = false;
-    std::string scene;
+  struct Options : PlanJob {
     bool json = false;
   };
   auto options = std::make_shared<Options>();
@@ -54,64 +107,9 @@ void add_plan_command(CLI::App& app) {
   command->add_option("--scene", options->scene, "write the object, environment and posed hands (.obj, .glb, .ply)");
   command->add_flag("--json", options->json, "print the result as JSON");
   command->callback([options] {
-    std::optional<grasp::RobotModel> robot;
-    if (!options->robot.empty()) robot = load_robot_spec(options->robot, options->height, options->descriptions);
-    const grasp::HandModel hand = robot ? robot->hand : grasp::load_hand(options->hand.empty() ? "barrett" : options->hand,
-                                                                        options->descriptions.hand(options->hand_scale));
-    ParallelFor threads(options->search.threads);  // started with the I/O, outside the planning's time
-    const io::LoadedMesh loaded = options->input.load();
-    json repaired;
-    geometry::TriangleMesh object = cleaned_solid(loaded.mesh, repaired);  // moved into the queries below
-    const std::vector<geometry::TriangleMesh> env = options->environment.load();
-
-    const auto start = std::chrono::steady_clock::now();
-    grasp::PlannerOptions planner = options->search.planner(object, threads);  // the solid's centre and torque scale
-    planner.volumes = options->volumes;
-    const geometry::SurfaceQueries surface(std::move(object));
-    const Environment environment(env);
-    grasp::GraspTarget target;
-    try {
-      target = grasp::GraspTarget::of(surface);
-    } catch (const Error& e) {
-      throw Error(options->input.path + ": " + e.what());
-    }
-    std::optional<grasp::RobotReach> reach;
-    if (robot) {
-      robot->base = options->base.empty() ? grasp::facing_base(*robot, surface.bounds(), -1) : parse_base(options->base);
-      reach.emplace(*robot);
-      planner.reachability = &*reach;
-    }
-    const grasp::PlanResult result = grasp::plan_grasps(hand, target, environment.obstacles, planner);
-    const double time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-
-    json grasps = json::array();
-    for (const auto& g : result.grasps) grasps.push_back(grasp_json(hand, g, options->volumes, robot ? &*robot : nullptr));
-    const grasp::PlanStatistics& s = result.statistics;
-    json out = {{"hand", hand.name},
-                {"grasps", grasps},
-                {"candidates", s.candidates},
-                {"rejected", rejected_json(s)},
-                {"force_closure_candidates", s.force_closure},
-                {"time_ms", time_ms},
-                {"repaired", repaired}};
-    if (robot) out["robot"] = robot->name;
-
-    if (!options->scene.empty()) {
-      std::vector<io::SceneGroup> groups = object_and_environment(surface.mesh(), env);
-      for (std::size_t i = 0; i < result.grasps.size(); ++i)
-        append_grasp_groups(hand, result.grasps[i], robot ? &*robot : nullptr, "grasp" + std::to_string(i) + "_",
-                            {0.3f, 0.4f, 0.8f}, groups);
-      io::write_scene(options->scene, groups);
-      out["scene"] = options->scene;
-    }
-
-    std::ostringstream text;
-    text << hand.name << (robot ? " on " + robot->name : "") << ": " << result.grasps.size()
-         << " force-closure grasps from " << s.candidates << " candidates in " << time_ms << " ms\n";
-    for (std::size_t i = 0; i < result.grasps.size(); ++i)
-      text << "  " << i << ": epsilon " << result.grasps[i].quality.epsilon << ", " << result.grasps[i].contacts.size()
-           << " contacts, " << result.grasps[i].posture << "\n";
-    print_result(out, options->json, text.str());
+    std::string text;
+    const json out = run_plan(*options, &text);
+    print_result(out, options->json, text);
   });
 }
 

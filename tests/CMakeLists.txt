@@ -47,3 +47,10 @@ if(NOT GRASPKIT_SANITIZE)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
   set_tests_properties(package_consumer PROPERTIES TIMEOUT 300)
 endif()
+
+# The Python package with pytest (Debian's python3-pytest; Dask and h5py parts skip where those are missing).
+if(TARGET _graspkit)
+  add_test(NAME python COMMAND ${GRASPKIT_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python PROPERTIES TIMEOUT 600 ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GRASPKIT_CLI=$<TARGET_FILE:graspkit_cli>;GRASPKIT_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data;GRASPKIT_PYTHON=${GRASPKIT_PYTHON}")
+endif()
