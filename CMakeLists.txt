@@ -134,6 +134,7 @@ set(GRASPKIT_SOURCES
   grasp/grasp_planner.cpp
   grasp/interactive_planner.cpp
   io/scene_writer.cpp
+  io/html_scene.cpp
   io/mesh_reader.cpp
   io/native_readers.cpp
   io/assimp_reader.cpp
@@ -154,7 +155,9 @@ target_compile_definitions(graspkit PRIVATE
   GRASPKIT_HANDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/grasp/hands"
   GRASPKIT_HANDS_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/graspkit/hands"
   GRASPKIT_ROBOTS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/grasp/robots"
-  GRASPKIT_ROBOTS_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/graspkit/robots")
+  GRASPKIT_ROBOTS_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/graspkit/robots"
+  GRASPKIT_VIEWER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/io/viewer"
+  GRASPKIT_VIEWER_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/graspkit/viewer")
 target_compile_options(graspkit PRIVATE ${GRASPKIT_WARNINGS} -Wno-unused-parameter)
 set_target_properties(graspkit PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -193,6 +196,7 @@ foreach(header ${GRASPKIT_PUBLIC_HEADERS})
 endforeach()
 install(DIRECTORY grasp/hands/ DESTINATION ${CMAKE_INSTALL_DATADIR}/graspkit/hands)
 install(DIRECTORY grasp/robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/graspkit/robots)
+install(FILES io/viewer/graspkit_viewer.js io/viewer/LICENSE-three.txt DESTINATION ${CMAKE_INSTALL_DATADIR}/graspkit/viewer)
 install(EXPORT graspkitTargets NAMESPACE graspkit:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspkit)
 configure_package_config_file(cmake/graspkitConfig.cmake.in ${PROJECT_BINARY_DIR}/graspkitConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspkit)

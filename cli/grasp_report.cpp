@@ -64,6 +64,12 @@ void append_grasp_groups(const grasp::HandModel& hand, const grasp::PlannedGrasp
                         {0.6f * color[0] + 0.2f, 0.6f * color[1] + 0.2f, 0.6f * color[2] + 0.2f}});
 }
 
+io::SceneGrasp scene_grasp(const std::string& label, const std::string& prefix, const grasp::PlannedGrasp& g) {
+  io::SceneGrasp out{label, prefix, g.quality.epsilon, {}};
+  for (const grasp::FingerContact& c : g.contacts) out.contacts.push_back({c.contact.position, c.contact.normal});
+  return out;
+}
+
 grasp::RobotModel load_robot_spec(const std::string& spec, double height, const DescriptionInput& descriptions) {
   grasp::RobotOptions options;
   options.height = height;

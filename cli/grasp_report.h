@@ -29,6 +29,9 @@ void append_grasp_groups(const grasp::HandModel& hand, const grasp::PlannedGrasp
                          const std::string& prefix, const std::array<float, 3>& color, std::vector<io::SceneGroup>& groups);
 
 /// "NAME|FILE[:HAND]": a robot and the hand on its flange (its default hand without one).
+/// A grasp as a page lists it: its label, the prefix of its scene groups, ε and contacts.
+io::SceneGrasp scene_grasp(const std::string& label, const std::string& prefix, const grasp::PlannedGrasp& g);
+
 grasp::RobotModel load_robot_spec(const std::string& spec, double height, const DescriptionInput& descriptions);
 
 /// "x,y,z,yaw" as a base pose.

@@ -10,6 +10,7 @@
 #include <graspkit/io/scene_writer.h>
 
 #include <chrono>
+#include <filesystem>
 #include <memory>
 #include <sstream>
 
@@ -99,7 +100,13 @@ json run_handover(const HandoverJob& job, std::string* text_out) {
     if (result.found)
       for (int r = 0; r < 2; ++r)
         append_grasp_groups(robots[r].hand, result.grasps[r], &robots[r], "robot" + std::to_string(r) + "_", colors[r], groups);
-    io::write_scene(job.scene, groups);
+    io::SceneNotes notes{"graspkit handover: " + (job.input.path.empty() ? std::string("object") : std::filesystem::path(job.input.path).filename().string()) + ", " +
+                             robots[0].name + " and " + robots[1].name, {}, handover.planner.wrench.mu};
+    if (result.found)
+      for (int r = 0; r < 2; ++r)
+        notes.grasps.push_back(scene_grasp("robot " + std::to_string(r) + " (" + robots[r].name + ")",
+                                           "robot" + std::to_string(r) + "_", result.grasps[r]));
+    io::write_scene(job.scene, groups, notes);
     out["scene"] = job.scene;
   }
 
@@ -150,7 +157,7 @@ void add_handover_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command->add_option("--scene", options->scene,
-                      "write the object, environment and both robots (groups robot<r>_<link>; .obj, .glb, .ply)");
+                      "write the object, environment and both robots (groups robot<r>_<link>; .obj, .glb, .ply, or .html: a page)");
   command->add_flag("--json", options->json, "print the result as JSON");
   command->callback([options] {
     std::string text;

@@ -12,6 +12,7 @@
 #include <graspkit/io/scene_writer.h>
 
 #include <chrono>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -67,7 +68,11 @@ json run_plan(const PlanJob& job, std::string* text_out) {
     for (std::size_t i = 0; i < result.grasps.size(); ++i)
       append_grasp_groups(hand, result.grasps[i], robot ? &*robot : nullptr, "grasp" + std::to_string(i) + "_",
                           {0.3f, 0.4f, 0.8f}, groups);
-    io::write_scene(job.scene, groups);
+    io::SceneNotes notes{"graspkit plan: " + (job.input.path.empty() ? std::string("object") : std::filesystem::path(job.input.path).filename().string()) + ", " +
+                             hand.name + (robot ? " on " + robot->name : ""), {}, planner.wrench.mu};
+    for (std::size_t i = 0; i < result.grasps.size(); ++i)
+      notes.grasps.push_back(scene_grasp("grasp " + std::to_string(i), "grasp" + std::to_string(i) + "_", result.grasps[i]));
+    io::write_scene(job.scene, groups, notes);
     out["scene"] = job.scene;
   }
 
@@ -104,7 +109,7 @@ void add_plan_command(CLI::App& app) {
   options->descriptions.add_to(*command);
   options->search.add_to(*command, "grasps to report, best first");
   command->add_flag("--volume", options->volumes, "also report each grasp's wrench-hull volume (the whole 6D hull)");
-  command->add_option("--scene", options->scene, "write the object, environment and posed hands (.obj, .glb, .ply)");
+  command->add_option("--scene", options->scene, "write the object, environment and posed hands (.obj, .glb, .ply, or .html: a page that opens in a browser)");
   command->add_flag("--json", options->json, "print the result as JSON");
   command->callback([options] {
     std::string text;

@@ -116,15 +116,16 @@ std::string glb_scene(const std::vector<SceneGroup>& groups) {
 
 }  // namespace
 
-void write_scene(const std::string& path, const std::vector<SceneGroup>& groups) {
+void write_scene(const std::string& path, const std::vector<SceneGroup>& groups, const SceneNotes& notes) {
   const std::string ext = detail::lower_extension(path);
+  if (ext == "html" || ext == "htm") return write_file(path, html_scene(groups, notes));
   if (ext == "obj") return write_file(path, obj_scene(groups));
   if (ext == "glb") return write_file(path, glb_scene(groups));
   if (ext == "ply") {
     std::vector<std::size_t> ends;
     return write_mesh(path, merged(groups, ends));
   }
-  throw Error(path + ": cannot write a scene as '" + ext + "' (use .obj, .glb or .ply)");
+  throw Error(path + ": cannot write a scene as '" + ext + "' (use .obj, .glb, .ply or .html)");
 }
 
 }  // namespace graspkit::io
