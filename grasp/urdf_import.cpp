@@ -680,6 +680,20 @@ double hand_size(const ImportedTree& t) {
   return box.isEmpty() ? 0.0 : box.sizes().norm();
 }
 
+// Runs `load` with every error about the URDF or its sidecar naming the file it is about (once).
+template <typename Load>
+auto naming_the_file(const std::string& file, const std::string& sidecar, Load&& load) {
+  try {
+    return load();
+  } catch (const json::exception& e) {
+    throw Error((sidecar.empty() ? file : sidecar) + ": not a valid URDF sidecar (" + e.what() + ")");
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    if (message.rfind(file, 0) == 0 || (!sidecar.empty() && message.rfind(sidecar, 0) == 0)) throw;
+    throw Error(file + ": " + message);
+  }
+}
+
 }  // namespace
 
 bool is_urdf(const std::string& spec) {
@@ -697,7 +711,7 @@ HandModel load_urdf_hand(const std::string& spec, const HandOptions& options) {
   std::string sidecar_file;
   const json sidecar = read_sidecar(s.file, options.config, sidecar_file);
   const std::string where = sidecar_file.empty() ? file : sidecar_file;
-  try {
+  return naming_the_file(file, sidecar_file, [&] {
     GeometryReader reader(s.file.parent_path(), options.package_paths, file);
     const std::string palm = sidecar.contains("palm") ? detail::text(sidecar["palm"], where + ": palm") : s.link;
     ImportedTree t = import_tree(*model, palm, reader, nullptr, file);
@@ -726,13 +740,7 @@ HandModel load_urdf_hand(const std::string& spec, const HandOptions& options) {
     hand.source = spec;
     hand.sidecar = sidecar_file;
     return hand;
-  } catch (const json::exception& e) {
-    throw Error(where + ": not a valid URDF sidecar (" + e.what() + ")");
-  } catch (const Error& e) {
-    const std::string message = e.what();
-    if (message.rfind(file, 0) == 0 || (!sidecar_file.empty() && message.rfind(sidecar_file, 0) == 0)) throw;
-    throw Error(file + ": " + message);
-  }
+  });
 }
 
 RobotModel load_urdf_robot(const std::string& spec, const RobotOptions& options) {
@@ -743,7 +751,7 @@ RobotModel load_urdf_robot(const std::string& spec, const RobotOptions& options)
   std::string sidecar_file;
   const json sidecar = read_sidecar(s.file, "", sidecar_file);
   const std::string where = sidecar_file.empty() ? file : sidecar_file;
-  try {
+  return naming_the_file(file, sidecar_file, [&] {
     const urdf::LinkConstSharedPtr root = s.link.empty() ? model->getRoot() : model->getLink(s.link);
     if (!root) throw Error(file + ": no link named " + s.link);
     // The flange: the sidecar's, or the last link of the longest chain (joints counted; fewer moving ones win).
@@ -791,13 +799,7 @@ RobotModel load_urdf_robot(const std::string& spec, const RobotOptions& options)
     description["rest_optional"] = true;
     detail::complete_robot(robot, description, options, 1.0, where);
     return robot;
-  } catch (const json::exception& e) {
-    throw Error(where + ": not a valid URDF sidecar (" + e.what() + ")");
-  } catch (const Error& e) {
-    const std::string message = e.what();
-    if (message.rfind(file, 0) == 0 || (!sidecar_file.empty() && message.rfind(sidecar_file, 0) == 0)) throw;
-    throw Error(file + ": " + message);
-  }
+  });
 }
 
 }  // namespace graspkit::grasp
