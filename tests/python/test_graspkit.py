@@ -49,6 +49,18 @@ def test_inspect_and_plan_equal_the_cli(bottle):
         assert g["joints"] == h["joints"]
 
 
+def test_handover_equals_the_cli(bottle):
+    mine = gk.handover(bottle, robots=("ur5e", "ur5e"), seed=1)
+    theirs = cli_json("handover", BOTTLE, "--robots", "ur5e,ur5e", "--seed", "1")
+    assert mine["status"] == theirs["status"] == "ok"
+    assert [g["quality"] for g in mine["grasps"]] == [g["quality"] for g in theirs["grasps"]]
+    for g, h in zip(mine["grasps"], theirs["grasps"]):
+        assert g["robot"]["flange_pose"].shape == (4, 4)
+        assert np.array_equal(g["robot"]["flange_pose"], np.array(h["robot"]["flange_pose"]))
+        assert g["robot"]["arm_joints"] == h["robot"]["arm_joints"]
+    assert mine["pair"]["epsilon_both"] == theirs["pair"]["epsilon_both"]
+
+
 def test_split_parts_are_closed_and_add_up(bottle):
     report = gk.inspect(bottle)
     below, above = gk.split(bottle, report["center_of_mass"], report["principal_axes"][0])
