@@ -54,14 +54,18 @@ json rejected_json(const grasp::PlanStatistics& s) {
 void append_grasp_groups(const grasp::HandModel& hand, const grasp::PlannedGrasp& g, const grasp::RobotModel* robot,
                          const std::string& prefix, const std::array<float, 3>& color, std::vector<io::SceneGroup>& groups) {
   const auto poses = hand.link_poses(g.hand_pose, g.joints);
-  for (std::size_t l = 0; l < hand.links.size(); ++l)
-    groups.push_back({prefix + hand.links[l].name, grasp::posed_link_mesh(hand.links[l], poses[l]), color});
+  // A link with a mesh keeps it as the shape its group moves (a page then stores it once for every grasp).
+  const auto link_group = [&](const grasp::Link& link, const grasp::Pose& pose, const std::array<float, 3>& c) {
+    io::SceneGroup group{prefix + link.name, grasp::posed_link_mesh(link, pose), c};
+    if (!link.mesh.empty()) group.shape = &link.mesh, group.pose = pose;
+    groups.push_back(std::move(group));
+  };
+  for (std::size_t l = 0; l < hand.links.size(); ++l) link_group(hand.links[l], poses[l], color);
   if (!robot || !g.arm) return;
   const auto arm = robot->link_poses(g.arm->joints);
   for (std::size_t l = 0; l < robot->arm.links.size(); ++l)
     if (!robot->arm.links[l].capsules.empty() || !robot->arm.links[l].mesh.empty())
-      groups.push_back({prefix + robot->arm.links[l].name, grasp::posed_link_mesh(robot->arm.links[l], arm[l]),
-                        {0.6f * color[0] + 0.2f, 0.6f * color[1] + 0.2f, 0.6f * color[2] + 0.2f}});
+      link_group(robot->arm.links[l], arm[l], {0.6f * color[0] + 0.2f, 0.6f * color[1] + 0.2f, 0.6f * color[2] + 0.2f});
 }
 
 io::SceneGrasp scene_grasp(const std::string& label, const std::string& prefix, const grasp::PlannedGrasp& g) {

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <strings.h>
@@ -96,6 +97,20 @@ std::string escaped_html(const std::string& text) {
   return out;
 }
 
+// A mesh as the page stores it: base64 of float32 positions and uint32 indices.
+nlohmann::json mesh_json(const geometry::TriangleMesh& mesh) {
+  std::vector<float> positions;
+  positions.reserve(3 * mesh.vertices.size());
+  for (const geometry::Vec3& v : mesh.vertices)
+    for (int i = 0; i < 3; ++i) positions.push_back(float(v[i]));
+  std::vector<std::uint32_t> indices;
+  indices.reserve(3 * mesh.triangles.size());
+  for (const auto& t : mesh.triangles)
+    for (int i = 0; i < 3; ++i) indices.push_back(std::uint32_t(t[i]));
+  return {{"positions", base64(positions.data(), positions.size() * sizeof(float))},
+          {"indices", base64(indices.data(), indices.size() * sizeof(std::uint32_t))}};
+}
+
 }  // namespace
 
 std::string html_scene(const std::vector<SceneGroup>& groups, const SceneNotes& notes) {
@@ -110,28 +125,34 @@ std::string html_scene(const std::vector<SceneGroup>& groups, const SceneNotes& 
     scene["grasps"].push_back({{"label", g.label}, {"epsilon", g.epsilon}, {"contacts", contacts},
                                {"color", {color[0], color[1], color[2]}}});
   }
+  json shapes = json::array();
+  std::map<const geometry::TriangleMesh*, std::size_t> shape_index;
   for (const SceneGroup& group : groups) {
     int grasp = -1;
     for (std::size_t k = 0; k < notes.grasps.size() && grasp < 0; ++k)
       if (!notes.grasps[k].prefix.empty() && group.name.rfind(notes.grasps[k].prefix, 0) == 0) grasp = int(k);
-    std::vector<float> positions;
-    positions.reserve(3 * group.mesh.vertices.size());
-    for (const geometry::Vec3& v : group.mesh.vertices)
-      for (int i = 0; i < 3; ++i) positions.push_back(float(v[i]));
-    std::vector<std::uint32_t> indices;
-    indices.reserve(3 * group.mesh.triangles.size());
-    for (const auto& t : group.mesh.triangles)
-      for (int i = 0; i < 3; ++i) indices.push_back(std::uint32_t(t[i]));
-    if (indices.empty()) continue;
-    const std::string kind = group.name == "object" ? "object" : group.name.rfind("env", 0) == 0 ? "env" : "hand";
+    if (group.mesh.triangles.empty()) continue;
+    // A shared shape goes into the page once; its groups give their pose (4x4, column-major as three.js reads it).
+    const geometry::TriangleMesh& mesh = group.shape ? *group.shape : group.mesh;
+    json entry = {{"name", group.name}, {"kind", group.name == "object" ? "object" : group.name.rfind("env", 0) == 0 ? "env" : "hand"},
+                  {"grasp", grasp}};
     const std::array<float, 3> color = grasp >= 0 ? grasp_color(std::size_t(grasp)) : group.color;  // hand and arm
-    scene["groups"].push_back({{"name", group.name},
-                               {"kind", kind},
-                               {"grasp", grasp},
-                               {"color", {color[0], color[1], color[2]}},
-                               {"positions", base64(positions.data(), positions.size() * sizeof(float))},
-                               {"indices", base64(indices.data(), indices.size() * sizeof(std::uint32_t))}});
+    entry["color"] = {color[0], color[1], color[2]};
+    if (group.shape) {
+      auto [it, added] = shape_index.emplace(group.shape, shapes.size());
+      if (added) shapes.push_back(mesh_json(mesh));
+      entry["shape"] = it->second;
+      json matrix = json::array();
+      for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) matrix.push_back(group.pose.matrix()(r, c));
+      entry["matrix"] = matrix;
+    } else {
+      entry["shape"] = shapes.size();
+      shapes.push_back(mesh_json(mesh));
+    }
+    scene["groups"].push_back(entry);
   }
+  scene["shapes"] = shapes;
   const std::string title = notes.title.empty() ? "graspkit" : notes.title;
   std::ostringstream page;
   page << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << escaped_html(title)

@@ -3,6 +3,8 @@
 
 #include "../geometry/triangle_mesh.h"
 
+#include <Eigen/Geometry>
+
 #include <array>
 #include <string>
 #include <vector>
@@ -13,6 +15,10 @@ struct SceneGroup {
   std::string name;  // OBJ group / glTF node name
   geometry::TriangleMesh mesh;
   std::array<float, 3> color{0.7f, 0.7f, 0.7f};  // linear RGB
+  /// When set, `mesh` is this shape moved by `pose` (a hand link's mesh, the same in every grasp): a page stores
+  /// the shape once and each group as its pose. Not owned; it must outlive the writing.
+  const geometry::TriangleMesh* shape = nullptr;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
 };
 
 /// What a page (.html) shows beside the meshes: each grasp, the groups that are its hand (and arm), its contacts.

@@ -1,5 +1,5 @@
-// The page graspkit writes for a plan or a hand-over (SPEC §12): the scene embedded in the page as JSON (meshes as
-// base64 float32 positions and uint32 indices), drawn with three.js; a list of the grasps with their epsilon where
+// The page graspkit writes for a plan or a hand-over (SPEC §12): the scene embedded in the page as JSON (shapes as
+// base64 float32 positions and uint32 indices, each once; groups name their shape and pose), drawn with three.js; a list of the grasps with their epsilon where
 // clicking one shows it alone (clicking it again shows all); orbit, pan and zoom. Nothing is fetched: the page is
 // one file. Once drawn, document.body gets data-graspkit-ready="true".
 import * as THREE from 'three';
@@ -10,17 +10,27 @@ function decode(base64, Type) {
   return new Type(bytes.buffer);
 }
 
-function meshOf(group) {
+function geometryOf(shape) {
   const geometry = new THREE.BufferGeometry();
-  geometry.setAttribute('position', new THREE.BufferAttribute(decode(group.positions, Float32Array), 3));
-  geometry.setIndex(new THREE.BufferAttribute(decode(group.indices, Uint32Array), 1));
+  geometry.setAttribute('position', new THREE.BufferAttribute(decode(shape.positions, Float32Array), 3));
+  geometry.setIndex(new THREE.BufferAttribute(decode(shape.indices, Uint32Array), 1));
   geometry.computeVertexNormals();
+  return geometry;
+}
+
+// A group: its shape (shared by the groups of every grasp that show the same link), posed by its matrix if any.
+function meshOf(group, geometry) {
   const material = new THREE.MeshStandardMaterial({
     color: new THREE.Color(...group.color), roughness: 0.6, metalness: 0.05, side: THREE.DoubleSide,
     transparent: group.kind === 'env', opacity: group.kind === 'env' ? 0.5 : 1.0,
   });
   const mesh = new THREE.Mesh(geometry, material);
   mesh.name = group.name;
+  if (group.matrix) {
+    mesh.matrixAutoUpdate = false;
+    mesh.matrix.fromArray(group.matrix);
+    mesh.updateMatrixWorld(true);
+  }
   return mesh;
 }
 
@@ -68,8 +78,9 @@ function main() {
   const byGrasp = new Map();  // grasp index -> its objects
   const focus = new THREE.Box3();
   let object = null;
+  const geometries = scene.shapes.map(geometryOf);
   for (const group of scene.groups) {
-    const mesh = meshOf(group);
+    const mesh = meshOf(group, geometries[group.shape]);
     world.add(mesh);
     if (group.kind === 'object') object = mesh;
     if (group.grasp >= 0) {
