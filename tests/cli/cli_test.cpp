@@ -43,7 +43,7 @@ CliRun run_cli(const std::string& args) {
 
 TEST(Cli, VersionAndHelp) {
   EXPECT_EQ(run_cli("--version").status, 0);
-  for (const char* command : {"", "inspect ", "repair ", "split ", "decompose ", "quality ", "plan ", "handover ", "hand "}) {
+  for (const char* command : {"", "inspect ", "repair ", "split ", "decompose ", "quality ", "plan ", "handover ", "hand ", "batch ", "export "}) {
     const CliRun r = run_cli(std::string(command) + "--help");
     EXPECT_EQ(r.status, 0) << command;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << command;
@@ -262,6 +262,40 @@ TEST(Cli, HandDescribesAUrdfHandAndPlanReportsItsSoftPadContacts) {
   const CliRun bad = run_cli("hand " + dir + "/broken.urdf");
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("broken.urdf"), std::string::npos) << bad.err;
+}
+
+TEST(Cli, PlanWritesASelfContainedPageAndBatchAndExportRun) {
+  const std::string dir = temp_dir("cli-page");
+  const CliRun r = run_cli("plan " + data_path("ycb_006_mustard_bottle.obj") + " --hand barrett --count 2 --scene " + dir +
+                           "/plan.html --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream page(dir + "/plan.html");
+  const std::string html((std::istreambuf_iterator<char>(page)), {});
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_NE(html.find("id=\"graspkit-scene\""), std::string::npos);
+  EXPECT_EQ(html.find("src=\"http"), std::string::npos);
+  // The scene's JSON: two grasps with the answer's epsilons, each link's shape once.
+  const std::size_t begin = html.find('>', html.find("id=\"graspkit-scene\"")) + 1;
+  const auto scene = nlohmann::json::parse(html.substr(begin, html.find("</script>", begin) - begin));
+  const auto plan = nlohmann::json::parse(r.out);
+  ASSERT_EQ(scene["grasps"].size(), 2u);
+  EXPECT_EQ(scene["grasps"][1]["epsilon"], plan["grasps"][1]["quality"]);
+  EXPECT_LT(scene["shapes"].size(), scene["groups"].size());
+
+  std::ofstream(dir + "/manifest.txt") << data_path("ycb_006_mustard_bottle.obj") << "\nnowhere.obj mm\n";
+  const CliRun batch = run_cli("batch " + dir + "/manifest.txt -o " + dir + "/out --hand barrett --count 2");
+  EXPECT_EQ(batch.status, 1) << batch.err;  // the second line is an error, the first is planned
+  const auto result = nlohmann::json::parse(std::ifstream(dir + "/out/0.json"));
+  EXPECT_EQ(result["grasps"], plan["grasps"]);
+  std::ifstream status(dir + "/out/status-0-of-1.jsonl");
+  std::string first, second;
+  std::getline(status, first);
+  std::getline(status, second);
+  EXPECT_EQ(nlohmann::json::parse(first)["status"], "ok");
+  EXPECT_EQ(nlohmann::json::parse(second)["status"], "error");
+  EXPECT_EQ(run_cli("export " + dir + "/out/0.json --h5 " + dir + "/0.h5").status, 0);
+  EXPECT_EQ(run_cli("export " + dir + "/manifest.txt --h5 " + dir + "/bad.h5").status, 2);
+  EXPECT_EQ(run_cli("batch " + dir + "/manifest.txt -o " + dir + "/out --shard 1/1").status, 2);
 }
 
 // An object in millimetres on a table in metres (--units is the object's, --env-units the table's, metres by
