@@ -53,6 +53,9 @@ void wind(Cdt& cdt, const EdgeCount& count, std::vector<Triangle>& triangles) {
     const auto it = count.find(key(p, q));
     return it == count.end() ? 0 : it->second;
   };
+  // Points all on a line (a section of no area: a cut through an edge of a degenerate solid) make no faces and a
+  // one-dimensional triangulation whose "faces" have no neighbours to walk: nothing to fill.
+  if (cdt.dimension() < 2) return;
   constexpr int kUnset = std::numeric_limits<int>::min();
   for (auto f : cdt.all_face_handles()) f->info() = kUnset;
   std::vector<typename Cdt::Face_handle> stack{cdt.infinite_face()};

@@ -271,6 +271,21 @@ TEST(Split, CoincidentShellsAndCutsOfParts) {
   EXPECT_NEAR(volume(again.below.mesh) + volume(again.above.mesh), volume(part), 1e-15);
 }
 
+TEST(Split, DegenerateSolidWhoseSectionHasNoArea) {
+  // Found by fuzz_split: a unit cube with its corner (0,0,0) moved onto (1,1,0), cut by a tilted plane whose section
+  // is a line; the cap's triangulation is one-dimensional (it crashed walking faces it does not have).
+  TriangleMesh cube = unit_cube();
+  for (Vec3& v : cube.vertices)
+    if (v.isZero()) v = Vec3(1, 1, 0);
+  try {
+    const auto r = split(cube, {{1.125, 0.0625, 0}, {7.0 / 16, -79.0 / 16, -79.0 / 16}});
+    EXPECT_TRUE(edges_balanced(r.below.mesh));
+    EXPECT_TRUE(edges_balanced(r.above.mesh));
+    EXPECT_NEAR(volume(r.below.mesh) + volume(r.above.mesh), volume(cube), 1e-14);
+  } catch (const Error&) {  // or refused: never a crash
+  }
+}
+
 TEST(Split, OverlappingScanOfAMug) {
   // The YCB mug: its handle passes through its wall (229 self-intersecting pairs), so the cut through both has
   // crossing loops.
