@@ -56,6 +56,7 @@ for target in fuzz_obj fuzz_off fuzz_ply fuzz_stl fuzz_file fuzz_hand fuzz_robot
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
   rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
   printf '%-14s %-5s %10s runs %8s/s\n' "$target" "$verdict" "${runs:-0}" "${rate:-0}"
+  grep -h -m1 '^Done [0-9]* runs in' "$log" || true  # libFuzzer's own last word
   [ "$verdict" = ok ] || tail -40 "$log"
 done
 exit $status
