@@ -256,7 +256,8 @@ TEST(Cli, HandDescribesAUrdfHandAndPlanReportsItsSoftPadContacts) {
   EXPECT_NE(text.find("o grasp0_right_jaw"), std::string::npos);
   const CliRun hard = run_cli("plan " + dir + "/box.off --hand " + urdf + " --count 1 --contact hard --json");
   ASSERT_EQ(hard.status, 0) << hard.err;
-  for (const auto& g : nlohmann::json::parse(hard.out)["grasps"])
+  const auto hard_plan = nlohmann::json::parse(hard.out);  // kept: a loop over a temporary's member would dangle
+  for (const auto& g : hard_plan["grasps"])
     for (const auto& c : g["contacts"]) EXPECT_EQ(c["model"], "hard");
   std::ofstream(dir + "/broken.urdf") << "<robot name='x'><link name='a'/><joint name='j' type='fixed'><parent link='a'/></joint></robot>";
   const CliRun bad = run_cli("hand " + dir + "/broken.urdf");
