@@ -88,20 +88,11 @@ Finger parse_finger(const json& f, const HandModel& hand, const std::string& fil
   finger.closed = detail::number(f, "closed", closing > 0 ? drive.upper : drive.lower, what);
   finger.active = f.value("active", true);
   finger.breakaway = f.value("breakaway", false);
-  // The links the driving joint moves: its child and every descendant, and those of the joints that follow it
-  // (a parallel gripper's second jaw); joints are ordered parents first.
-  const auto follows = [&](std::size_t k) {
-    for (int m = hand.joints[k].mimic, depth = 0; m >= 0 && depth < int(hand.joints.size()); m = hand.joints[m].mimic, ++depth)
-      if (m == finger.joint) return true;
-    return false;
-  };
-  for (std::size_t k = finger.joint; k < hand.joints.size(); ++k) {
-    const bool moved = int(k) == finger.joint || follows(k) ||
-                       std::find(finger.links.begin(), finger.links.end(), hand.joints[k].parent) != finger.links.end();
-    if (!moved) continue;
-    finger.links.push_back(hand.joints[k].child);
-    if (int(k) != finger.joint && hand.joints[k].type != JointType::fixed) finger.tip_joint = int(k);
-  }
+  finger.links = hand.moved_links(finger.joint);
+  for (std::size_t k = finger.joint + 1; k < hand.joints.size(); ++k)  // the last moving joint among them
+    if (hand.joints[k].type != JointType::fixed &&
+        std::find(finger.links.begin(), finger.links.end(), hand.joints[k].child) != finger.links.end())
+      finger.tip_joint = int(k);
   if (finger.tip_joint < 0) finger.tip_joint = finger.joint;
   const Joint& tip = hand.joints[finger.tip_joint];
   const double tip_closing = detail::number(f, "tip_closing", 1.0, what);
@@ -110,7 +101,7 @@ Finger parse_finger(const json& f, const HandModel& hand, const std::string& fil
   std::map<int, std::vector<int>> branches;  // by the joint that first moves them out of the palm
   for (int l : finger.links)
     for (int k : hand.chain_to(l))
-      if (k == finger.joint || follows(k)) {
+      if (k == finger.joint || hand.follows(k, finger.joint)) {
         branches[k].push_back(l);
         break;
       }

@@ -142,6 +142,30 @@ std::vector<int> KinematicTree::chain_to(int link) const {
   return chain;
 }
 
+bool KinematicTree::follows(int k, int joint) const {
+  std::size_t steps = 0;
+  for (int m = joints[k].mimic; m >= 0 && steps <= joints.size(); m = joints[m].mimic, ++steps)
+    if (m == joint) return true;
+  return false;
+}
+
+std::vector<int> KinematicTree::moved_links(int joint) const {
+  std::vector<int> moved;
+  for (std::size_t k = joint; k < joints.size(); ++k)  // parents come before children
+    if (int(k) == joint || follows(int(k), joint) || std::find(moved.begin(), moved.end(), joints[k].parent) != moved.end())
+      moved.push_back(joints[k].child);
+  return moved;
+}
+
+int KinematicTree::mimic_cycle() const {
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    std::size_t steps = 0;
+    for (int m = joints[k].mimic; m >= 0; m = joints[m].mimic)
+      if (++steps > joints.size()) return int(k);
+  }
+  return -1;
+}
+
 Eigen::Matrix<double, 6, Eigen::Dynamic> KinematicTree::jacobian(const std::vector<Pose>& poses,
                                                                  const std::vector<int>& chain, const Vec3& point) const {
   Eigen::Matrix<double, 6, Eigen::Dynamic> j = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, Eigen::Index(chain.size()));

@@ -86,6 +86,13 @@ struct KinematicTree {
                    std::vector<Pose>& poses) const;
   /// The joints from the root to `link`, root first.
   std::vector<int> chain_to(int link) const;
+  /// Whether joint `k` follows joint `joint` by mimic relations (directly or by way of others).
+  bool follows(int k, int joint) const;
+  /// The links joint `joint` moves: its child and every descendant, and those of the joints that follow it (a
+  /// parallel gripper's second jaw), parents first.
+  std::vector<int> moved_links(int joint) const;
+  /// A joint whose mimic relations run round in a cycle, or -1 (loaders refuse such trees).
+  int mimic_cycle() const;
   /// The world-frame twist of a point fixed in the last link of `chain` per unit rate of each joint of `chain`:
   /// column c is [linear velocity of `point`; angular velocity] for joint chain[c] (a fixed joint's is zero).
   /// `poses` are the links' world poses (link_poses()).

@@ -377,11 +377,8 @@ void resolve_mimics(ImportedTree& t, const std::string& file) {
     if (t.tree.joints[j.mimic].type == JointType::fixed) throw Error(file + ": joint " + j.name + " mimics a fixed joint");
     if (t.tree.joints[j.mimic].type != j.type) throw Error(file + ": joint " + j.name + " mimics a joint of another type");
   }
-  for (std::size_t k = 0; k < t.tree.joints.size(); ++k) {
-    std::size_t steps = 0;
-    for (int m = t.tree.joints[k].mimic; m >= 0; m = t.tree.joints[m].mimic)
-      if (++steps > t.tree.joints.size()) throw Error(file + ": the mimic joints of " + t.tree.joints[k].name + " form a cycle");
-  }
+  if (const int k = t.tree.mimic_cycle(); k >= 0)
+    throw Error(file + ": the mimic joints of " + t.tree.joints[k].name + " form a cycle");
 }
 
 ImportedTree import_tree(const urdf::ModelInterface& model, const std::string& root, GeometryReader& reader,
@@ -434,25 +431,6 @@ std::vector<double> zero_values(const KinematicTree& tree) {
   for (std::size_t k = 0; k < v.size(); ++k) v[k] = std::clamp(0.0, tree.joints[k].lower, tree.joints[k].upper);
   tree.apply_mimics(v);
   return v;
-}
-
-// Whether joint k follows `drive` (directly or through other mimics).
-bool follows(const KinematicTree& tree, int k, int drive) {
-  std::size_t steps = 0;
-  for (int m = tree.joints[k].mimic; m >= 0 && steps <= tree.joints.size(); m = tree.joints[m].mimic, ++steps)
-    if (m == drive) return true;
-  return false;
-}
-
-// The links a joint moves: its child's subtree and those of the joints that follow it.
-std::vector<int> moved_links(const KinematicTree& tree, int drive) {
-  std::vector<int> links;
-  for (std::size_t k = drive; k < tree.joints.size(); ++k) {
-    const bool moved = int(k) == drive || follows(tree, int(k), drive) ||
-                       std::find(links.begin(), links.end(), tree.joints[k].parent) != links.end();
-    if (moved) links.push_back(tree.joints[k].child);
-  }
-  return links;
 }
 
 json infer_hand(const KinematicTree& tree, const std::string& name) {
@@ -548,7 +526,7 @@ json infer_hand(const KinematicTree& tree, const std::string& name) {
   // centroid (a jaw's branches: towards each other), at the start of the motion from the zero posture.
   json fingers = json::array();
   std::vector<std::vector<int>> finger_links;
-  for (int d : drives) finger_links.push_back(moved_links(tree, d));
+  for (int d : drives) finger_links.push_back(tree.moved_links(d));
   const auto tip_distance = [&](std::size_t f, int joint, double value) {
     std::vector<double> v = zero;
     v[joint] = value;
@@ -560,7 +538,7 @@ json infer_hand(const KinematicTree& tree, const std::string& name) {
       const std::vector<int> chain = tree.chain_to(l);
       int first = -1;
       for (int k : chain)
-        if (k == drives[f] || follows(tree, k, drives[f])) { first = k; break; }
+        if (k == drives[f] || tree.follows(k, drives[f])) { first = k; break; }
       branches[first].push_back(l);
     }
     const auto tip_of = [&](const std::vector<int>& links) { return tip_point(tree, links, p); };
@@ -609,7 +587,7 @@ json infer_hand(const KinematicTree& tree, const std::string& name) {
   std::vector<bool> moving(tree.links.size(), false);
   for (std::size_t k = 0; k < n; ++k)
     if (tree.joints[k].type != JointType::fixed)
-      for (int l : moved_links(tree, int(k))) moving[l] = true;
+      for (int l : tree.moved_links(int(k))) moving[l] = true;
   double face = 0, reach = 0;
   for (std::size_t l = 0; l < tree.links.size(); ++l)
     for (const Sphere& s : tree.links[l].spheres) {
@@ -665,11 +643,8 @@ void apply_couplings(const json& couplings, KinematicTree& tree, const std::stri
     tree.joints[k].multiplier = detail::number(it.value(), "multiplier", 1.0, what);
     tree.joints[k].offset = detail::number(it.value(), "offset", 0.0, what);
   }
-  for (std::size_t k = 0; k < tree.joints.size(); ++k) {
-    std::size_t steps = 0;
-    for (int m = tree.joints[k].mimic; m >= 0; m = tree.joints[m].mimic)
-      if (++steps > tree.joints.size()) throw Error(where + ": the couplings of " + tree.joints[k].name + " form a cycle");
-  }
+  if (const int k = tree.mimic_cycle(); k >= 0)
+    throw Error(where + ": the couplings of " + tree.joints[k].name + " form a cycle");
 }
 
 double hand_size(const ImportedTree& t) {
@@ -724,7 +699,7 @@ HandModel load_urdf_hand(const std::string& spec, const HandOptions& options) {
     std::vector<bool> moving(t.tree.links.size(), false);
     for (std::size_t k = 0; k < t.tree.joints.size(); ++k)
       if (t.tree.joints[k].type != JointType::fixed)
-        for (int l : moved_links(t.tree, int(k))) moving[l] = true;
+        for (int l : t.tree.moved_links(int(k))) moving[l] = true;
     for (std::size_t l = 0; l < t.tree.links.size(); ++l) {
       Link& link = t.tree.links[l];
       link.mesh = t.shapes[l].visual;
