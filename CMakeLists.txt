@@ -61,9 +61,11 @@ if(GRASPKIT_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(GRASPKIT_SANITIZE)
-  # For every target: library, CLI, tests.
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # For every target: library, CLI, tests. GCC leaves float-cast-overflow out of "undefined" (clang, which the
+  # fuzz build uses, does not): a NaN or out-of-range double cast to an integer is undefined too.
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined,float-cast-overflow)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 set(GRASPKIT_PUBLIC_HEADERS

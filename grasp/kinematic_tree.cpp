@@ -1,5 +1,7 @@
 #include "kinematic_tree.h"
 
+#include "../common/error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -65,13 +67,21 @@ double segment_segment_squared(const Vec3& p0, const Vec3& p1, const Vec3& q0, c
 
 // Spheres along the axis, of radius r + b (b = min(0.5 mm, r/4)) and at most 2·√((r + b)² − r²) apart: their
 // union contains the capsule and stands out of it by at most b.
+// A bound on one capsule's spheres, far above any real link's (a finger is tens), so that a file with a
+// kilometre-long or nanometre-thin capsule gets an error rather than exhausting memory.
+constexpr int kMaxSpheresPerCapsule = 100000;
+
 void cover_with_spheres(Link& link) {
   link.spheres.clear();
   for (const Capsule& c : link.capsules) {
     const double length = (c.b - c.a).norm();
     const double grown = c.radius + std::min(0.0005, 0.25 * c.radius);
     const double longest = 2 * std::sqrt(grown * grown - c.radius * c.radius);
-    const int steps = length > 0 ? int(std::ceil(length / longest)) : 0;
+    const double needed = length > 0 ? std::ceil(length / longest) : 0;
+    if (!(needed <= kMaxSpheresPerCapsule))
+      throw Error("a capsule of length " + std::to_string(length) + " m and radius " + std::to_string(c.radius) +
+                  " m needs more than " + std::to_string(kMaxSpheresPerCapsule) + " collision spheres");
+    const int steps = int(needed);
     for (int k = 0; k <= steps; ++k)
       link.spheres.push_back({steps ? Vec3(c.a + (double(k) / steps) * (c.b - c.a)) : c.a, grown});
   }

@@ -244,7 +244,9 @@ void surface_samples(const TriangleMesh& mesh, double spacing, std::vector<Vec3>
   for (const auto& t : mesh.triangles) {
     const Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
     const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-    const int n = std::clamp(int(std::ceil(longest / spacing)), 1, 2000);
+    // Bounded as a double: a degenerate or huge triangle's ratio may be NaN or beyond int (NaN gives 1).
+    const double ratio = longest / spacing;
+    const int n = ratio > 1 ? int(std::min(std::ceil(ratio), 2000.0)) : 1;
     for (int i = 0; i <= n; ++i)
       for (int j = 0; i + j <= n; ++j) out.push_back(a + (double(i) / n) * (b - a) + (double(j) / n) * (c - a));
   }

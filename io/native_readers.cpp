@@ -265,7 +265,8 @@ RawMesh read_ply(std::string_view bytes) {
         for (long long j = 0; j < (long long)n; ++j) {
           const double value = body.read(p.type);
           if (indices) {
-            if (value != (long long)value) throw Error("PLY face index is not an integer");
+            // The range test first: casting a NaN or a number beyond long long is undefined.
+            if (!(std::abs(value) < 9e15) || value != std::floor(value)) throw Error("PLY face index is not an integer");
             polygon.push_back((long long)value);
           }
         }

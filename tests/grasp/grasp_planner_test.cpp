@@ -132,6 +132,14 @@ TEST(HandModel, BadDescriptionsAreClearErrors) {
   }
   std::ofstream(file) << "not json";
   EXPECT_THROW(grasp::load_hand(file), Error);
+  // Found by fuzz_hand: a capsule thin for its length once overflowed the count of its collision spheres.
+  std::ofstream(file) << R"({"name": "x", "links": [{"name": "palm", "capsules": [[0, 0, 0, 1, 0, 0, 1e-300]]}]})";
+  try {
+    grasp::load_hand(file);
+    FAIL() << "accepted a capsule of 1 m and radius 1e-300 m";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("collision spheres"), std::string::npos) << e.what();
+  }
   EXPECT_THROW(grasp::load_hand("barrett", -1.0), Error);
   // A fingertip approach needs three active fingertips to be level with.
   std::ofstream(file) << R"({"name": "two", "links": [{"name": "palm", "capsules": [[0, 0, 0, 0.05, 0, 0, 0.01]]},

@@ -265,6 +265,10 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"short_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n", "face index"},
                       // Found by fuzz_off: a face count that once reserved 4 GB.
                       BadInput{"huge_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n500500000 0.5\n", "more vertices than its line"},
+                      // Found by fuzz_ply: an index beyond long long was cast before it was tested.
+                      BadInput{"huge_index.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                               "property float z\nelement face 1\nproperty list uchar double vertex_indices\nend_header\n"
+                               "0 0 0\n1 0 0\n0 1 0\n3 0 1 1e300\n", "not an integer"},
                       BadInput{"garbage.gltf", "{ not json", ""}),
     [](const auto& test) {
       std::string n = test.param.name;
