@@ -104,8 +104,8 @@ std::optional<double> SurfaceQueries::sphere_cast(const Vec3& center, double rad
 
 ClosestPoint SurfaceQueries::closest(const Vec3& p, int hint) const { return impl_->bvh.closest(p, hint); }
 
-double SurfaceQueries::clearance_bound(const Vec3& center, double radius, double slack, int& hint) const {
-  const auto [bound, triangle] = impl_->bvh.clearance_bound(center, radius, slack, hint);
+double SurfaceQueries::clearance_bound(const Vec3& center, double radius, double slack, int& hint, double enough) const {
+  const auto [bound, triangle] = impl_->bvh.clearance_bound(center, radius, slack, hint, enough);
   if (triangle >= 0) hint = triangle;
   return bound;
 }

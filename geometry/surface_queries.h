@@ -54,7 +54,9 @@ class SurfaceQueries {
   /// A lower bound of the clearance (distance − radius) of a ball, for conservative advancement: exact when the
   /// ball touches or overlaps the surface, else at least (1 − slack) times the clearance; far balls cost a few
   /// box tests instead of a nearest-point search. `hint` as for closest(), updated to the nearest triangle seen.
-  double clearance_bound(const Vec3& center, double radius, double slack, int& hint) const;
+  /// A caller that needs to know only that the clearance is at least `enough` gets any bound beyond it sooner.
+  double clearance_bound(const Vec3& center, double radius, double slack, int& hint,
+                         double enough = std::numeric_limits<double>::infinity()) const;
   /// Whether some triangle comes strictly closer than `radius` to `center` (stops at the first one).
   bool intersects_ball(const Vec3& center, double radius) const;
   /// Whether p is inside the closed surface or on it (exact ray parity with re-shooting on degeneracies);

@@ -163,7 +163,8 @@ Advance advance(const HandModel& hand, const Motion& motion, double t0, double t
     if (!s.fresh) {
       const Sphere posed{poses[s.link] * s.local.center, s.local.radius};
       s.object = world.object_gap(posed, s.hint);
-      s.obstacle = world.obstacle_gap(posed);
+      // Of the obstacles it needs to know no more than that they leave it more room than the object does.
+      s.obstacle = world.obstacle_gap(posed, std::max(s.object + allowance, 2 * kTouch));
       s.fresh = true;
       if (s.leaf && (s.object < -world.object_tolerance || s.obstacle < -world.obstacle_tolerance)) {
         out.blocked = true;

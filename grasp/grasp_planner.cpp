@@ -105,8 +105,11 @@ struct GraspPlanner::State {
   // the bound prunes more) and a stopped plan has looked everywhere — except that the neighbours of each grasp
   // that enters the ranking come next (a stack, last pushed first): a local search that climbs from every
   // improvement.
+  // Shuffled as it is read (a Fisher–Yates step per candidate drawn): a plan visits tens of its thousands of
+  // candidates, and shuffling them all up front cost more than the rest of its bookkeeping.
   std::vector<int> shuffled;
   std::size_t cursor = 0;
+  std::mt19937_64 order_random;
   std::vector<bool> visited;
   std::vector<int> next_up;
   std::optional<OrientationProbes> probes;  // with an arm
@@ -126,6 +129,7 @@ struct GraspPlanner::State {
         parallel(o.pool ? *o.pool : own_pool.emplace(o.threads)),
         workspaces(parallel.threads()),
         shuffled(candidates.size()),
+        order_random(o.seed ^ 0x9E3779B97F4A7C15ull),
         visited(candidates.size(), false),
         patience(o.patience ? *o.patience : hand.patience),
         // A batch (8: about one grasp's neighbourhood) is never larger than the patience left. An exhaustive plan
@@ -133,7 +137,6 @@ struct GraspPlanner::State {
         // and waking the threads for every 8 would cost what they save.
         batch_size(patience ? 8 : 64) {
     std::iota(shuffled.begin(), shuffled.end(), 0);
-    std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937_64(o.seed ^ 0x9E3779B97F4A7C15ull));
     if (!o.reachability) return;
     // With an arm: its easiest approaches first (a stack: the first of them on top); of the rest those whose
     // orientation it reaches before those it does not.
@@ -149,6 +152,8 @@ struct GraspPlanner::State {
       if (!visited[id]) return id;
     }
     while (cursor < shuffled.size()) {
+      const std::size_t pick = std::uniform_int_distribution<std::size_t>(cursor, shuffled.size() - 1)(order_random);
+      std::swap(shuffled[cursor], shuffled[pick]);
       const int id = shuffled[cursor++];
       if (visited[id]) continue;
       if (probes && !probes->reachable(id)) {

@@ -47,20 +47,25 @@ void Obstacles::add_spheres(const std::vector<Sphere>& more) {
   tree_spheres = spheres.size();
 }
 
-double CollisionWorld::obstacle_gap(const Sphere& s) const {
+double CollisionWorld::obstacle_gap(const Sphere& s, double enough) const {
   // Like the object's: within a quarter, so that far meshes and far runs of spheres cost a few box and sphere tests.
   constexpr double kSlack = 0.25;
   double gap = std::numeric_limits<double>::infinity();
   for (const geometry::SurfaceQueries* mesh : obstacles.meshes) {
     int hint = -1;
-    gap = std::min(gap, mesh->clearance_bound(s.center, s.radius, kSlack, hint));
+    gap = std::min(gap, mesh->clearance_bound(s.center, s.radius, kSlack, hint, enough));
   }
-  bool loose = false;  // a node was left because its bound kept it within the slack of the least gap
+  bool loose = false;   // a node was left because its bound kept it within the slack of the least gap
+  bool beyond = false;  // a node was left because its bound is at least `enough`
   each_sphere(
       obstacles, s.center,
       [&](const Sphere& bound) {
         const double g = (s.center - bound.center).norm() - s.radius - bound.radius;
         if (g >= gap) return false;
+        if (g >= enough) {
+          beyond = true;
+          return false;
+        }
         if (gap > 0 && g >= (1 - kSlack) * gap) {
           loose = true;
           return false;
@@ -71,7 +76,8 @@ double CollisionWorld::obstacle_gap(const Sphere& s) const {
         gap = std::min(gap, (s.center - o.center).norm() - s.radius - o.radius);
         return true;
       });
-  return loose && gap > 0 ? (1 - kSlack) * gap : gap;
+  const double bound = loose && gap > 0 ? (1 - kSlack) * gap : gap;
+  return beyond ? std::min(bound, enough) : bound;
 }
 
 bool CollisionWorld::inside_obstacle(const Vec3& p) const {

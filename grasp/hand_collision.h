@@ -6,6 +6,7 @@
 #include "../geometry/surface_queries.h"
 #include "kinematic_tree.h"
 
+#include <limits>
 #include <vector>
 
 namespace graspkit::grasp {
@@ -33,8 +34,9 @@ struct CollisionWorld {
   /// outside and no sphere crosses a surface, all are outside.
   /// `hint`: the nearest triangle of a nearby earlier query (-1 if none), updated to this one's.
   double object_gap(const Sphere& s, int& hint) const;
-  /// The same for the obstacles, without a hint.
-  double obstacle_gap(const Sphere& s) const;
+  /// The same for the obstacles, without a hint. A caller that needs to know only that the gap is at least `enough`
+  /// (conservative advancement, when the object is nearer) gets a bound of at least that sooner.
+  double obstacle_gap(const Sphere& s, double enough = std::numeric_limits<double>::infinity()) const;
   bool inside_obstacle(const Vec3& p) const;
   /// How far the sphere moves along `unit` before it touches an obstacle (max_t if it stays clear).
   double obstacle_sweep(const Sphere& s, const Vec3& unit, double max_t) const;

@@ -179,7 +179,8 @@ ClosestPoint TriangleBvh::closest(const Vec3& p, int hint) const {
   return best;
 }
 
-std::pair<double, int> TriangleBvh::clearance_bound(const Vec3& p, double radius, double slack, int hint) const {
+std::pair<double, int> TriangleBvh::clearance_bound(const Vec3& p, double radius, double slack, int hint,
+                                                    double enough) const {
   // Best first by box distance: every triangle not yet seen lies in a queued box, so the nearest queued box's
   // distance bounds the distance to them from below; stop once that bound is within the slack of the best seen.
   // From each box taken, the search walks down to a leaf by the nearer child and queues only the farther ones
@@ -207,7 +208,8 @@ std::pair<double, int> TriangleBvh::clearance_bound(const Vec3& p, double radius
     if (e.distance2 >= best2) break;  // nothing nearer is left: `best` is exact
     best = std::sqrt(best2);
     const double lower = std::sqrt(e.distance2);
-    if (best - radius > 0 && lower - radius >= (1 - slack) * (best - radius)) return {lower - radius, best_triangle};
+    if (lower - radius >= enough || (best - radius > 0 && lower - radius >= (1 - slack) * (best - radius)))
+      return {lower - radius, best_triangle};
     int index = e.node;
     while (index >= 0 && !nodes_[index].count) {
       const int near = index + 1, far = nodes_[index].right;

@@ -7,6 +7,7 @@
 #include "../surface_queries.h"
 #include "huge_pages.h"
 
+#include <limits>
 #include <vector>
 
 namespace graspkit::geometry::detail {
@@ -17,8 +18,9 @@ class TriangleBvh {
   /// The nearest surface point; `hint` (a triangle, or -1) seeds the search radius.
   ClosestPoint closest(const Vec3& p, int hint = -1) const;
   /// A lower bound of the clearance (distance − radius) of the ball at p, and the nearest triangle seen: exact when
-  /// the ball touches or overlaps the surface, else at least (1 − slack) times the clearance.
-  std::pair<double, int> clearance_bound(const Vec3& p, double radius, double slack, int hint = -1) const;
+  /// the ball touches or overlaps the surface, else at least (1 − slack) times the clearance or at least `enough`.
+  std::pair<double, int> clearance_bound(const Vec3& p, double radius, double slack, int hint = -1,
+                                         double enough = std::numeric_limits<double>::infinity()) const;
   /// Whether some triangle comes strictly closer than `radius` to p.
   bool any_within(const Vec3& p, double radius) const;
   /// The first triangle the ray origin + t·unit meets with 0 < t ≤ max_t (Möller–Trumbore, edges inclusive so that

@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <limits>
+#include <random>
 #include <sstream>
 
 namespace graspkit {
@@ -260,6 +262,39 @@ TEST(GraspPlanner, Gripper3TakesAGlassAcrossItsBody) {
       const Vec3 radial(c.contact.position.x(), c.contact.position.y(), 0);
       EXPECT_GT(c.contact.normal.dot(radial), 0) << "on the outer wall";
     }
+}
+
+// The obstacles' clearance against brute force over a table and a robot's worth of spheres in their tree: never
+// above the true gap, within the quarter slack of it (or at least `enough`, when asked for no more), exact when
+// the sphere overlaps.
+TEST(CollisionWorld, ObstacleGapIsALowerBoundWithinItsSlack) {
+  const geometry::SurfaceQueries table(testing::translated(testing::box(0.4, 0.4, 0.02), Vec3(-0.2, -0.2, -0.02)));
+  grasp::CollisionWorld world;
+  world.obstacles.meshes.push_back(&table);
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> u(-0.3, 0.3), r(0.005, 0.03);
+  std::vector<grasp::Sphere> spheres;
+  for (int k = 0; k < 300; ++k) spheres.push_back({Vec3(u(random), u(random), 0.2 + u(random)), r(random)});
+  world.obstacles.add_spheres(spheres);
+  int overlapping = 0, capped = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const grasp::Sphere s{Vec3(u(random), u(random), 0.2 + u(random)), r(random)};
+    double truth = table.closest(s.center).distance - s.radius;
+    for (const grasp::Sphere& o : spheres) truth = std::min(truth, (s.center - o.center).norm() - s.radius - o.radius);
+    for (const double enough : {std::numeric_limits<double>::infinity(), 0.01}) {
+      const double gap = world.obstacle_gap(s, enough);
+      EXPECT_LE(gap, truth + 1e-12);
+      if (truth <= 0) {
+        EXPECT_NEAR(gap, truth, 1e-12);
+        ++overlapping;
+      } else {
+        EXPECT_GE(gap, std::min(0.75 * truth, enough) - 1e-12) << "truth " << truth << ", enough " << enough;
+        capped += gap < 0.75 * truth;
+      }
+    }
+  }
+  EXPECT_GT(overlapping, 100);
+  EXPECT_GT(capped, 100) << "enough never let a query stop early";
 }
 
 // The open hand comes from afar until a link touches: it stops where some sphere touches the box (within the
