@@ -56,7 +56,7 @@ struct HandoverResult {
   std::array<PlannedGrasp, 2> grasps;        // one per robot, in the order given, each with its arm's configuration
   std::array<int, 2> component = {-1, -1};   // each grasp's, into `components`
   std::vector<HandoverComponent> components;  // every component the planner made
-  double clearance = 0;                       // least distance between the robots' collision capsules
+  double clearance = 0;                       // least distance between the robots' collision spheres
   GraspQuality both;                          // the object held by both: ε of the contacts of both grasps
   int tries = 0;
   PlanStatistics statistics;                  // over every plan

@@ -39,37 +39,14 @@ void place_child(const Joint& joint, double value, std::vector<Pose>& poses) {
   poses[joint.child] = poses[joint.parent] * joint.origin * motion;
 }
 
-// Closest points of segments p0 + s (p1 − p0) and q0 + t (q1 − q0), s, t in [0, 1] (Ericson, Real-Time Collision
-// Detection, 5.1.9); returns the squared distance.
-double segment_segment_squared(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
-  const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
-  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
-  double s = 0, t = 0;
-  if (a <= 1e-300 && e <= 1e-300) return r.squaredNorm();
-  if (a <= 1e-300) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  } else {
-    const double c = d1.dot(r);
-    if (e <= 1e-300) {
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else {
-      const double b = d1.dot(d2), denominator = a * e - b * b;
-      s = denominator > 0 ? std::clamp((b * f - c * e) / denominator, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0) t = 0, s = std::clamp(-c / a, 0.0, 1.0);
-      else if (t > 1) t = 1, s = std::clamp((b - c) / a, 0.0, 1.0);
-    }
-  }
-  return (p0 + s * d1 - (q0 + t * d2)).squaredNorm();
-}
+// A bound on one capsule's spheres, far above any real link's (a finger is tens), so that a file with a
+// kilometre-long or nanometre-thin capsule gets an error rather than exhausting memory.
+constexpr int kMaxSpheresPerCapsule = 100000;
 
 }  // namespace
 
 // Spheres along the axis, of radius r + b (b = min(0.5 mm, r/4)) and at most 2·√((r + b)² − r²) apart: their
 // union contains the capsule and stands out of it by at most b.
-// A bound on one capsule's spheres, far above any real link's (a finger is tens), so that a file with a
-// kilometre-long or nanometre-thin capsule gets an error rather than exhausting memory.
-constexpr int kMaxSpheresPerCapsule = 100000;
 
 void cover_with_spheres(Link& link) {
   link.spheres.clear();
@@ -240,11 +217,6 @@ std::vector<Sphere> posed_spheres(const KinematicTree& tree, const std::vector<P
   for (std::size_t l = 0; l < tree.links.size(); ++l)
     for (const Sphere& s : tree.links[l].spheres) out.push_back({link_poses[l] * s.center, s.radius});
   return out;
-}
-
-double capsule_distance(const Capsule& a, const Pose& pose_a, const Capsule& b, const Pose& pose_b) {
-  const double squared = segment_segment_squared(pose_a * a.a, pose_a * a.b, pose_b * b.a, pose_b * b.b);
-  return std::sqrt(squared) - a.radius - b.radius;
 }
 
 }  // namespace graspkit::grasp

@@ -106,7 +106,4 @@ geometry::TriangleMesh posed_link_mesh(const Link& link, const Pose& pose);
 /// The world-frame collision spheres of every link of a posed tree (to plan a second hand around the first).
 std::vector<Sphere> posed_spheres(const KinematicTree& tree, const std::vector<Pose>& link_poses);
 
-/// The least distance between two posed capsules (negative: they overlap by that much).
-double capsule_distance(const Capsule& a, const Pose& pose_a, const Capsule& b, const Pose& pose_b);
-
 }  // namespace graspkit::grasp

@@ -1,17 +1,47 @@
 #include "robot_reach.h"
 
+#include <algorithm>
 #include <limits>
+#include <tuple>
 
 namespace graspkit::grasp {
 namespace {
 
-// Each capsule of each link of a tree, posed, against each of another's.
-double tree_clearance(const KinematicTree& a, const std::vector<Pose>& pa, const KinematicTree& b, const std::vector<Pose>& pb) {
-  double least = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < a.links.size(); ++i)
-    for (const Capsule& ca : a.links[i].capsules)
-      for (std::size_t j = 0; j < b.links.size(); ++j)
-        for (const Capsule& cb : b.links[j].capsules) least = std::min(least, capsule_distance(ca, pa[i], cb, pb[j]));
+// A link's sphere tree posed in the world.
+struct PosedLink {
+  const Link* link;
+  const Pose* pose;
+  Sphere node(int k) const { return {*pose * link->tree[k].sphere.center, link->tree[k].sphere.radius}; }
+};
+
+double gap(const Sphere& a, const Sphere& b) { return (a.center - b.center).norm() - a.radius - b.radius; }
+
+// The least distance between two posed links' spheres if below `least`, else `least`: down both trees at once
+// (the larger sphere split, the nearer pair first), pairs of nodes no nearer than `least` left.
+double link_clearance(const PosedLink& a, const PosedLink& b, double least) {
+  struct Pair {
+    int i, j;
+    double gap;
+  };
+  std::vector<Pair> stack{{0, 0, gap(a.node(0), b.node(0))}};
+  while (!stack.empty()) {
+    const Pair p = stack.back();
+    stack.pop_back();
+    if (p.gap >= least) continue;
+    const SphereNode &na = a.link->tree[p.i], &nb = b.link->tree[p.j];
+    if (na.leaf() && nb.leaf()) {
+      least = p.gap;
+      continue;
+    }
+    const bool split_a = !na.leaf() && (nb.leaf() || na.sphere.radius >= nb.sphere.radius);
+    Pair children[2];
+    for (int c = 0; c < 2; ++c) {
+      const int i = split_a ? na.children[c] : p.i, j = split_a ? p.j : nb.children[c];
+      children[c] = {i, j, gap(a.node(i), b.node(j))};
+    }
+    if (children[0].gap < children[1].gap) std::swap(children[0], children[1]);
+    stack.insert(stack.end(), {children[0], children[1]});
+  }
   return least;
 }
 
@@ -92,9 +122,26 @@ std::vector<Sphere> PosedRobot::spheres(double margin) const {
 }
 
 double clearance(const PosedRobot& a, const PosedRobot& b) {
-  return std::min({tree_clearance(a.robot->arm, a.arm, b.robot->arm, b.arm), tree_clearance(a.robot->arm, a.arm, b.robot->hand, b.hand),
-                   tree_clearance(a.robot->hand, a.hand, b.robot->arm, b.arm),
-                   tree_clearance(a.robot->hand, a.hand, b.robot->hand, b.hand)});
+  const auto links = [](const PosedRobot& r) {
+    std::vector<PosedLink> out;
+    const std::pair<const KinematicTree*, const std::vector<Pose>*> trees[] = {{&r.robot->arm, &r.arm}, {&r.robot->hand, &r.hand}};
+    for (const auto& [tree, poses] : trees)
+      for (std::size_t l = 0; l < tree->links.size(); ++l)
+        if (!tree->links[l].tree.empty()) out.push_back({&tree->links[l], &(*poses)[l]});
+    return out;
+  };
+  const std::vector<PosedLink> first = links(a), second = links(b);
+  // The link pairs nearest by their bounding spheres first: the least found soon leaves most of the others.
+  std::vector<std::tuple<double, int, int>> pairs;
+  for (std::size_t i = 0; i < first.size(); ++i)
+    for (std::size_t j = 0; j < second.size(); ++j) pairs.emplace_back(gap(first[i].node(0), second[j].node(0)), int(i), int(j));
+  std::sort(pairs.begin(), pairs.end());
+  double least = std::numeric_limits<double>::infinity();
+  for (const auto& [bound, i, j] : pairs) {
+    if (bound >= least) break;
+    least = link_clearance(first[i], second[j], least);
+  }
+  return least;
 }
 
 }  // namespace graspkit::grasp

@@ -47,7 +47,8 @@ struct PosedRobot {
   std::vector<Sphere> spheres(double margin = 0) const;
 };
 
-/// The least distance between a link of one robot and a link of the other, by their collision capsules.
+/// The least distance between a link of one robot and a link of the other, by their collision spheres (those the
+/// planner keeps apart: within half a millimetre outside the capsules they cover, or a URDF link's proxies).
 double clearance(const PosedRobot& a, const PosedRobot& b);
 
 }  // namespace graspkit::grasp

@@ -100,8 +100,7 @@ void expect_valid_pair(const Pair& pair, const grasp::HandoverResult& r) {
   double least = 1e9;
   for (const grasp::Sphere& a : spheres[0])
     for (const grasp::Sphere& b : spheres[1]) least = std::min(least, (a.center - b.center).norm() - a.radius - b.radius);
-  EXPECT_GE(least, pair.options.clearance - 1e-3);
-  EXPECT_LE(least, r.clearance);
+  EXPECT_NEAR(r.clearance, least, 1e-12) << "the trees' clearance is not the spheres' least distance";
   EXPECT_NEAR(r.both.epsilon, grasp::grasp_quality(all, pair.options.planner.wrench).epsilon, 1e-12);
   EXPECT_GT(r.time_grasp_ms, 0);
 }

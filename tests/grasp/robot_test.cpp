@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <random>
 
 namespace graspkit {
@@ -173,6 +174,31 @@ TEST(RobotReach, ArmLinksMustKeepOutOfObstacles) {
   world.obstacles = {};
   world.obstacles.meshes.push_back(&table);
   EXPECT_TRUE(reach.reach(palm, world));
+}
+
+// Two robots' clearance down their sphere trees equals brute force over every pair of their spheres, whether
+// they stand apart or reach into each other (negative: overlapping), the hands open or closed.
+TEST(RobotReach, ClearanceOfTwoRobotsIsTheirSpheresLeastDistance) {
+  RobotModel a = grasp::load_robot("ur5e"), b = grasp::load_robot("panda");
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int overlapping = 0;
+  for (int k = 0; k < 40; ++k) {
+    a.base = grasp::base_pose(-0.4 + 0.3 * unit(random), 0, 0, 0);
+    b.base = grasp::base_pose(0.4 - 0.3 * unit(random), 0.1, 0, M_PI);
+    std::vector<double> fingers_a(a.hand.joints.size()), fingers_b(b.hand.joints.size());
+    for (std::size_t j = 0; j < fingers_a.size(); ++j)
+      fingers_a[j] = a.hand.joints[j].lower + unit(random) * (a.hand.joints[j].upper - a.hand.joints[j].lower);
+    const grasp::PosedRobot first(a, {random_joints(a, random), Pose::Identity()}, fingers_a);
+    const grasp::PosedRobot second(b, {random_joints(b, random), Pose::Identity()}, fingers_b);
+    double least = std::numeric_limits<double>::infinity();
+    for (const grasp::Sphere& s : first.spheres())
+      for (const grasp::Sphere& t : second.spheres()) least = std::min(least, (s.center - t.center).norm() - s.radius - t.radius);
+    EXPECT_NEAR(grasp::clearance(first, second), least, 1e-12);
+    overlapping += least < 0;
+  }
+  EXPECT_GT(overlapping, 3);
+  EXPECT_LT(overlapping, 37);
 }
 
 TEST(Robots, BadDescriptionsAreClearErrors) {
