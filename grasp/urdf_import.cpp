@@ -239,16 +239,51 @@ LinkShapes link_shapes(const urdf::Link& link, GeometryReader& reader, const std
   return out;
 }
 
-// Points on a mesh's faces no farther apart than `spacing`.
-void surface_samples(const TriangleMesh& mesh, double spacing, std::vector<Vec3>& out) {
+// Rows of one triangle's samples (see surface_samples): each parallel to its longest edge p0p1, `rows` + 1 of them
+// from p0p1 to the apex p2, and the points along each.
+struct SampleRows {
+  Vec3 p0, p1, p2;
+  double rows = 0;  // a double: a huge or degenerate triangle's count is only ever compared
+  double points(double spacing, int row) const {
+    return std::ceil((1 - row / rows) * (p1 - p0).norm() / spacing) + 1;
+  }
+};
+
+SampleRows sample_rows(const Vec3& a, const Vec3& b, const Vec3& c, double spacing) {
+  const double ab = (b - a).norm(), bc = (c - b).norm(), ca = (a - c).norm();
+  SampleRows r = ab >= bc && ab >= ca ? SampleRows{a, b, c} : bc >= ca ? SampleRows{b, c, a} : SampleRows{c, a, b};
+  const double base = (r.p1 - r.p0).norm();
+  const double height = base > 0 ? (r.p1 - r.p0).cross(r.p2 - r.p0).norm() / base : 0;
+  r.rows = std::max(1.0, std::ceil(2 * height / spacing));
+  return r;
+}
+
+// A hand's proxies are cells this many surface samples fill at most (a real hand takes a few million; a URDF link
+// of a 10 m box would take billions).
+constexpr double kMaxSamples = 2e7;
+
+// Points on a mesh's faces such that every point of a face is within spacing/√2 of one: on rows parallel to each
+// triangle's longest edge at most spacing/2 apart, spacing apart along them. The angles at the longest edge are
+// acute, so a point's foot on the row below it lies on that row, within spacing/2 across and spacing/2 along of a
+// sample. The count goes with the area (4·area/spacing² and the rows' ends), also for slivers.
+void surface_samples(const TriangleMesh& mesh, double spacing, std::vector<Vec3>& out, const std::string& what) {
+  double total = 0;
   for (const auto& t : mesh.triangles) {
-    const Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
-    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-    // Bounded as a double: a degenerate or huge triangle's ratio may be NaN or beyond int (NaN gives 1).
-    const double ratio = longest / spacing;
-    const int n = ratio > 1 ? int(std::min(std::ceil(ratio), 2000.0)) : 1;
-    for (int i = 0; i <= n; ++i)
-      for (int j = 0; i + j <= n; ++j) out.push_back(a + (double(i) / n) * (b - a) + (double(j) / n) * (c - a));
+    const SampleRows r = sample_rows(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]], spacing);
+    total += (r.rows + 1) * r.points(spacing, 0);
+  }
+  if (!std::isfinite(total)) throw Error(what + ": its geometry has a non-finite coordinate");
+  if (total + double(out.size()) > kMaxSamples)
+    throw Error(what + ": its geometry needs more than " + std::to_string(long(kMaxSamples)) + " surface samples " +
+                std::to_string(spacing * 1e3) + " mm apart (is it a hand, in metres?)");
+  for (const auto& t : mesh.triangles) {
+    const SampleRows r = sample_rows(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]], spacing);
+    for (int row = 0; row <= int(r.rows); ++row) {
+      const double f = row / r.rows;
+      const Vec3 from = r.p0 + f * (r.p2 - r.p0), to = r.p1 + f * (r.p2 - r.p1);
+      const int n = int(r.points(spacing, row)) - 1;
+      for (int k = 0; k <= n; ++k) out.push_back(n ? Vec3(from + (double(k) / n) * (to - from)) : from);
+    }
   }
 }
 
@@ -257,7 +292,7 @@ void surface_samples(const TriangleMesh& mesh, double spacing, std::vector<Vec3>
 // a quarter cell of it, so the spheres cover the surface and stand out of it by less than 0.6 cells.
 void cover_with_cells(Link& link, const std::vector<const TriangleMesh*>& shapes, double cell) {
   std::vector<Vec3> samples;
-  for (const TriangleMesh* shape : shapes) surface_samples(*shape, cell / 4, samples);
+  for (const TriangleMesh* shape : shapes) surface_samples(*shape, cell / 4, samples, "link '" + link.name + "'");
   std::set<std::array<long, 3>> cells;
   for (const Vec3& p : samples) {
     const Vec3 q = p / cell;

@@ -101,16 +101,23 @@ TEST(Urdf, TheFixtureGripperIsReadAsItsUrdf) {
   EXPECT_GT(hand.approach.linear().col(2).dot(Vec3::UnitZ()), 0.9999);  // the proxies' grid: not exactly symmetric
   EXPECT_NEAR(hand.approach.translation().z(), 0.04, 0.005);
   EXPECT_TRUE(hand.pads);
-  // Proxies cover the collision boxes: every box corner within a sphere, none farther than 0.6 cell out.
-  const grasp::Link& jaw = hand.links[hand.link_index("left_jaw")];
-  for (double x : {-0.01, 0.01})
-    for (double y : {0.0, 0.01})
-      for (double z : {0.0, 0.06}) {
-        const Vec3 corner(x, y, z);
+  // Proxies cover the geometry: random points of each link's faces within a sphere (the right jaw's cylinder's
+  // sides are slivers, 6 cm long and 1.3 mm wide).
+  std::mt19937_64 random(3);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (const grasp::Link& link : hand.links)
+    for (const auto& t : link.mesh.triangles) {
+      if (link.spheres.empty()) break;
+      const Vec3 &a = link.mesh.vertices[t[0]], &b = link.mesh.vertices[t[1]], &c = link.mesh.vertices[t[2]];
+      for (int k = 0; k < 20; ++k) {
+        double u = unit(random), v = unit(random);
+        if (u + v > 1) u = 1 - u, v = 1 - v;
+        const Vec3 p = a + u * (b - a) + v * (c - a);
         bool covered = false;
-        for (const grasp::Sphere& s : jaw.spheres) covered = covered || (s.center - corner).norm() <= s.radius;
-        EXPECT_TRUE(covered) << corner.transpose();
+        for (const grasp::Sphere& s : link.spheres) covered = covered || (s.center - p).norm() <= s.radius;
+        EXPECT_TRUE(covered) << link.name << ": " << p.transpose();
       }
+    }
   // The visual geometry is what scenes draw: the right jaw's cylinder, the left jaw's collision box (no visual).
   EXPECT_FALSE(hand.links[hand.link_index("right_jaw")].mesh.empty());
   EXPECT_EQ(hand.links[hand.link_index("left_jaw")].mesh.triangles.size(), 12u);
@@ -202,6 +209,8 @@ TEST(Urdf, BadFilesAreOneErrorNamingTheFile) {
       {"negative_box", head + R"(<link name="b"><collision><geometry><box size="-0.1 0.1 0.1"/></geometry></collision></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)"},
       {"missing_mesh", head + R"(<link name="b"><visual><geometry><mesh filename="nowhere.stl"/></geometry></visual></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)"},
       {"mimic_cycle", head + R"(<link name="b"><collision><geometry><sphere radius="0.01"/></geometry></collision></link><link name="c"><collision><geometry><sphere radius="0.01"/></geometry></collision></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/><mimic joint="k"/></joint><joint name="k" type="revolute"><parent link="a"/><child link="c"/><limit lower="0" upper="1" effort="1" velocity="1"/><mimic joint="j"/></joint></robot>)"},
+      // A link of a 100 m box: billions of proxies' samples, refused before any is made.
+      {"huge_box", head + R"(<link name="b"><collision><geometry><box size="100 100 100"/></geometry></collision></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)"},
       {"package_unresolved", head + R"(<link name="b"><visual><geometry><mesh filename="package://p/m.stl"/></geometry></visual></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)"},
   };
   for (const auto& [name, text] : cases) {
