@@ -58,6 +58,9 @@ endforeach()
 if(GRASPKIT_FUZZ)
   # The library instrumented for libFuzzer's coverage and under the sanitizers; the targets add libFuzzer's main.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # libFuzzer's convention: resource limits for inputs that are big by design (a few bytes of URDF can ask for a
+  # long link's millions of proxies) shrink, so that a slow input is not mistaken for a hang.
+  add_compile_definitions(FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(GRASPKIT_SANITIZE)

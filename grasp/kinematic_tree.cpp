@@ -41,7 +41,11 @@ void place_child(const Joint& joint, double value, std::vector<Pose>& poses) {
 
 // A bound on one capsule's spheres, far above any real link's (a finger is tens), so that a file with a
 // kilometre-long or nanometre-thin capsule gets an error rather than exhausting memory.
+#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+constexpr int kMaxSpheresPerCapsule = 1000;  // see CMakeLists.txt
+#else
 constexpr int kMaxSpheresPerCapsule = 100000;
+#endif
 
 }  // namespace
 

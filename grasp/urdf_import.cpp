@@ -258,22 +258,27 @@ SampleRows sample_rows(const Vec3& a, const Vec3& b, const Vec3& c, double spaci
   return r;
 }
 
-// A hand's proxies are cells this many surface samples fill at most (a real hand takes a few million; a URDF link
-// of a 10 m box would take billions).
+// The most surface samples of one link's shape (a real hand's take a few million in all; a 10 m box, billions):
+// the time of an import, now that they are visited rather than kept; fewer under a fuzzing build (CMakeLists.txt).
+#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+constexpr double kMaxSamples = 2e5;
+#else
 constexpr double kMaxSamples = 2e7;
+#endif
 
 // Points on a mesh's faces such that every point of a face is within spacing/√2 of one: on rows parallel to each
 // triangle's longest edge at most spacing/2 apart, spacing apart along them. The angles at the longest edge are
 // acute, so a point's foot on the row below it lies on that row, within spacing/2 across and spacing/2 along of a
 // sample. The count goes with the area (4·area/spacing² and the rows' ends), also for slivers.
-void surface_samples(const TriangleMesh& mesh, double spacing, std::vector<Vec3>& out, const std::string& what) {
+template <class Visit>
+void surface_samples(const TriangleMesh& mesh, double spacing, const std::string& what, Visit visit) {
   double total = 0;
   for (const auto& t : mesh.triangles) {
     const SampleRows r = sample_rows(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]], spacing);
     total += (r.rows + 1) * r.points(spacing, 0);
   }
   if (!std::isfinite(total)) throw Error(what + ": its geometry has a non-finite coordinate");
-  if (total + double(out.size()) > kMaxSamples)
+  if (total > kMaxSamples)
     throw Error(what + ": its geometry needs more than " + std::to_string(long(kMaxSamples)) + " surface samples " +
                 std::to_string(spacing * 1e3) + " mm apart (is it a hand, in metres?)");
   for (const auto& t : mesh.triangles) {
@@ -282,7 +287,7 @@ void surface_samples(const TriangleMesh& mesh, double spacing, std::vector<Vec3>
       const double f = row / r.rows;
       const Vec3 from = r.p0 + f * (r.p2 - r.p0), to = r.p1 + f * (r.p2 - r.p1);
       const int n = int(r.points(spacing, row)) - 1;
-      for (int k = 0; k <= n; ++k) out.push_back(n ? Vec3(from + (double(k) / n) * (to - from)) : from);
+      for (int k = 0; k <= n; ++k) visit(n ? Vec3(from + (double(k) / n) * (to - from)) : from);
     }
   }
 }
@@ -291,14 +296,18 @@ void surface_samples(const TriangleMesh& mesh, double spacing, std::vector<Vec3>
 // geometry passes through. Each sphere holds its whole cell, and a sample's cell holds every surface point within
 // a quarter cell of it, so the spheres cover the surface and stand out of it by less than 0.6 cells.
 void cover_with_cells(Link& link, const std::vector<const TriangleMesh*>& shapes, double cell) {
-  std::vector<Vec3> samples;
-  for (const TriangleMesh* shape : shapes) surface_samples(*shape, cell / 4, samples, "link '" + link.name + "'");
-  std::set<std::array<long, 3>> cells;
-  for (const Vec3& p : samples) {
-    const Vec3 q = p / cell;
-    if (!q.allFinite() || q.cwiseAbs().maxCoeff() > 1e9) continue;
-    cells.insert({long(std::floor(q.x())), long(std::floor(q.y())), long(std::floor(q.z()))});
-  }
+  // The cells of the samples, sorted and made unique (a set's insertions took half the import); a row's next
+  // sample is mostly in the cell of the one before.
+  std::vector<std::array<long, 3>> cells;
+  for (const TriangleMesh* shape : shapes)
+    surface_samples(*shape, cell / 4, "link '" + link.name + "'", [&](const Vec3& p) {
+      const Vec3 q = p / cell;
+      if (!q.allFinite() || q.cwiseAbs().maxCoeff() > 1e9) return;
+      const std::array<long, 3> key{long(std::floor(q.x())), long(std::floor(q.y())), long(std::floor(q.z()))};
+      if (cells.empty() || cells.back() != key) cells.push_back(key);
+    });
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
   const double radius = cell * (std::sqrt(3.0) / 2 + std::sqrt(2.0) / 8);
   link.spheres.clear();
   link.capsules.clear();
