@@ -50,10 +50,6 @@ void append_spheres(const KinematicTree& tree, const std::vector<Pose>& poses, d
     for (const Sphere& s : tree.links[l].spheres) out.push_back({poses[l] * s.center, s.radius + margin});
 }
 
-}  // namespace
-
-namespace {
-
 IkOptions quick(IkOptions o) {
   o.starts = 2;
   o.solutions = 1;
