@@ -50,33 +50,33 @@ void Obstacles::add_spheres(const std::vector<Sphere>& more) {
 double CollisionWorld::obstacle_gap(const Sphere& s, double enough) const {
   // Like the object's: within a quarter, so that far meshes and far runs of spheres cost a few box and sphere tests.
   constexpr double kSlack = 0.25;
-  double gap = std::numeric_limits<double>::infinity();
+  double least = std::numeric_limits<double>::infinity();
   for (const geometry::SurfaceQueries* mesh : obstacles.meshes) {
     int hint = -1;
-    gap = std::min(gap, mesh->clearance_bound(s.center, s.radius, kSlack, hint, enough));
+    least = std::min(least, mesh->clearance_bound(s.center, s.radius, kSlack, hint, enough));
   }
   bool loose = false;   // a node was left because its bound kept it within the slack of the least gap
   bool beyond = false;  // a node was left because its bound is at least `enough`
   each_sphere(
       obstacles, s.center,
       [&](const Sphere& bound) {
-        const double g = (s.center - bound.center).norm() - s.radius - bound.radius;
-        if (g >= gap) return false;
+        const double g = gap(s, bound);
+        if (g >= least) return false;
         if (g >= enough) {
           beyond = true;
           return false;
         }
-        if (gap > 0 && g >= (1 - kSlack) * gap) {
+        if (least > 0 && g >= (1 - kSlack) * least) {
           loose = true;
           return false;
         }
         return true;
       },
       [&](const Sphere& o) {
-        gap = std::min(gap, (s.center - o.center).norm() - s.radius - o.radius);
+        least = std::min(least, gap(s, o));
         return true;
       });
-  const double bound = loose && gap > 0 ? (1 - kSlack) * gap : gap;
+  const double bound = loose && least > 0 ? (1 - kSlack) * least : least;
   return beyond ? std::min(bound, enough) : bound;
 }
 

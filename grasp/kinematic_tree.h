@@ -27,6 +27,9 @@ struct Sphere {
   double radius = 0;
 };
 
+/// The distance between two spheres' surfaces (negative: they overlap by that much).
+inline double gap(const Sphere& a, const Sphere& b) { return (a.center - b.center).norm() - a.radius - b.radius; }
+
 /// A node of a link's sphere tree: a leaf is one of the link's spheres, an inner node's sphere contains every leaf
 /// below it.
 struct SphereNode {

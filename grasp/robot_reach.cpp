@@ -14,8 +14,6 @@ struct PosedLink {
   Sphere node(int k) const { return {*pose * link->tree[k].sphere.center, link->tree[k].sphere.radius}; }
 };
 
-double gap(const Sphere& a, const Sphere& b) { return (a.center - b.center).norm() - a.radius - b.radius; }
-
 // The least distance between two posed links' spheres if below `least`, else `least`: down both trees at once
 // (the larger sphere split, the nearer pair first), pairs of nodes no nearer than `least` left.
 double link_clearance(const PosedLink& a, const PosedLink& b, double least) {

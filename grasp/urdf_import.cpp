@@ -272,17 +272,18 @@ constexpr double kMaxSamples = 2e7;
 // sample. The count goes with the area (4·area/spacing² and the rows' ends), also for slivers.
 template <class Visit>
 void surface_samples(const TriangleMesh& mesh, double spacing, const std::string& what, Visit visit) {
+  std::vector<SampleRows> triangles;
+  triangles.reserve(mesh.triangles.size());
   double total = 0;
   for (const auto& t : mesh.triangles) {
-    const SampleRows r = sample_rows(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]], spacing);
-    total += (r.rows + 1) * r.points(spacing, 0);
+    triangles.push_back(sample_rows(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]], spacing));
+    total += (triangles.back().rows + 1) * triangles.back().points(spacing, 0);
   }
   if (!std::isfinite(total)) throw Error(what + ": its geometry has a non-finite coordinate");
   if (total > kMaxSamples)
     throw Error(what + ": its geometry needs more than " + std::to_string(long(kMaxSamples)) + " surface samples " +
                 std::to_string(spacing * 1e3) + " mm apart (is it a hand, in metres?)");
-  for (const auto& t : mesh.triangles) {
-    const SampleRows r = sample_rows(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]], spacing);
+  for (const SampleRows& r : triangles) {
     for (int row = 0; row <= int(r.rows); ++row) {
       const double f = row / r.rows;
       const Vec3 from = r.p0 + f * (r.p2 - r.p0), to = r.p1 + f * (r.p2 - r.p1);

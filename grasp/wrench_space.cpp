@@ -46,10 +46,15 @@ std::vector<Wrench> contact_wrenches(const std::vector<Contact>& contacts, const
   return w;
 }
 
+std::size_t edge_wrench_count(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options) {
+  std::size_t count = 0;
+  for (const Contact& c : contacts) count += std::size_t(std::max(0, options.cone_edges)) + (c.soft() ? 2 : 0);
+  return count;
+}
+
 void contact_wrenches(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options, std::vector<Wrench>& w) {
   check(options);
-  std::size_t count = 0;
-  for (const Contact& c : contacts) count += std::size_t(options.cone_edges) + (c.soft() ? 2 : 0);
+  const std::size_t count = edge_wrench_count(contacts, options);
   if (count > kMaxWrenches)
     throw Error(std::to_string(contacts.size()) + " contacts of " + std::to_string(options.cone_edges) + " cone edges make " +
                 std::to_string(count) + " wrenches: a grasp has at most " + std::to_string(kMaxWrenches));

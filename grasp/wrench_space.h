@@ -56,6 +56,9 @@ struct GraspQuality {
 /// far below (a parallel jaw's pads bring tens of contacts); more is a mistake, not a grasp.
 constexpr std::size_t kMaxWrenches = 1024;
 
+/// How many edge wrenches the contacts make (contact_wrenches refuses more than kMaxWrenches).
+std::size_t edge_wrench_count(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options);
+
 /// The SPEC §4 defaults for an object: centre = its centre of mass, torque scale = the largest distance from it
 /// to a vertex.
 WrenchSpaceOptions default_wrench_options(const geometry::TriangleMesh& object, const Vec3& center_of_mass);

@@ -2,7 +2,6 @@
 #include <graspkit/common/error.h>
 #include <graspkit/grasp/contact_sets.h>
 
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -20,7 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         parse_contact_sets(std::string_view(reinterpret_cast<const char*>(data), size), WrenchSpaceOptions{}, false);
     WrenchSpaceEvaluator evaluator;
     for (const ContactSet& set : document.sets) {
-      if (set.contacts.size() * std::size_t(std::max(0, set.options.cone_edges) + 2) > kMaxFuzzedWrenches) continue;
+      if (edge_wrench_count(set.contacts, set.options) > kMaxFuzzedWrenches) continue;
       try {
         evaluator.evaluate(set.contacts, set.options);
       } catch (const graspkit::Error&) {
