@@ -48,7 +48,7 @@ json grasp_json(const grasp::HandModel& hand, const grasp::PlannedGrasp& g, bool
 json rejected_json(const grasp::PlanStatistics& s) {
   return {{"kinematics", s.kinematic_rejects}, {"collision", s.collision_rejects}, {"off_target", s.off_target},
           {"unreachable", s.unreachable},      {"not_force_closure", s.not_force_closure},
-          {"bounded_below_best", s.pruned}};
+          {"bounded_below_best", s.pruned},  {"physics", s.filtered}};
 }
 
 void append_grasp_groups(const grasp::HandModel& hand, const grasp::PlannedGrasp& g, const grasp::RobotModel* robot,

@@ -82,6 +82,10 @@ Evaluation GraspEvaluator::judge(PlannedGrasp&& grasp, std::optional<double> thr
       return out;
     }
   }
+  if (options_.filter && !options_.filter->accept(grasp)) {
+    out.verdict = Verdict::filtered;
+    return out;
+  }
   out.verdict = Verdict::force_closure;
   out.weakest = workspace.wrench.weakest_direction();
   out.grasp = std::move(grasp);

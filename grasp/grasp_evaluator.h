@@ -37,6 +37,7 @@ enum class Verdict {
   unreachable,        // the arm cannot carry the palm there
   pruned,             // ε bounded below the ranking's threshold
   not_force_closure,  // including degenerate contact sets
+  filtered,           // PlannerOptions::filter refused it (it does not hold in physics)
   force_closure,
 };
 

@@ -83,6 +83,7 @@ PlanStatistics& PlanStatistics::operator+=(const PlanStatistics& o) {
   not_force_closure += o.not_force_closure;
   force_closure += o.force_closure;
   pruned += o.pruned;
+  filtered += o.filtered;
   return *this;
 }
 
@@ -175,7 +176,8 @@ struct GraspPlanner::State {
     ++stats.candidates;
     ++unchanged;
     std::size_t* const rejects[] = {&stats.kinematic_rejects, &stats.collision_rejects, &stats.off_target,
-                                    &stats.unreachable,       &stats.pruned,            &stats.not_force_closure};
+                                    &stats.unreachable,       &stats.pruned,            &stats.not_force_closure,
+                                    &stats.filtered};
     if (o.verdict != Verdict::force_closure) {
       ++*rejects[int(o.verdict)];
       return;

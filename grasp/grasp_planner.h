@@ -22,6 +22,7 @@ struct PlanStatistics {
   std::size_t off_target = 0;          // a contact outside the target component
   std::size_t unreachable = 0;         // the arm cannot carry the palm there
   std::size_t not_force_closure = 0;   // including degenerate contact sets
+  std::size_t filtered = 0;            // force closure, but PlannerOptions::filter refused it
   std::size_t force_closure = 0;
   std::size_t pruned = 0;              // ε bounded below the count-th best without a hull (branch and bound)
   PlanStatistics& operator+=(const PlanStatistics& other);

@@ -67,6 +67,9 @@ struct Joint {
   int mimic = -1;  // value = multiplier · value[mimic] + offset when set (it may follow a joint that follows)
   double multiplier = 1, offset = 0;
   bool continuous = false;  // URDF's continuous: a revolute joint whose limits [-2π, 2π] the file does not state
+  /// The most force (N, prismatic) or torque (N·m, revolute) its drive exerts: URDF's <limit effort>, a hand
+  /// file's "effort"; 0 where the description does not say (the physics test then takes a default).
+  double effort = 0;
 };
 
 /// Coupling ratios that replace some joints' mimic multipliers (a hand posture's τ): joint index, multiplier.

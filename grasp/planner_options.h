@@ -15,6 +15,15 @@ class ParallelFor;
 namespace graspkit::grasp {
 
 class ReachabilityFilter;
+struct PlannedGrasp;
+
+/// A last test of a grasp that would enter the ranking, after force closure and reachability (the physics test of
+/// physics/grasp_physics.h). Called from several threads at once; must answer the same for the same grasp.
+class GraspFilter {
+ public:
+  virtual ~GraspFilter() = default;
+  virtual bool accept(const PlannedGrasp& grasp) const = 0;
+};
 
 struct PlannerOptions {
   std::uint64_t seed = 1;
@@ -45,6 +54,9 @@ struct PlannerOptions {
   /// The arm that carries the hand (not owned; none: the hand alone). A force-closure grasp that would enter the
   /// ranking is kept only if the arm reaches it; the returned grasps carry the arm's configuration.
   const ReachabilityFilter* reachability = nullptr;
+  /// Asked of each force-closure grasp that the arm reaches and that would enter the ranking (not owned; none:
+  /// no such test). A grasp it refuses counts as `filtered`.
+  const GraspFilter* filter = nullptr;
   /// Which contacts are soft (torsional friction, SPEC §14): those of pads (HandModel::pads), every one, or none.
   enum class SoftContacts { pads, all, none } soft_contacts = SoftContacts::pads;
   double torsion = kDefaultTorsion;   // a soft contact's torsional friction coefficient γ (m)

@@ -389,6 +389,7 @@ void add_subtree(const urdf::Link& link, int parent_joint_parent, const urdf::Jo
       } else {
         if (!via->limits) throw Error(what + " has no <limit>");
         j.lower = via->limits->lower, j.upper = via->limits->upper;
+        if (std::isfinite(via->limits->effort) && via->limits->effort > 0) j.effort = via->limits->effort;
         if (!std::isfinite(j.lower) || !std::isfinite(j.upper) || !(j.lower <= j.upper))
           throw Error(what + ": its limits must be finite with lower <= upper");
       }

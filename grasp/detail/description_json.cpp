@@ -139,6 +139,8 @@ Joint parse_joint(const json& j, const KinematicTree& tree, double scale, const 
   joint.lower = length_scale * number(member(j, "lower", what), what + ".lower");
   joint.upper = length_scale * number(member(j, "upper", what), what + ".upper");
   if (!(joint.lower <= joint.upper)) throw Error(what + " has lower > upper");
+  joint.effort = number(j, "effort", 0.0, what);
+  if (!(joint.effort >= 0) || !std::isfinite(joint.effort)) throw Error(what + ".effort must be a force or torque >= 0");
   if (j.contains("mimic")) {
     const json& m = j["mimic"];
     const std::string followed = text(member(m, "joint", what + ".mimic"), what + ".mimic.joint");
