@@ -40,6 +40,7 @@ find_package(NLopt REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(mujoco REQUIRED)  # Debian's libmujoco-dev (2.2.2): the physics test of SPEC §15
 
 # Headers include each other relatively, so the installed tree (include/graspkit/...) and the source tree agree;
 # in the build tree <graspkit/...> resolves through links to the source's module folders, exactly as a consumer
@@ -49,7 +50,7 @@ if(IS_SYMLINK ${GRASPKIT_BUILD_INCLUDE}/graspkit)
   file(REMOVE ${GRASPKIT_BUILD_INCLUDE}/graspkit)  # the single link of earlier builds
 endif()
 file(MAKE_DIRECTORY ${GRASPKIT_BUILD_INCLUDE}/graspkit)
-foreach(entry graspkit.h common geometry io decomposition grasp)
+foreach(entry graspkit.h common geometry io decomposition grasp physics)
   if(NOT EXISTS ${GRASPKIT_BUILD_INCLUDE}/graspkit/${entry})
     file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${entry} ${GRASPKIT_BUILD_INCLUDE}/graspkit/${entry} SYMBOLIC)
   endif()
@@ -81,8 +82,10 @@ set(GRASPKIT_PUBLIC_HEADERS
   geometry/mesh_repair.h
   geometry/plane_split.h
   geometry/convex_hull_6d.h
+  geometry/convex_hull_3d.h
   io/units.h
   decomposition/inertial_decomposition.h
+  decomposition/convex_decomposition.h
   grasp/wrench_space.h
   grasp/contact_sets.h
   geometry/surface_queries.h
@@ -100,6 +103,8 @@ set(GRASPKIT_PUBLIC_HEADERS
   grasp/grasp_evaluator.h
   grasp/grasp_planner.h
   grasp/interactive_planner.h
+  physics/physics_scene.h
+  physics/grasp_physics.h
   io/scene_writer.h
   io/mesh_reader.h
   io/mesh_writer.h
@@ -117,9 +122,11 @@ set(GRASPKIT_SOURCES
   geometry/plane_split.cpp
   geometry/cut_cap.cpp
   geometry/convex_hull_6d.cpp
+  geometry/convex_hull_3d.cpp
   geometry/hyperplane_6d.cpp
   io/units.cpp
   decomposition/inertial_decomposition.cpp
+  decomposition/convex_decomposition.cpp
   grasp/wrench_space.cpp
   grasp/contact_sets.cpp
   geometry/surface_queries.cpp
@@ -138,6 +145,8 @@ set(GRASPKIT_SOURCES
   grasp/grasp_evaluator.cpp
   grasp/grasp_planner.cpp
   grasp/interactive_planner.cpp
+  physics/physics_scene.cpp
+  physics/grasp_physics.cpp
   io/scene_writer.cpp
   io/html_scene.cpp
   io/mesh_reader.cpp
@@ -153,7 +162,8 @@ target_include_directories(graspkit PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(graspkit
   PUBLIC Eigen3::Eigen
-  PRIVATE CGAL::CGAL assimp::assimp NLopt::nlopt nlohmann_json::nlohmann_json Threads::Threads urdfdom::urdfdom_model)
+  PRIVATE CGAL::CGAL assimp::assimp NLopt::nlopt nlohmann_json::nlohmann_json Threads::Threads urdfdom::urdfdom_model
+          mujoco::mujoco)
 include(GNUInstallDirs)
 # Shipped hands and robots: found in the source tree when run from the build, in share/graspkit/{hands,robots} when installed.
 target_compile_definitions(graspkit PRIVATE

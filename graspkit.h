@@ -1,8 +1,9 @@
-// graspkit: one include for the whole library. Data flows io -> geometry -> decomposition -> grasp.
+// graspkit: one include for the whole library. Data flows io -> geometry -> decomposition -> grasp -> physics.
 #pragma once
 
 #include "common/error.h"
 #include "common/parallel_for.h"
+#include "decomposition/convex_decomposition.h"
 #include "decomposition/inertial_decomposition.h"
 #include "geometry/convex_hull_6d.h"
 #include "geometry/mass_properties.h"
@@ -27,6 +28,8 @@
 #include "grasp/urdf_import.h"
 #include "grasp/contact_sets.h"
 #include "grasp/wrench_space.h"
+#include "physics/grasp_physics.h"
+#include "physics/physics_scene.h"
 #include "io/mesh_reader.h"
 #include "io/mesh_writer.h"
 #include "io/scene_writer.h"

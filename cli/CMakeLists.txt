@@ -19,6 +19,7 @@ add_library(graspkit_commands STATIC
   batch_command.cpp
   export_command.cpp
   planning_options.cpp
+  physics_report.cpp
 )
 target_include_directories(graspkit_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(graspkit_commands PUBLIC graspkit::graspkit CLI11::CLI11 nlohmann_json::nlohmann_json

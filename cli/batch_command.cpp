@@ -153,6 +153,7 @@ void add_job_options(CLI::App& command, BatchOptions& o) {
   plan.environment.add_to(command);
   plan.descriptions.add_to(command);
   plan.search.add_to(command, "grasps per mesh (as for plan, or handover with --robots)");
+  plan.physics.add_to(command, true);
 }
 
 // The job once parsed: a hand-over's settings from the shared ones; threads for `shards` processes at once.
@@ -171,6 +172,8 @@ void complete_job(BatchOptions& o, const CLI::App& command, std::size_t shards) 
   h.height = job.plan.height;
   h.environment = job.plan.environment;
   h.descriptions = job.plan.descriptions;
+  h.physics = job.plan.physics;
+  if (h.physics.mode == "filter") h.physics.mode = "report";  // a hand-over tests its pair
   const int count = h.search.count;
   h.search = job.plan.search;
   if (command.count("--count") == 0) h.search.count = count;  // handover's own default

@@ -91,7 +91,8 @@ void add_export_command(CLI::App& app) {
       "export", "a plan's grasps (plan --json, a batch's <k>.json) in the ACRONYM data set's HDF5 layout");
   command->add_option("plan", options->plan, "the JSON of plan --json or of a batch output")->required();
   command->add_option("--h5", options->h5, "HDF5 file to write: grasps/transforms (N,4,4) palm poses in the object's "
-                                           "frame, grasps/qualities/epsilon (N), grasps/joints (N,J), object/file, "
+                                           "frame, grasps/qualities/epsilon (N), grasps/qualities/physics_held (N, 1 or 0, when the plan "
+                                           "tested its grasps), grasps/joints (N,J), object/file, "
                                            "object/scale")
       ->required();
   command->callback([options] {
@@ -109,7 +110,7 @@ void add_export_command(CLI::App& app) {
     std::vector<std::string> names;
     if (!grasps.empty() && grasps[0].contains("joints") && grasps[0]["joints"].is_object())
       for (auto it = grasps[0]["joints"].begin(); it != grasps[0]["joints"].end(); ++it) names.push_back(it.key());
-    std::vector<double> transforms, epsilon, joints;
+    std::vector<double> transforms, epsilon, joints, held;  // held: 1 or 0 where the plan tested its grasps in physics
     try {
       for (const nlohmann::json& g : grasps) {
         const nlohmann::json& pose = g.at("hand_pose");
@@ -119,6 +120,7 @@ void add_export_command(CLI::App& app) {
           for (const nlohmann::json& x : row) transforms.push_back(x.get<double>());
         }
         epsilon.push_back(g.at("quality").get<double>());
+        if (g.contains("physics")) held.push_back(g["physics"].at("held").get<bool>() ? 1.0 : 0.0);
         for (const std::string& n : names) joints.push_back(g.at("joints").at(n).get<double>());
       }
     } catch (const nlohmann::json::exception& e) {
@@ -135,6 +137,7 @@ void add_export_command(CLI::App& app) {
     h5.group("object");
     h5.close_dataset(h5.dataset("grasps/transforms", {n, 4, 4}, transforms));
     h5.close_dataset(h5.dataset("grasps/qualities/epsilon", {n}, epsilon));
+    if (held.size() == n && n > 0) h5.close_dataset(h5.dataset("grasps/qualities/physics_held", {n}, held));
     const hid_t set = h5.dataset("grasps/joints", {n, j}, joints);
     try {
       h5.string_attribute(set, "names", joined);

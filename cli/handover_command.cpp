@@ -31,6 +31,29 @@ json component_json(const grasp::HandoverComponent& c) {
   return {{"path", c.path}, {"planes", planes}, {"volume", c.volume}, {"triangles", c.triangles}};
 }
 
+// The transfer test (SPEC §15): both hands squeeze, robot 0 (the giver) opens while the object is pulled along −z,
+// robot 1 (the receiver) alone holds through the six loads.
+void report_transfer(const HandoverJob& job, const std::vector<grasp::RobotModel>& robots,
+                     const grasp::HandoverResult& result, const geometry::TriangleMesh& solid,
+                     const grasp::PlannerOptions& planner, ParallelFor& threads, json& out) {
+  const auto start = std::chrono::steady_clock::now();
+  const physics::PhysicsOptions options = job.physics.options(planner, job.search.threads);
+  const physics::ObjectBody object = physics_object(solid, job.physics.density);
+  std::vector<physics::PlacedHand> hands;
+  for (int r = 0; r < 2; ++r)
+    hands.push_back({&robots[r].hand, result.grasps[r].hand_pose, result.grasps[r].joints, result.grasps[r].posture,
+                     soft_contacts(robots[r].hand, planner), "robot" + std::to_string(r) + "_"});
+  const physics::Scene scene = physics::physics_scene(object, hands, options, true);
+  const physics::PhysicsVerdict verdict = physics::run_protocol(scene, options, true, &threads);
+  if (!job.physics.mjcf.empty()) write_scene_file(job.physics.mjcf, "handover.xml", scene.xml);
+  json transfer = verdict_json(verdict);
+  transfer["transfer_held"] = transfer["held"];
+  transfer.erase("held");
+  out["pair"]["physics"] = transfer;
+  out["physics"] = physics_summary(object, options,
+                                   std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+}
+
 }  // namespace
 
 json run_handover(const HandoverJob& job, std::string* text_out) {
@@ -93,6 +116,7 @@ json run_handover(const HandoverJob& job, std::string* text_out) {
               {"time_grasp_ms", result.time_grasp_ms},
               {"time_ms", time_ms},
               {"repaired", repaired}};
+  if (job.physics.on() && result.found) report_transfer(job, robots, result, surface.mesh(), handover.planner, threads, out);
 
   if (!job.scene.empty()) {
     std::vector<io::SceneGroup> groups = object_and_environment(surface.mesh(), env);
@@ -156,6 +180,7 @@ void add_handover_command(CLI::App& app) {
   command->add_option("--clearance", options->clearance, "least distance between the two robots' links (m)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  options->physics.add_to(*command, false);
   command->add_option("--scene", options->scene,
                       "write the object, environment and both robots (groups robot<r>_<link>; .obj, .glb, .ply, or .html: a page)");
   command->add_flag("--json", options->json, "print the result as JSON");

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "mesh_report.h"
+#include "physics_report.h"
 #include "planning_options.h"
 
 #include <optional>
@@ -25,6 +26,7 @@ struct PlanJob {
   SearchInput search;
   bool volumes = false;
   std::string scene;
+  PhysicsInput physics;
 };
 
 struct HandoverJob {
@@ -42,6 +44,7 @@ struct HandoverJob {
   int depth = 2;
   double clearance = 0.01;
   std::string scene;
+  PhysicsInput physics;
   HandoverJob() { search.count = 3; }
 };
 

@@ -18,6 +18,24 @@
 #include <sstream>
 
 namespace graspkit::cli {
+namespace {
+
+// The returned grasps' verdicts into their JSON, their scenes into --mjcf's directory, the answer's `physics`.
+void report_physics(const PlanJob& job, const physics::GraspPhysics& test, const grasp::PlanResult& result,
+                    ParallelFor& threads, double setup_ms, json& out, std::vector<bool>& held) {
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t i = 0; i < result.grasps.size(); ++i) {
+    const physics::PhysicsVerdict verdict = test.test(result.grasps[i], &threads);
+    out["grasps"][i]["physics"] = verdict_json(verdict);
+    held.push_back(verdict.held);
+    if (!job.physics.mjcf.empty())
+      write_scene_file(job.physics.mjcf, "grasp" + std::to_string(i) + ".xml", test.scene(result.grasps[i]).xml);
+  }
+  const double ms = setup_ms + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  out["physics"] = physics_summary(test.object(), test.options(), ms);
+}
+
+}  // namespace
 
 json run_plan(const PlanJob& job, std::string* text_out) {
   json ignored;
@@ -30,6 +48,17 @@ json run_plan(const PlanJob& job, std::string* text_out) {
   geometry::TriangleMesh object = cleaned_solid(job.mesh ? *job.mesh : job.input.load().mesh, repaired);  // moved below
   std::vector<geometry::TriangleMesh> env = job.environment.load();
   for (const geometry::TriangleMesh& m : job.environment_meshes) env.push_back(cleaned_solid(m, ignored));
+
+  // The physics test's object (its convex decomposition) is made before the planning's time starts.
+  std::optional<physics::GraspPhysics> physics_test;
+  const auto physics_start = std::chrono::steady_clock::now();
+  if (job.physics.on()) {
+    const grasp::PlannerOptions settings = job.search.planner(object, threads);
+    physics_test.emplace(hand, physics_object(object, job.physics.density), job.physics.options(settings, job.search.threads),
+                         soft_contacts(hand, settings));
+  }
+  const double physics_setup_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - physics_start).count();
 
   const auto start = std::chrono::steady_clock::now();
   grasp::PlannerOptions planner = job.search.planner(object, threads);  // the solid's centre and torque scale
@@ -48,6 +77,7 @@ json run_plan(const PlanJob& job, std::string* text_out) {
     reach.emplace(*robot);
     planner.reachability = &*reach;
   }
+  if (physics_test && job.physics.mode == "filter") planner.filter = &*physics_test;
   const grasp::PlanResult result = grasp::plan_grasps(hand, target, environment.obstacles, planner);
   const double time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
@@ -62,6 +92,8 @@ json run_plan(const PlanJob& job, std::string* text_out) {
               {"time_ms", time_ms},
               {"repaired", repaired}};
   if (robot) out["robot"] = robot->name;
+  std::vector<bool> held;
+  if (physics_test) report_physics(job, *physics_test, result, threads, physics_setup_ms, out, held);
 
   if (!job.scene.empty()) {
     std::vector<io::SceneGroup> groups = object_and_environment(surface.mesh(), env);
@@ -70,8 +102,10 @@ json run_plan(const PlanJob& job, std::string* text_out) {
                           {0.3f, 0.4f, 0.8f}, groups);
     io::SceneNotes notes{"graspkit plan: " + (job.input.path.empty() ? std::string("object") : std::filesystem::path(job.input.path).filename().string()) + ", " +
                              hand.name + (robot ? " on " + robot->name : ""), {}, planner.wrench.mu};
-    for (std::size_t i = 0; i < result.grasps.size(); ++i)
-      notes.grasps.push_back(scene_grasp("grasp " + std::to_string(i), "grasp" + std::to_string(i) + "_", result.grasps[i]));
+    for (std::size_t i = 0; i < result.grasps.size(); ++i) {
+      const std::string verdict = i < held.size() ? held[i] ? " (holds)" : " (slips)" : "";
+      notes.grasps.push_back(scene_grasp("grasp " + std::to_string(i) + verdict, "grasp" + std::to_string(i) + "_", result.grasps[i]));
+    }
     io::write_scene(job.scene, groups, notes);
     out["scene"] = job.scene;
   }
@@ -108,6 +142,7 @@ void add_plan_command(CLI::App& app) {
   options->environment.add_to(*command);
   options->descriptions.add_to(*command);
   options->search.add_to(*command, "grasps to report, best first");
+  options->physics.add_to(*command, true);
   command->add_flag("--volume", options->volumes, "also report each grasp's wrench-hull volume (the whole 6D hull)");
   command->add_option("--scene", options->scene, "write the object, environment and posed hands (.obj, .glb, .ply, or .html: a page that opens in a browser)");
   command->add_flag("--json", options->json, "print the result as JSON");

@@ -2,6 +2,7 @@
 #include "mesh_report.h"
 
 #include <graspkit/common/error.h>
+#include <graspkit/decomposition/convex_decomposition.h>
 #include <graspkit/decomposition/inertial_decomposition.h>
 #include <graspkit/geometry/mass_properties.h>
 #include <graspkit/geometry/mesh_validity.h>
@@ -104,24 +105,101 @@ void add_split_command(CLI::App& app) {
   });
 }
 
+namespace {
+
+struct DecomposeOptions {
+  MeshInput input;
+  int depth = 1;
+  std::vector<int> axes = {0, 1, 2};
+  bool convex = false;
+  double max_concavity = 0;
+  int max_parts = 64;
+  std::string directory;
+  std::string format = "off";
+  bool json = false;
+};
+
+// Algorithm 2: the leaves of the inertial-axes decomposition.
+void run_inertial_decomposition(const DecomposeOptions& options, const geometry::TriangleMesh& mesh, json repaired) {
+  decomposition::DecompositionOptions settings;
+  settings.depth = options.depth;
+  for (int k = 0; k < 3; ++k) settings.axis_order[k] = options.axes[k % options.axes.size()];
+  const auto start = std::chrono::steady_clock::now();
+  const decomposition::Decomposition tree = decomposition::decompose(mesh, settings);
+  const double time_ms = milliseconds_since(start);
+
+  std::filesystem::create_directories(options.directory);
+  json components = json::array();
+  std::ostringstream text;
+  for (const decomposition::Component* c : tree.leaves()) {
+    const std::string file = options.directory + "/component_" + c->path + "." + options.format;
+    io::write_mesh(file, c->mesh);
+    json entry = part_summary(c->mesh, file);
+    entry["path"] = c->path;
+    entry["center_of_mass"] = json_vector(c->mass.center_of_mass);
+    text << c->path << ": " << file << ", " << entry["triangles"] << " triangles, volume " << entry["volume"]
+         << " m^3\n";
+    components.push_back(entry);
+  }
+  const json out = {{"input_volume", tree.nodes.front().mass.volume},
+                    {"repaired", repaired},
+                    {"components", components},
+                    {"time_ms", time_ms}};
+  text << components.size() << " components in " << time_ms << " ms\n";
+  print_result(out, options.json, text.str());
+}
+
+// SPEC §15: convex parts for a physics engine, DIR/part<k>.<format>.
+void run_convex_decomposition(const DecomposeOptions& options, const geometry::TriangleMesh& mesh, json repaired) {
+  decomposition::ConvexDecompositionOptions settings;
+  settings.max_concavity = options.max_concavity;
+  settings.max_parts = options.max_parts;
+  const auto start = std::chrono::steady_clock::now();
+  const decomposition::ConvexDecomposition result = decomposition::convex_decomposition(mesh, settings);
+  const double time_ms = milliseconds_since(start);
+
+  std::filesystem::create_directories(options.directory);
+  json files = json::array();
+  for (std::size_t k = 0; k < result.parts.size(); ++k) {
+    const std::string file = options.directory + "/part" + std::to_string(k) + "." + options.format;
+    io::write_mesh(file, result.parts[k].hull);
+    json entry = part_summary(result.parts[k].hull, file);
+    entry["concavity"] = result.parts[k].concavity;
+    files.push_back(entry);
+  }
+  const json out = {{"parts", result.parts.size()},       {"max_concavity", result.max_concavity},
+                    {"concavity_bound", result.bound},     {"diagonal", geometry::bounding_box(mesh).diagonal()},
+                    {"input_volume", geometry::mass_properties(mesh).volume},
+                    {"files", files},                      {"repaired", repaired},
+                    {"time_ms", time_ms}};
+  std::ostringstream text;
+  text << result.parts.size() << " convex parts in " << options.directory << ", concavity " << result.max_concavity
+       << " m (bound " << result.bound << " m), in " << time_ms << " ms\n";
+  print_result(out, options.json, text.str());
+}
+
+}  // namespace
+
 void add_decompose_command(CLI::App& app) {
-  struct Options {
-    MeshInput input;
-    int depth = 1;
-    std::vector<int> axes = {0, 1, 2};
-    std::string directory;
-    std::string format = "off";
-    bool json = false;
-  };
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<DecomposeOptions>();
   CLI::App* command = app.add_subcommand(
-      "decompose", "inertial-axes decomposition: recursive cuts through each part's centre of mass (Algorithm 2)");
+      "decompose", "inertial-axes decomposition: recursive cuts through each part's centre of mass (Algorithm 2), "
+                   "or with --convex convex parts for a physics engine");
   add_mesh_input(*command, options->input);
   command->add_option("--depth", options->depth, "levels of cuts")->check(CLI::Range(0, 20))->capture_default_str();
   command->add_option("--axes", options->axes, "principal axis cut at each level, repeating (e.g. 0,1,2)")
       ->delimiter(',')
       ->expected(1, 3)
       ->check(CLI::Range(0, 2));
+  auto* convex = command->add_flag("--convex", options->convex,
+                                   "convex parts whose union holds the mesh, each within --max-concavity of its surface");
+  command->add_option("--max-concavity", options->max_concavity, "metres (default: 1% of the bounding-box diagonal)")
+      ->check(CLI::PositiveNumber)
+      ->needs(convex);
+  command->add_option("--max-parts", options->max_parts, "at most this many convex parts")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str()
+      ->needs(convex);
   command->add_option("-o,--output", options->directory, "directory for the component files")->required();
   command->add_option("--format", options->format, "component file format")
       ->check(CLI::IsMember({"off", "obj", "ply", "stl"}))
@@ -130,32 +208,10 @@ void add_decompose_command(CLI::App& app) {
   command->callback([options] {
     json repaired;
     const geometry::TriangleMesh mesh = cleaned_solid(options->input.load().mesh, repaired);
-    decomposition::DecompositionOptions settings;
-    settings.depth = options->depth;
-    for (int k = 0; k < 3; ++k) settings.axis_order[k] = options->axes[k % options->axes.size()];
-    const auto start = std::chrono::steady_clock::now();
-    const decomposition::Decomposition tree = decomposition::decompose(mesh, settings);
-    const double time_ms = milliseconds_since(start);
-
-    std::filesystem::create_directories(options->directory);
-    json components = json::array();
-    std::ostringstream text;
-    for (const decomposition::Component* c : tree.leaves()) {
-      const std::string file = options->directory + "/component_" + c->path + "." + options->format;
-      io::write_mesh(file, c->mesh);
-      json entry = part_summary(c->mesh, file);
-      entry["path"] = c->path;
-      entry["center_of_mass"] = json_vector(c->mass.center_of_mass);
-      text << c->path << ": " << file << ", " << entry["triangles"] << " triangles, volume " << entry["volume"]
-           << " m^3\n";
-      components.push_back(entry);
-    }
-    const json out = {{"input_volume", tree.nodes.front().mass.volume},
-                                {"repaired", repaired},
-                                {"components", components},
-                                {"time_ms", time_ms}};
-    text << components.size() << " components in " << time_ms << " ms\n";
-    print_result(out, options->json, text.str());
+    if (options->convex)
+      run_convex_decomposition(*options, mesh, repaired);
+    else
+      run_inertial_decomposition(*options, mesh, repaired);
   });
 }
 

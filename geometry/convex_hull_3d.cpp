@@ -8,6 +8,32 @@
 #include <set>
 
 namespace graspkit::geometry {
+namespace {
+
+// The hull in an order of its own: vertices sorted by their coordinates, each triangle from its least vertex,
+// triangles sorted. CGAL's order follows its memory addresses, which change with what else the process allocated
+// (a simulator colliding the hull then rounds differently).
+TriangleMesh canonical(const TriangleMesh& hull) {
+  std::vector<std::int32_t> order(hull.vertices.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = std::int32_t(i);
+  const auto less = [&](std::int32_t a, std::int32_t b) {
+    const Vec3 &p = hull.vertices[a], &q = hull.vertices[b];
+    return std::lexicographical_compare(p.data(), p.data() + 3, q.data(), q.data() + 3);
+  };
+  std::sort(order.begin(), order.end(), less);
+  TriangleMesh out;
+  std::vector<std::int32_t> index(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) index[order[i]] = std::int32_t(i), out.vertices.push_back(hull.vertices[order[i]]);
+  for (const Triangle& t : hull.triangles) {
+    Triangle u{index[t[0]], index[t[1]], index[t[2]]};
+    std::rotate(u.begin(), std::min_element(u.begin(), u.end()), u.end());
+    out.triangles.push_back(u);
+  }
+  std::sort(out.triangles.begin(), out.triangles.end());
+  return out;
+}
+
+}  // namespace
 
 TriangleMesh convex_hull_3d(const std::vector<Vec3>& points) {
   std::vector<detail::Point> cgal_points;
@@ -34,7 +60,7 @@ TriangleMesh convex_hull_3d(const std::vector<Vec3>& points) {
       const double opposite[3] = {(c - b).norm(), (a - c).norm(), (b - a).norm()};
       middles.insert(corner[std::max_element(opposite, opposite + 3) - opposite]);
     }
-    if (middles.empty()) return detail::from_surface_mesh(hull);
+    if (middles.empty()) return canonical(detail::from_surface_mesh(hull));
     cgal_points.clear();
     for (auto v : hull.vertices())
       if (!middles.count(hull.point(v))) cgal_points.push_back(hull.point(v));

@@ -5,6 +5,7 @@
 #include "jobs.h"
 #include "mesh_report.h"
 
+#include <graspkit/decomposition/convex_decomposition.h>
 #include <graspkit/common/error.h>
 #include <graspkit/geometry/plane_split.h>
 #include <graspkit/grasp/contact_sets.h>
@@ -214,8 +215,11 @@ PYBIND11_MODULE(_graspkit, m) {
       [](const TriangleMesh& mesh, const std::string& hand, const py::object& env, std::uint64_t seed, int count,
          const py::object& robot, const py::object& base, int threads, double mu, int cone_edges, const std::string& contact,
          std::optional<std::size_t> patience, double hand_scale, double height, const std::vector<std::string>& package_paths,
-         const std::string& hand_config) {
+         const std::string& hand_config, const std::string& physics, double density, const std::string& mjcf) {
         cli::PlanJob job;
+        if (!physics.empty() && physics != "report" && physics != "filter")
+          throw Error("physics must be \"\", \"report\" or \"filter\"");
+        job.physics = {physics, density, mjcf};
         job.mesh = mesh;
         job.hand = hand;
         job.hand_scale = hand_scale;
@@ -236,8 +240,33 @@ PYBIND11_MODULE(_graspkit, m) {
       "mesh"_a, "hand"_a = "barrett", "env"_a = py::tuple(), "seed"_a = 1, "count"_a = 10, "robot"_a = py::none(),
       "base"_a = py::none(), "threads"_a = 0, "mu"_a = 0.5, "cone_edges"_a = 8, "contact"_a = "auto",
       "patience"_a = py::none(), "hand_scale"_a = 1.0, "height"_a = 0.0, "package_paths"_a = std::vector<std::string>(),
-      "hand_config"_a = "",
-      "Plans grasps (Algorithm 1): the dict of `graspkit plan --json`, poses as (4, 4) arrays. The GIL is released.");
+      "hand_config"_a = "", "physics"_a = "", "density"_a = 500.0, "mjcf"_a = "",
+      "Plans grasps (Algorithm 1): the dict of `graspkit plan --json`, poses as (4, 4) arrays; physics=\"report\" or "
+      "\"filter\" tests them in MuJoCo (SPEC 15). The GIL is released.");
+
+  m.def(
+      "decompose_convex",
+      [](const TriangleMesh& mesh, double max_concavity, int max_parts) {
+        decomposition::ConvexDecomposition result;
+        {
+          py::gil_scoped_release release;
+          json repaired;
+          decomposition::ConvexDecompositionOptions options;
+          options.max_concavity = max_concavity;
+          options.max_parts = max_parts;
+          result = decomposition::convex_decomposition(cli::cleaned_solid(mesh, repaired), options);
+        }
+        py::list parts;
+        for (const auto& part : result.parts) parts.append(part.hull);
+        py::dict out;
+        out["parts"] = parts;
+        out["max_concavity"] = result.max_concavity;
+        out["concavity_bound"] = result.bound;
+        return out;
+      },
+      "mesh"_a, "max_concavity"_a = 0.0, "max_parts"_a = 64,
+      "Convex parts holding the mesh's surface, as `graspkit decompose --convex`: {parts: [Mesh], max_concavity, "
+      "concavity_bound} (metres; the bound 1% of the diagonal unless given).");
 
   m.def(
       "handover",

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make ccache libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev libnlopt-cxx-dev
           libassimp-dev libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libqhull-dev
-          liburdfdom-dev libhdf5-dev pkg-config pybind11-dev python3-dev python3-numpy python3-pytest
+          liburdfdom-dev libmujoco-dev libhdf5-dev pkg-config pybind11-dev python3-dev python3-numpy python3-pytest
           python3-distributed python3-h5py python3-pil parallel chromium)
 sudo=""
 [ "$(id -u)" -eq 0 ] || sudo="sudo"

@@ -22,7 +22,10 @@ graspkit_test_suite(geometry_tests
   geometry/repair_test.cpp
   geometry/plane_split_test.cpp
   geometry/surface_queries_test.cpp)
-graspkit_test_suite(decomposition_tests decomposition/inertial_decomposition_test.cpp)
+graspkit_test_suite(decomposition_tests decomposition/inertial_decomposition_test.cpp
+  decomposition/convex_decomposition_test.cpp)
+graspkit_test_suite(physics_tests physics/physics_scene_test.cpp physics/grasp_physics_test.cpp)
+target_link_libraries(physics_tests PRIVATE mujoco::mujoco)  # the scene test compiles scenes itself
 
 # qhull is the test oracle of the wrench space (what GraspIt, Simox, OpenRAVE and Dex-Net use); not a dependency.
 find_library(GRASPKIT_QHULL_R qhull_r REQUIRED)

@@ -20,7 +20,9 @@ def quality(positions: npt.ArrayLike, normals: npt.ArrayLike, mu: float = 0.5, c
 def plan(mesh: Mesh, hand: str = "barrett", env: Sequence[Union[str, Mesh]] = (), seed: int = 1, count: int = 10,
          robot: Optional[str] = None, base: Optional[npt.ArrayLike] = None, threads: int = 0, mu: float = 0.5,
          cone_edges: int = 8, contact: str = "auto", patience: Optional[int] = None, hand_scale: float = 1.0,
-         height: float = 0.0, package_paths: Sequence[str] = (), hand_config: str = "") -> dict[str, Any]: ...
+         height: float = 0.0, package_paths: Sequence[str] = (), hand_config: str = "", physics: str = "",
+         density: float = 500.0, mjcf: str = "") -> dict[str, Any]: ...
+def decompose_convex(mesh: Mesh, max_concavity: float = 0.0, max_parts: int = 64) -> dict[str, Any]: ...
 def handover(mesh: Mesh, robots: Sequence[str] = ("ur5e", "ur5e"), bases: Optional[Sequence[npt.ArrayLike]] = None,
              env: Sequence[Union[str, Mesh]] = (), seed: int = 1, count: int = 3, threads: int = 0,
              strategy: str = "stepwise", max_tries: int = 24, depth: int = 2, clearance: float = 0.01,

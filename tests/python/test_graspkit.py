@@ -207,3 +207,26 @@ def test_export_writes_the_acronym_layout(manifest, tmp_path):
         assert f["grasps/joints"][0, 1] == plan["grasps"][0]["joints"][names[1]]
         assert f["object/file"][()].decode().endswith("ycb_006_mustard_bottle.obj")
         assert f["object/scale"][0] == 1.0
+
+
+def test_physics_report_equals_the_cli_and_exports_its_verdicts(bottle, tmp_path):
+    ours = gk.plan(bottle, hand="barrett", count=2, seed=3, physics="report", mjcf=str(tmp_path / "scenes"))
+    theirs = cli_json("plan", BOTTLE, "--hand", "barrett", "--count", "2", "--seed", "3", "--physics", "report")
+    assert ours["physics"]["mass"] == theirs["physics"]["mass"] > 0
+    assert [g["physics"]["trials"] for g in ours["grasps"]] == [g["physics"]["trials"] for g in theirs["grasps"]]
+    assert sorted(os.listdir(tmp_path / "scenes")) == ["grasp0.xml", "grasp1.xml"]
+    h5py = pytest.importorskip("h5py")
+    (tmp_path / "plan.json").write_text(json.dumps(theirs))
+    subprocess.run([CLI, "export", str(tmp_path / "plan.json"), "--h5", str(tmp_path / "plan.h5")], check=True)
+    with h5py.File(tmp_path / "plan.h5", "r") as f:
+        assert list(f["grasps/qualities/physics_held"][()]) == [float(g["physics"]["held"]) for g in theirs["grasps"]]
+
+
+def test_decompose_convex_holds_every_vertex():
+    box = gk.Mesh(np.array([[x, y, z] for x in (0, 1) for y in (0, 2) for z in (0, 3)], dtype=float),
+                  np.array([[0, 2, 6], [0, 6, 4], [1, 5, 7], [1, 7, 3], [0, 4, 5], [0, 5, 1],
+                            [2, 3, 7], [2, 7, 6], [0, 1, 3], [0, 3, 2], [4, 6, 7], [4, 7, 5]]))
+    assert gk.inspect(box)["volume"] == pytest.approx(6.0)
+    out = gk.decompose_convex(box)
+    assert len(out["parts"]) == 1 and out["max_concavity"] <= out["concavity_bound"]
+    assert gk.inspect(out["parts"][0])["volume"] == pytest.approx(6.0)
