@@ -70,7 +70,8 @@ std::vector<JointPlan> joint_plans(const PlacedHand& placed, const PhysicsOption
     JointPlan& p = plans[f.joint];
     if (hand.joints[f.joint].mimic >= 0) continue;  // moved by the joint it follows
     p.role = Role::driven;
-    p.sense = f.closed >= f.open ? 1.0 : -1.0;
+    // gripper3's slides are half its opening, limits and all: it closes as they shrink.
+    p.sense = hand.contact_model == grasp::ContactModel::gripper3 ? -1.0 : f.closed >= f.open ? 1.0 : -1.0;
     p.effort = default_effort(hand.joints[f.joint]);
   }
   for (std::size_t k = 0; k < hand.joints.size(); ++k) {

@@ -97,3 +97,29 @@ TEST(PhysicsScene, RefusesAnObjectWithoutVolumeOrParts) {
 
 }  // namespace
 }  // namespace graspkit::testing
+
+namespace graspkit::testing {
+namespace {
+
+TEST(PhysicsScene, EachShippedHandSqueezesTowardsItsFingersClosing) {
+  // gripper3's slides are half its opening: it squeezes by shrinking them; the Barrett's drives turn towards
+  // their closed limits.
+  for (const std::string name : {"gripper3", "barrett"}) {
+    const grasp::HandModel hand = grasp::load_hand(name);
+    std::vector<double> joints = hand.open_configuration(hand.postures.front());
+    for (const grasp::Finger& f : hand.fingers) joints[f.joint] = 0.5 * (hand.joints[f.joint].lower + hand.joints[f.joint].upper);
+    hand.apply_mimics(hand.postures.front(), joints);
+    const physics::Scene scene = physics::physics_scene(cube_body(), {PlacedHand{&hand, grasp::Pose::Identity(), joints, "", false, ""}}, {});
+    ASSERT_FALSE(scene.grasp_ctrl.empty()) << name;
+    const grasp::Finger& first = hand.fingers.front();
+    const double squeezed = scene.grasp_ctrl.front() - joints[first.joint];
+    if (name == "gripper3")
+      EXPECT_NEAR(squeezed, -0.005, 1e-15);
+    else
+      EXPECT_NEAR(squeezed, 0.1, 1e-15);
+    EXPECT_NO_THROW(Compiled{scene.xml}) << name;
+  }
+}
+
+}  // namespace
+}  // namespace graspkit::testing
