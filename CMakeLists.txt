@@ -103,6 +103,7 @@ set(GRASPKIT_PUBLIC_HEADERS
   grasp/grasp_evaluator.h
   grasp/grasp_planner.h
   grasp/interactive_planner.h
+  grasp/robust_quality.h
   physics/physics_scene.h
   physics/grasp_physics.h
   io/scene_writer.h
@@ -145,6 +146,7 @@ set(GRASPKIT_SOURCES
   grasp/grasp_evaluator.cpp
   grasp/grasp_planner.cpp
   grasp/interactive_planner.cpp
+  grasp/robust_quality.cpp
   physics/physics_scene.cpp
   physics/grasp_physics.cpp
   io/scene_writer.cpp

@@ -25,6 +25,7 @@
 #include "grasp/reachability.h"
 #include "grasp/robot_model.h"
 #include "grasp/robot_reach.h"
+#include "grasp/robust_quality.h"
 #include "grasp/urdf_import.h"
 #include "grasp/contact_sets.h"
 #include "grasp/wrench_space.h"

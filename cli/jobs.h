@@ -27,6 +27,7 @@ struct PlanJob {
   bool volumes = false;
   std::string scene;
   PhysicsInput physics;
+  int robust = 0;  // samples of the robust quality of each returned grasp (0: none)
 };
 
 struct HandoverJob {

@@ -9,6 +9,7 @@
 #include <graspkit/geometry/surface_queries.h>
 #include <graspkit/grasp/grasp_planner.h>
 #include <graspkit/grasp/robot_reach.h>
+#include <graspkit/grasp/robust_quality.h>
 #include <graspkit/io/scene_writer.h>
 
 #include <chrono>
@@ -33,6 +34,27 @@ void report_physics(const PlanJob& job, const physics::GraspPhysics& test, const
   }
   const double ms = setup_ms + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   out["physics"] = physics_summary(test.object(), test.options(), ms);
+}
+
+// Each returned grasp's robust quality (--robust N): its force closure and ε under pose and friction noise.
+void report_robust(const PlanJob& job, const grasp::HandModel& hand, const grasp::PlanResult& result,
+                   const geometry::SurfaceQueries& surface, const grasp::Obstacles& obstacles,
+                   const grasp::PlannerOptions& planner, ParallelFor& threads, json& out) {
+  grasp::CollisionWorld world;
+  world.object = &surface;
+  world.obstacles = obstacles;
+  world.object_tolerance = planner.object_tolerance;
+  world.obstacle_tolerance = planner.obstacle_tolerance;
+  grasp::RobustOptions options;
+  options.samples = job.robust;
+  options.seed = job.search.seed;
+  for (std::size_t i = 0; i < result.grasps.size(); ++i) {
+    const grasp::RobustQuality q = grasp::robust_quality(hand, result.grasps[i], world, planner, options, i, &threads);
+    out["grasps"][i]["robust"] = {{"samples", q.samples},
+                                  {"p_force_closure", q.p_force_closure},
+                                  {"epsilon_mean", q.epsilon_mean},
+                                  {"epsilon_p10", q.epsilon_p10}};
+  }
 }
 
 }  // namespace
@@ -92,6 +114,7 @@ json run_plan(const PlanJob& job, std::string* text_out) {
               {"time_ms", time_ms},
               {"repaired", repaired}};
   if (robot) out["robot"] = robot->name;
+  if (job.robust > 0) report_robust(job, hand, result, surface, environment.obstacles, planner, threads, out);
   std::vector<bool> held;
   if (physics_test) report_physics(job, *physics_test, result, threads, physics_setup_ms, out, held);
 
@@ -143,6 +166,9 @@ void add_plan_command(CLI::App& app) {
   options->descriptions.add_to(*command);
   options->search.add_to(*command, "grasps to report, best first");
   options->physics.add_to(*command, true);
+  command->add_option("--robust", options->robust,
+                      "robust quality of each grasp from N samples of hand pose (5 mm, 0.05 rad) and friction (0.1) noise")
+      ->check(CLI::Range(0, 100000));
   command->add_flag("--volume", options->volumes, "also report each grasp's wrench-hull volume (the whole 6D hull)");
   command->add_option("--scene", options->scene, "write the object, environment and posed hands (.obj, .glb, .ply, or .html: a page that opens in a browser)");
   command->add_flag("--json", options->json, "print the result as JSON");

@@ -106,9 +106,9 @@ Evaluation GraspEvaluator::gripper3_candidate(const GraspFrame& frame, std::opti
     rejected.verdict = Verdict::unreachable;
     return rejected;
   }
-  return judge({{}, placement->palm, placement->values, std::move(placement->contacts), hand_.postures.front().name,
-                frame.approach, std::nullopt},
-               threshold, directions, workspace);
+  PlannedGrasp grasp{{}, placement->palm, placement->values, std::move(placement->contacts), hand_.postures.front().name,
+                     frame.approach, std::nullopt, closing};
+  return judge(std::move(grasp), threshold, directions, workspace);
 }
 
 Evaluation GraspEvaluator::evaluate(int id, std::optional<double> threshold, const std::vector<Wrench>& directions,

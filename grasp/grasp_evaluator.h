@@ -27,6 +27,7 @@ struct PlannedGrasp {
   std::string posture;
   Vec3 approach = Vec3::UnitZ();
   std::optional<ArmConfiguration> arm;  // when a robot carries the hand
+  Vec3 closing = Vec3::Zero();          // gripper3: the direction its frame closed along (to place it again)
 };
 
 /// Rejections first, in the order the filters ask.

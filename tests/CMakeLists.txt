@@ -33,7 +33,8 @@ add_library(graspkit_qhull_reference STATIC support/qhull_reference.cpp)
 target_link_libraries(graspkit_qhull_reference PUBLIC graspkit::graspkit ${GRASPKIT_QHULL_R})
 target_include_directories(graspkit_qhull_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 graspkit_test_suite(grasp_tests grasp/wrench_space_test.cpp geometry/convex_hull_6d_test.cpp grasp/grasp_planner_test.cpp
-  grasp/robot_test.cpp grasp/urdf_test.cpp grasp/interactive_planner_test.cpp common/parallel_for_test.cpp)
+  grasp/robot_test.cpp grasp/urdf_test.cpp grasp/interactive_planner_test.cpp grasp/robust_quality_test.cpp
+  common/parallel_for_test.cpp)
 target_link_libraries(grasp_tests PRIVATE graspkit_qhull_reference)
 if(TARGET graspkit_cli)
   graspkit_test_suite(cli_tests cli/cli_test.cpp)
