@@ -1,6 +1,7 @@
-// The physics test (SPEC §15): one grasp's six trials in MuJoCo beside one plan of the same object and hand (what the
-// test adds to a plan), and the convex decomposition of the scanned mug beside the plane split it is built on.
-// V-HACD 4's figures on the same mug, measured by ../shared/checks/check_physics.py, are in the README.
+// The physics test (SPEC §15): one grasp's six trials in MuJoCo beside one plan of the same object and hand
+// (what the test adds to a plan), and the convex decomposition of the scanned mug beside the plane split it
+// is built on. V-HACD 4's figures on the same mug, measured by ../shared/checks/check_physics.py, are in the
+// README.
 #include <graspkit/decomposition/convex_decomposition.h>
 #include <graspkit/geometry/mass_properties.h>
 #include <graspkit/geometry/mesh_repair.h>
@@ -25,7 +26,8 @@ const geometry::TriangleMesh& scan(const std::string& name) {
   auto it = cache.find(name);
   if (it == cache.end()) {
     geometry::RepairReport report;
-    it = cache.emplace(name, geometry::repair_mesh(io::read_mesh(testing::data_path(name)).mesh, {}, report)).first;
+    it = cache.emplace(name, geometry::repair_mesh(io::read_mesh(testing::data_path(name)).mesh, {}, report))
+             .first;
   }
   return it->second;
 }
@@ -39,7 +41,8 @@ struct BottlePlan {
   BottlePlan() {
     options.count = 5;
     options.threads = 1;
-    options.wrench = grasp::default_wrench_options(surface.mesh(), geometry::mass_properties(surface.mesh()).center_of_mass);
+    options.wrench = grasp::default_wrench_options(surface.mesh(),
+                                                   geometry::mass_properties(surface.mesh()).center_of_mass);
   }
   grasp::PlanResult plan() const { return grasp::plan_grasps(hand, target, {}, options); }
 };
@@ -57,11 +60,13 @@ BENCHMARK(BM_Plan_Bottle_Barrett)->Unit(benchmark::kMillisecond);
 // One grasp's squeeze and six loads (one thread), the scene compiled each time.
 void BM_PhysicsTest_Bottle_Barrett_OneGrasp(benchmark::State& state) {
   const grasp::PlanResult planned = bottle().plan();
-  const physics::GraspPhysics test(bottle().hand,
-                                   physics::object_body(bottle().surface.mesh(),
-                                                        decomposition::convex_decomposition(bottle().surface.mesh()), 500),
-                                   {}, false);
-  for (auto _ : state) benchmark::DoNotOptimize(physics::run_protocol(test.scene(planned.grasps.at(0)), test.options()));
+  const physics::GraspPhysics test(
+      bottle().hand,
+      physics::object_body(bottle().surface.mesh(),
+                           decomposition::convex_decomposition(bottle().surface.mesh()), 500),
+      {}, false);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(physics::run_protocol(test.scene(planned.grasps.at(0)), test.options()));
 }
 BENCHMARK(BM_PhysicsTest_Bottle_Barrett_OneGrasp)->Unit(benchmark::kMillisecond)->Iterations(3);
 
@@ -70,7 +75,8 @@ void BM_ConvexDecomposition_Mug(benchmark::State& state) {
   decomposition::ConvexDecomposition d;
   for (auto _ : state) benchmark::DoNotOptimize(d = decomposition::convex_decomposition(mug));
   state.counters["parts"] = double(d.parts.size());
-  state.counters["concavity_percent_of_diagonal"] = 100 * d.max_concavity / geometry::bounding_box(mug).diagonal();
+  state.counters["concavity_percent_of_diagonal"] =
+      100 * d.max_concavity / geometry::bounding_box(mug).diagonal();
 }
 BENCHMARK(BM_ConvexDecomposition_Mug)->Unit(benchmark::kMillisecond)->Iterations(2);
 

@@ -9,14 +9,18 @@
 namespace graspkit::cli {
 
 void PhysicsInput::add_to(CLI::App& command, bool filter) {
-  auto* physics = command.add_option("--physics", mode,
-                                     filter ? "test the grasps in MuJoCo (report), or return only grasps that hold (filter)"
-                                            : "test the hand-over in MuJoCo: both squeeze, the giver opens, the receiver holds");
-  physics->check(CLI::IsMember(filter ? std::vector<std::string>{"report", "filter"} : std::vector<std::string>{"report"}));
+  auto* physics = command.add_option(
+      "--physics", mode,
+      filter ? "test the grasps in MuJoCo (report), or return only grasps that hold (filter)"
+             : "test the hand-over in MuJoCo: both squeeze, the giver opens, the receiver holds");
+  physics->check(CLI::IsMember(filter ? std::vector<std::string>{"report", "filter"}
+                                      : std::vector<std::string>{"report"}));
   command.add_option("--density", density, "the object's density for the physics test (kg/m^3)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  command.add_option("--mjcf", mjcf, "write each tested scene as MJCF into this directory (MuJoCo's viewer replays it)")
+  command
+      .add_option("--mjcf", mjcf,
+                  "write each tested scene as MJCF into this directory (MuJoCo's viewer replays it)")
       ->needs(physics);
 }
 
@@ -45,12 +49,14 @@ json verdict_json(const physics::PhysicsVerdict& verdict) {
                       {"held", t.held},
                       {"displacement", t.displacement},
                       {"rotation", t.rotation}});
-  json out = {{"held", verdict.held}, {"trials", trials}, {"contacts_after_squeeze", verdict.contacts_after_squeeze}};
+  json out = {
+      {"held", verdict.held}, {"trials", trials}, {"contacts_after_squeeze", verdict.contacts_after_squeeze}};
   if (!verdict.stable) out["diverged"] = true;
   return out;
 }
 
-json physics_summary(const physics::ObjectBody& object, const physics::PhysicsOptions& options, double time_ms) {
+json physics_summary(const physics::ObjectBody& object, const physics::PhysicsOptions& options,
+                     double time_ms) {
   return {{"engine", physics::engine_version()},
           {"density", options.density},
           {"mass", object.mass},

@@ -12,9 +12,9 @@
 namespace graspkit::cli {
 
 struct PhysicsInput {
-  std::string mode;       // empty (off), "report" or "filter"
-  double density = 500;   // kg/m³
-  std::string mjcf;       // directory for the scenes; empty: none
+  std::string mode;      // empty (off), "report" or "filter"
+  double density = 500;  // kg/m³
+  std::string mjcf;      // directory for the scenes; empty: none
   /// `filter`: whether the command offers --physics filter (a hand-over reports only).
   void add_to(CLI::App& command, bool filter);
   bool on() const { return !mode.empty(); }
@@ -31,7 +31,8 @@ bool soft_contacts(const grasp::HandModel& hand, const grasp::PlannerOptions& pl
 /// A grasp's `physics`: held, its six trials, the contacts after the squeeze.
 json verdict_json(const physics::PhysicsVerdict& verdict);
 /// The answer's `physics`: engine, density, mass, μ, time step, convex parts, concavity, time.
-json physics_summary(const physics::ObjectBody& object, const physics::PhysicsOptions& options, double time_ms);
+json physics_summary(const physics::ObjectBody& object, const physics::PhysicsOptions& options,
+                     double time_ms);
 
 /// Writes `xml` as DIR/NAME (DIR made when missing).
 void write_scene_file(const std::string& directory, const std::string& name, const std::string& xml);

@@ -1,13 +1,14 @@
-// Approximate convex decomposition (SPEC §15): convex parts that hold every point of a solid's surface, each part's
-// surface within a concavity bound of the solid's surface, for a physics engine that collides convex pieces.
+// Approximate convex decomposition (SPEC §15): convex parts that hold every point of a solid's surface, each
+// part's surface within a concavity bound of the solid's surface, for a physics engine that collides convex
+// pieces.
 //
-// A part is the hull of a patch of the surface and of the same patch moved inwards by half the bound: a slab that
-// follows the surface. Patches start as the whole surface and are split, by a plane through the point of their
-// hull farthest from the surface (chosen among a few: across the hull there, along the patch's principal axes, by
-// the least that its sides' hulls stray), until every hull lies within the bound. A solid decomposition cannot
-// meet such a bound: a cut through thick material puts the cut face inside the solid, half the thickness from any
-// surface. So a hollow mug stays hollow and a solid bottle becomes a shell: what a hand touches, as a simulator
-// collides it; the object's mass and inertia come from the solid itself.
+// A part is the hull of a patch of the surface and of the same patch moved inwards by half the bound: a slab
+// that follows the surface. Patches start as the whole surface and are split, by a plane through the point of
+// their hull farthest from the surface (chosen among a few: across the hull there, along the patch's
+// principal axes, by the least that its sides' hulls stray), until every hull lies within the bound. A solid
+// decomposition cannot meet such a bound: a cut through thick material puts the cut face inside the solid,
+// half the thickness from any surface. So a hollow mug stays hollow and a solid bottle becomes a shell: what
+// a hand touches, as a simulator collides it; the object's mass and inertia come from the solid itself.
 #pragma once
 
 #include "../geometry/triangle_mesh.h"
@@ -36,28 +37,30 @@ struct ConvexPart {
 struct ConvexDecomposition {
   std::vector<ConvexPart> parts;
   double max_concavity = 0;  // the largest of the parts'
-  double bound = 0;          // what the parts were cut to: max_concavity ≤ bound unless max_parts stopped it
+  double bound = 0;  // what the parts were cut to: max_concavity ≤ bound unless max_parts stopped it
 };
 
-/// Every point of `solid`'s surface lies in some part. Throws graspkit::Error when `solid` is not a closed solid
-/// with a positive volume.
+/// Every point of `solid`'s surface lies in some part. Throws graspkit::Error when `solid` is not a closed
+/// solid with a positive volume.
 ConvexDecomposition convex_decomposition(const geometry::TriangleMesh& solid,
                                          const ConvexDecompositionOptions& options = {});
 
 /// How far the points of `surface` stray from the surface of `reference`.
 struct SurfaceDeviation {
-  double upper = 0;                                 // no point of `surface` is farther than this
-  geometry::Vec3 deepest = geometry::Vec3::Zero();  // the farthest point found: at least upper − tolerance away
+  double upper = 0;  // no point of `surface` is farther than this
+  geometry::Vec3 deepest =
+      geometry::Vec3::Zero();  // the farthest point found: at least upper − tolerance away
   geometry::Vec3 normal = geometry::Vec3::UnitZ();  // of the triangle of `surface` it lies in
   geometry::Vec3 nearest = geometry::Vec3::Zero();  // the point of `reference` nearest to it
 };
 
-/// The largest distance from a point of `surface` to `reference`'s surface, as an upper bound: each triangle is
-/// subdivided only while it may hold a point farther than the farthest found (the distance is 1-Lipschitz, so a
-/// triangle's points are within its circumradius of its centroid's distance). The bound is within `tolerance` of
-/// the farthest point found, plus 10% of its distance (far from the reference less precision is asked), or at
-/// most `enough` when that is all the caller needs to know.
-SurfaceDeviation surface_deviation(const geometry::TriangleMesh& surface, const geometry::SurfaceQueries& reference,
-                                   double tolerance, double enough = 0);
+/// The largest distance from a point of `surface` to `reference`'s surface, as an upper bound: each triangle
+/// is subdivided only while it may hold a point farther than the farthest found (the distance is 1-Lipschitz,
+/// so a triangle's points are within its circumradius of its centroid's distance). The bound is within
+/// `tolerance` of the farthest point found, plus 10% of its distance (far from the reference less precision
+/// is asked), or at most `enough` when that is all the caller needs to know.
+SurfaceDeviation surface_deviation(const geometry::TriangleMesh& surface,
+                                   const geometry::SurfaceQueries& reference, double tolerance,
+                                   double enough = 0);
 
 }  // namespace graspkit::decomposition

@@ -11,8 +11,8 @@ namespace graspkit::geometry {
 namespace {
 
 // The hull in an order of its own: vertices sorted by their coordinates, each triangle from its least vertex,
-// triangles sorted. CGAL's order follows its memory addresses, which change with what else the process allocated
-// (a simulator colliding the hull then rounds differently).
+// triangles sorted. CGAL's order follows its memory addresses, which change with what else the process
+// allocated (a simulator colliding the hull then rounds differently).
 TriangleMesh canonical(const TriangleMesh& hull) {
   std::vector<std::int32_t> order(hull.vertices.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = std::int32_t(i);
@@ -23,7 +23,8 @@ TriangleMesh canonical(const TriangleMesh& hull) {
   std::sort(order.begin(), order.end(), less);
   TriangleMesh out;
   std::vector<std::int32_t> index(order.size());
-  for (std::size_t i = 0; i < order.size(); ++i) index[order[i]] = std::int32_t(i), out.vertices.push_back(hull.vertices[order[i]]);
+  for (std::size_t i = 0; i < order.size(); ++i)
+    index[order[i]] = std::int32_t(i), out.vertices.push_back(hull.vertices[order[i]]);
   for (const Triangle& t : hull.triangles) {
     Triangle u{index[t[0]], index[t[1]], index[t[2]]};
     std::rotate(u.begin(), std::min_element(u.begin(), u.end()), u.end());
@@ -40,8 +41,8 @@ TriangleMesh convex_hull_3d(const std::vector<Vec3>& points) {
   cgal_points.reserve(points.size());
   for (const Vec3& p : points) cgal_points.push_back(detail::to_point(p));
   // Points on a hull edge between two others, or off it by a rounding error (a lathed cone's meridian), make
-  // faces with no area, and a plane through three collinear points, rounded, is anywhere. Each such middle point
-  // goes (the hull shrinks by less than 1e-9 of the edge), then the hull is made again.
+  // faces with no area, and a plane through three collinear points, rounded, is anywhere. Each such middle
+  // point goes (the hull shrinks by less than 1e-9 of the edge), then the hull is made again.
   for (;;) {
     if (cgal_points.size() < 4) return {};
     detail::SurfaceMesh hull;
@@ -55,7 +56,8 @@ TriangleMesh convex_hull_3d(const std::vector<Vec3>& points) {
       for (auto v : hull.vertices_around_face(hull.halfedge(f))) corner.push_back(hull.point(v));
       const Vec3 a = detail::to_vec(corner[0]), b = detail::to_vec(corner[1]), c = detail::to_vec(corner[2]);
       const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-      if ((b - a).cross(c - a).norm() > 2e-9 * longest * longest) continue;  // its height > 1e-9 of its length
+      if ((b - a).cross(c - a).norm() > 2e-9 * longest * longest)
+        continue;  // its height > 1e-9 of its length
       // The middle one is opposite the longest edge.
       const double opposite[3] = {(c - b).norm(), (a - c).norm(), (b - a).norm()};
       middles.insert(corner[std::max_element(opposite, opposite + 3) - opposite]);

@@ -1,5 +1,5 @@
-// The convex hull of a point set in 3D (CGAL's quickhull, exact predicates): the collision shape of a convex part
-// (decomposition/convex_decomposition.h) and what a physics engine collides.
+// The convex hull of a point set in 3D (CGAL's quickhull, exact predicates): the collision shape of a convex
+// part (decomposition/convex_decomposition.h) and what a physics engine collides.
 #pragma once
 
 #include "triangle_mesh.h"

@@ -18,12 +18,12 @@ const Posture& posture_named(const HandModel& hand, const std::string& name) {
   return hand.postures.front();
 }
 
-// The contacts of the hand closed again with its palm moved by `moved` (a world transform): articulated fingers
-// close from the open posture (parallel jaws centring first); gripper3's fingertips are placed again about the
-// moved first contact (P1: the ray from just inside it along the closing direction leaves the object there).
-// Empty when a finger is blocked, or misses where the hand needs it.
-std::optional<std::vector<FingerContact>> closed_again(const HandModel& hand, const PlannedGrasp& grasp, const Pose& moved,
-                                                       const CollisionWorld& world) {
+// The contacts of the hand closed again with its palm moved by `moved` (a world transform): articulated
+// fingers close from the open posture (parallel jaws centring first); gripper3's fingertips are placed again
+// about the moved first contact (P1: the ray from just inside it along the closing direction leaves the
+// object there). Empty when a finger is blocked, or misses where the hand needs it.
+std::optional<std::vector<FingerContact>> closed_again(const HandModel& hand, const PlannedGrasp& grasp,
+                                                       const Pose& moved, const CollisionWorld& world) {
   if (hand.contact_model == ContactModel::gripper3) {
     if (grasp.contacts.empty()) return std::nullopt;
     const Vec3 closing = grasp.closing.norm() > 0 ? grasp.closing : Vec3(-grasp.hand_pose.linear().col(0));
@@ -45,8 +45,10 @@ std::optional<std::vector<FingerContact>> closed_again(const HandModel& hand, co
   for (std::size_t f = 0; f < hand.fingers.size(); ++f) {
     const ClosingResult closing = close_finger(hand, posture, int(f), palm, values, world);
     if (closing.outcome == FingerOutcome::blocked) return std::nullopt;
-    if (hand.fingers[f].active && closing.outcome != FingerOutcome::touched && hand.fingers_must_touch) return std::nullopt;
-    if (hand.fingers[f].active) contacts.insert(contacts.end(), closing.contacts.begin(), closing.contacts.end());
+    if (hand.fingers[f].active && closing.outcome != FingerOutcome::touched && hand.fingers_must_touch)
+      return std::nullopt;
+    if (hand.fingers[f].active)
+      contacts.insert(contacts.end(), closing.contacts.begin(), closing.contacts.end());
   }
   return contacts;
 }
@@ -54,8 +56,8 @@ std::optional<std::vector<FingerContact>> closed_again(const HandModel& hand, co
 }  // namespace
 
 RobustQuality robust_quality(const HandModel& hand, const PlannedGrasp& grasp, const CollisionWorld& world,
-                             const PlannerOptions& planner, const RobustOptions& options, std::uint64_t stream,
-                             ParallelFor* pool) {
+                             const PlannerOptions& planner, const RobustOptions& options,
+                             std::uint64_t stream, ParallelFor* pool) {
   if (options.samples < 1) throw Error("robust quality needs at least one sample");
   if (!world.object) throw Error("robust quality: no object");
   std::vector<double> epsilon(std::size_t(options.samples), 0.0);
@@ -71,7 +73,8 @@ RobustQuality robust_quality(const HandModel& hand, const PlannedGrasp& grasp, c
     const double mu = std::max(options.min_mu, planner.wrench.mu + options.mu_sigma * normal(random));
     // The palm turned about its own origin and shifted, as a world transform applied to the planned pose.
     const Vec3 origin = grasp.hand_pose.translation();
-    Pose moved = Eigen::Translation3d(origin + shift) * Eigen::AngleAxisd(turn.norm(), turn.norm() > 0 ? Vec3(turn.normalized()) : Vec3::UnitZ()) *
+    Pose moved = Eigen::Translation3d(origin + shift) *
+                 Eigen::AngleAxisd(turn.norm(), turn.norm() > 0 ? Vec3(turn.normalized()) : Vec3::UnitZ()) *
                  Eigen::Translation3d(-origin);
     const auto contacts = closed_again(hand, grasp, moved, world);
     if (!contacts || contacts->empty()) return;
@@ -79,7 +82,10 @@ RobustQuality robust_quality(const HandModel& hand, const PlannedGrasp& grasp, c
     using Soft = PlannerOptions::SoftContacts;
     for (const FingerContact& c : *contacts) {
       set.push_back(c.contact);
-      set.back().torsion = planner.soft_contacts == Soft::all || (planner.soft_contacts == Soft::pads && c.pad) ? planner.torsion : 0.0;
+      set.back().torsion =
+          planner.soft_contacts == Soft::all || (planner.soft_contacts == Soft::pads && c.pad)
+              ? planner.torsion
+              : 0.0;
     }
     WrenchSpaceOptions wrench = planner.wrench;
     wrench.mu = mu;
@@ -94,7 +100,8 @@ RobustQuality robust_quality(const HandModel& hand, const PlannedGrasp& grasp, c
     for (std::size_t k = 0; k < std::size_t(options.samples); ++k) sample(k, 0);
   RobustQuality out;
   out.samples = options.samples;
-  for (std::size_t k = 0; k < epsilon.size(); ++k) out.p_force_closure += closure[k], out.epsilon_mean += epsilon[k];
+  for (std::size_t k = 0; k < epsilon.size(); ++k)
+    out.p_force_closure += closure[k], out.epsilon_mean += epsilon[k];
   out.p_force_closure /= double(options.samples);
   out.epsilon_mean /= double(options.samples);
   std::vector<double> sorted = epsilon;

@@ -41,7 +41,8 @@ ModelPtr compile(const std::string& xml) {
   const std::lock_guard<std::mutex> lock(loading);
   auto vfs = std::make_unique<mjVFS>();  // 2 MB of file names: not on the stack
   mj_defaultVFS(vfs.get());
-  if (mj_makeEmptyFileVFS(vfs.get(), "scene.xml", int(xml.size())) != 0) throw Error("MuJoCo: no room for the scene");
+  if (mj_makeEmptyFileVFS(vfs.get(), "scene.xml", int(xml.size())) != 0)
+    throw Error("MuJoCo: no room for the scene");
   const int file = mj_findFileVFS(vfs.get(), "scene.xml");
   std::memcpy(vfs->filedata[file], xml.data(), xml.size());
   char error[1024] = "";
@@ -51,10 +52,11 @@ ModelPtr compile(const std::string& xml) {
   return ModelPtr(m);
 }
 
-// Steps for `seconds` (their number rounded, as the replaying scripts do); false when the simulation diverged. A
-// trial whose object has left by more than `gone` (five times the threshold: it does not come back) stops there.
-bool advance(const mjModel* m, mjData* d, double seconds, int object = -1, const Eigen::Vector3d& from = Eigen::Vector3d::Zero(),
-             double gone = 0) {
+// Steps for `seconds` (their number rounded, as the replaying scripts do); false when the simulation
+// diverged. A trial whose object has left by more than `gone` (five times the threshold: it does not come
+// back) stops there.
+bool advance(const mjModel* m, mjData* d, double seconds, int object = -1,
+             const Eigen::Vector3d& from = Eigen::Vector3d::Zero(), double gone = 0) {
   const long steps = std::lround(seconds / m->opt.timestep);
   for (long i = 0; i < steps; ++i) {
     mj_step(m, d);
@@ -74,10 +76,12 @@ int id(const mjModel* m, mjtObj type, const char* name) {
 
 std::string engine_version() {
   const int v = mj_version();  // 222 for 2.2.2
-  return "mujoco " + std::to_string(v / 100) + "." + std::to_string(v / 10 % 10) + "." + std::to_string(v % 10);
+  return "mujoco " + std::to_string(v / 100) + "." + std::to_string(v / 10 % 10) + "." +
+         std::to_string(v % 10);
 }
 
-PhysicsVerdict run_protocol(const Scene& scene, const PhysicsOptions& options, bool release, ParallelFor* pool) {
+PhysicsVerdict run_protocol(const Scene& scene, const PhysicsOptions& options, bool release,
+                            ParallelFor* pool) {
   const ModelPtr model = compile(scene.xml);
   const mjModel* m = model.get();
   const int object = id(m, mjOBJ_BODY, "object");
@@ -100,16 +104,18 @@ PhysicsVerdict run_protocol(const Scene& scene, const PhysicsOptions& options, b
     d->xfrc_applied[6 * object + 2] = 0;
   }
   for (int c = 0; c < d->ncon; ++c)
-    out.contacts_after_squeeze += (m->geom_bodyid[d->contact[c].geom1] == object) !=
-                                  (m->geom_bodyid[d->contact[c].geom2] == object);
+    out.contacts_after_squeeze +=
+        (m->geom_bodyid[d->contact[c].geom1] == object) != (m->geom_bodyid[d->contact[c].geom2] == object);
 
-  const Eigen::Vector3d directions[6] = {Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
-                                         -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ()};
+  const Eigen::Vector3d directions[6] = {Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(),
+                                         Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY(),
+                                         Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ()};
   out.trials.resize(6);
   std::vector<char> stable(6, 1);
   const auto trial = [&](std::size_t i, int) {
-    // The squeezed state as the replaying scripts restore it: positions, velocities, activations, controls, the
-    // solver's warm start and the time (a copy of all of mjData gave results that changed with the thread).
+    // The squeezed state as the replaying scripts restore it: positions, velocities, activations, controls,
+    // the solver's warm start and the time (a copy of all of mjData gave results that changed with the
+    // thread).
     const DataPtr own(mj_makeData(m));
     mjData* t = own.get();
     mju_copy(t->qpos, d->qpos, m->nq);
@@ -147,8 +153,13 @@ struct GraspPhysics::Cache {
   std::map<std::string, PhysicsVerdict> verdicts;  // by the bytes of the palm pose and the joints
 };
 
-GraspPhysics::GraspPhysics(const grasp::HandModel& hand, ObjectBody object, PhysicsOptions options, bool soft_contacts)
-    : hand_(hand), object_(std::move(object)), options_(options), soft_(soft_contacts), cache_(std::make_unique<Cache>()) {}
+GraspPhysics::GraspPhysics(const grasp::HandModel& hand, ObjectBody object, PhysicsOptions options,
+                           bool soft_contacts)
+    : hand_(hand),
+      object_(std::move(object)),
+      options_(options),
+      soft_(soft_contacts),
+      cache_(std::make_unique<Cache>()) {}
 
 GraspPhysics::~GraspPhysics() = default;
 

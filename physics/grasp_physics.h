@@ -1,7 +1,8 @@
 // The physics test of a grasp (SPEC §15) in MuJoCo: the scene of physics_scene.h squeezed, then loaded by m·g
-// along ±x, ±y, ±z of the world, one trial each from the squeezed state; a trial holds when the object ends within
-// 2 cm and 15° of its planned pose, a grasp when all six do. A hand-over's transfer test has the giver open first.
-// GraspPhysics is the test of one hand on one object, and the planner's filter (`plan --physics filter`).
+// along ±x, ±y, ±z of the world, one trial each from the squeezed state; a trial holds when the object ends
+// within 2 cm and 15° of its planned pose, a grasp when all six do. A hand-over's transfer test has the giver
+// open first. GraspPhysics is the test of one hand on one object, and the planner's filter (`plan --physics
+// filter`).
 #pragma once
 
 #include "physics_scene.h"
@@ -28,23 +29,23 @@ struct Trial {
 };
 
 struct PhysicsVerdict {
-  bool held = false;                // every trial held
-  std::vector<Trial> trials;        // +x, −x, +y, −y, +z, −z
-  int contacts_after_squeeze = 0;   // between the object and a hand
-  bool stable = true;               // false: the simulation diverged (MuJoCo reset it); no trial then holds
+  bool held = false;               // every trial held
+  std::vector<Trial> trials;       // +x, −x, +y, −y, +z, −z
+  int contacts_after_squeeze = 0;  // between the object and a hand
+  bool stable = true;              // false: the simulation diverged (MuJoCo reset it); no trial then holds
 };
 
 /// "mujoco 2.2.2": the engine's version as the JSON reports it.
 std::string engine_version();
 
-/// Runs the protocol on `scene` (its keyframe `grasp`; with `release`, keyframe `release` after the squeeze and
-/// 0.5 s of pull along −z). The six trials run on `pool` when given. Throws graspkit::Error when MuJoCo refuses the
-/// scene.
+/// Runs the protocol on `scene` (its keyframe `grasp`; with `release`, keyframe `release` after the squeeze
+/// and 0.5 s of pull along −z). The six trials run on `pool` when given. Throws graspkit::Error when MuJoCo
+/// refuses the scene.
 PhysicsVerdict run_protocol(const Scene& scene, const PhysicsOptions& options, bool release = false,
                             ParallelFor* pool = nullptr);
 
-/// The physics test of one hand's grasps on one object; the planner asks accept() as a filter (a verdict is kept,
-/// so report() of a grasp the filter let through does not simulate it again).
+/// The physics test of one hand's grasps on one object; the planner asks accept() as a filter (a verdict is
+/// kept, so report() of a grasp the filter let through does not simulate it again).
 class GraspPhysics : public grasp::GraspFilter {
  public:
   GraspPhysics(const grasp::HandModel& hand, ObjectBody object, PhysicsOptions options, bool soft_contacts);

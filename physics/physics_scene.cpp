@@ -44,8 +44,8 @@ enum class Role { fixed, driven, coupled, held };
 
 struct JointPlan {
   Role role = Role::fixed;
-  double sense = 1;   // the closing sense of a driven joint
-  double effort = 0;  // of a driven joint
+  double sense = 1;       // the closing sense of a driven joint
+  double effort = 0;      // of a driven joint
   double multiplier = 1;  // of a coupled joint, the posture's
 };
 
@@ -56,15 +56,17 @@ const grasp::Posture& posture_of(const grasp::HandModel& hand, const std::string
   return hand.postures.front();
 }
 
-// Each joint's role: a finger's drive is driven; a mimic joint whose planned value keeps its coupling is coupled,
-// one that does not (a Barrett tip past its breakaway) is driven on its own, in its leader's closing sense; any
-// other movable joint (a spread) is held where the plan put it.
+// Each joint's role: a finger's drive is driven; a mimic joint whose planned value keeps its coupling is
+// coupled, one that does not (a Barrett tip past its breakaway) is driven on its own, in its leader's closing
+// sense; any other movable joint (a spread) is held where the plan put it.
 std::vector<JointPlan> joint_plans(const PlacedHand& placed, const PhysicsOptions& options) {
   const grasp::HandModel& hand = *placed.hand;
   const grasp::Posture& posture = posture_of(hand, placed.posture);
   std::vector<JointPlan> plans(hand.joints.size());
   const auto default_effort = [&](const Joint& j) {
-    return j.effort > 0 ? j.effort : j.type == JointType::prismatic ? options.default_force : options.default_torque;
+    return j.effort > 0                     ? j.effort
+           : j.type == JointType::prismatic ? options.default_force
+                                            : options.default_torque;
   };
   for (const grasp::Finger& f : hand.fingers) {
     JointPlan& p = plans[f.joint];
@@ -84,7 +86,8 @@ std::vector<JointPlan> joint_plans(const PlacedHand& placed, const PhysicsOption
         if (index == int(k)) p.multiplier = m;
       const double expected = p.multiplier * placed.joints[j.mimic] + j.offset;
       const JointPlan& leader = plans[j.mimic];
-      if (std::abs(placed.joints[k] - expected) <= 1e-6 * (1 + std::abs(expected)) || leader.role == Role::held) {
+      if (std::abs(placed.joints[k] - expected) <= 1e-6 * (1 + std::abs(expected)) ||
+          leader.role == Role::held) {
         p.role = Role::coupled;
       } else {
         p.role = Role::driven;
@@ -98,10 +101,10 @@ std::vector<JointPlan> joint_plans(const PlacedHand& placed, const PhysicsOption
   return plans;
 }
 
-// A link covered by many proxy spheres (a URDF hand's) collides as the hulls of eight clusters of them: MuJoCo
-// tests every geom of a link against every part of the object, and a few convex geoms still give a pad several
-// contacts. Clusters halve the spheres at the median of their longest extent, three times; each hull holds its
-// spheres but for at most a fifth of a radius between the 14 directions it samples them in.
+// A link covered by many proxy spheres (a URDF hand's) collides as the hulls of eight clusters of them:
+// MuJoCo tests every geom of a link against every part of the object, and a few convex geoms still give a pad
+// several contacts. Clusters halve the spheres at the median of their longest extent, three times; each hull
+// holds its spheres but for at most a fifth of a radius between the 14 directions it samples them in.
 constexpr std::size_t kMostSpheres = 16;
 
 std::vector<geometry::TriangleMesh> sphere_cluster_hulls(std::vector<grasp::Capsule> spheres) {
@@ -118,15 +121,17 @@ std::vector<geometry::TriangleMesh> sphere_cluster_hulls(std::vector<grasp::Caps
       int axis = 0;
       (high - low).maxCoeff(&axis);
       const auto middle = g.begin() + std::ptrdiff_t(g.size() / 2);
-      std::nth_element(g.begin(), middle, g.end(),
-                       [axis](const grasp::Capsule& x, const grasp::Capsule& y) { return x.a[axis] < y.a[axis]; });
+      std::nth_element(g.begin(), middle, g.end(), [axis](const grasp::Capsule& x, const grasp::Capsule& y) {
+        return x.a[axis] < y.a[axis];
+      });
       halves.emplace_back(g.begin(), middle);
       halves.emplace_back(middle, g.end());
     }
     groups = std::move(halves);
   }
   std::vector<Vec3> directions;
-  for (int axis = 0; axis < 3; ++axis) directions.push_back(Vec3::Unit(axis)), directions.push_back(-Vec3::Unit(axis));
+  for (int axis = 0; axis < 3; ++axis)
+    directions.push_back(Vec3::Unit(axis)), directions.push_back(-Vec3::Unit(axis));
   for (int corner = 0; corner < 8; ++corner)
     directions.push_back(Vec3(corner & 1 ? 1 : -1, corner & 2 ? 1 : -1, corner & 4 ? 1 : -1).normalized());
   std::vector<geometry::TriangleMesh> hulls;
@@ -154,8 +159,8 @@ std::string mesh_asset(const std::string& name, const geometry::TriangleMesh& me
   return out.str();
 }
 
-// Writes one hand: bodies depth-first from the palm; the movable joints' planned values in `qpos`, the actuators
-// and equalities in their own streams.
+// Writes one hand: bodies depth-first from the palm; the movable joints' planned values in `qpos`, the
+// actuators and equalities in their own streams.
 class HandWriter {
  public:
   HandWriter(const PlacedHand& placed, const PhysicsOptions& options)
@@ -177,18 +182,21 @@ class HandWriter {
       const Joint& j = hand_.joints[k];
       const JointPlan& p = plans_[k];
       if (p.role == Role::driven) {
-        const double squeeze = j.type == JointType::prismatic ? options_.squeeze_slide : options_.squeeze_angle;
+        const double squeeze =
+            j.type == JointType::prismatic ? options_.squeeze_slide : options_.squeeze_angle;
         const double kp = 2 * p.effort / squeeze;  // saturates at the effort once the finger is stopped
-        actuators << "    <position name=\"" << name(j.name) << "\" joint=\"" << name(j.name) << "\" kp=\"" << num(kp)
-                  << "\" forcelimited=\"true\" forcerange=\"" << nums({-p.effort, p.effort}) << "\"/>\n";
+        actuators << "    <position name=\"" << name(j.name) << "\" joint=\"" << name(j.name) << "\" kp=\""
+                  << num(kp) << "\" forcelimited=\"true\" forcerange=\"" << nums({-p.effort, p.effort})
+                  << "\"/>\n";
         grasp_ctrl.push_back(placed_.joints[k] + p.sense * squeeze);
         release_ctrl.push_back(open[k]);
       } else if (p.role == Role::coupled) {
-        equalities << "    <joint joint1=\"" << name(j.name) << "\" joint2=\"" << name(hand_.joints[j.mimic].name)
-                   << "\" polycoef=\"" << nums({j.offset, p.multiplier, 0, 0, 0}) << "\"/>\n";
+        equalities << "    <joint joint1=\"" << name(j.name) << "\" joint2=\""
+                   << name(hand_.joints[j.mimic].name) << "\" polycoef=\""
+                   << nums({j.offset, p.multiplier, 0, 0, 0}) << "\"/>\n";
       } else if (p.role == Role::held) {
-        equalities << "    <joint joint1=\"" << name(j.name) << "\" polycoef=\"" << nums({placed_.joints[k], 0, 0, 0, 0})
-                   << "\"/>\n";
+        equalities << "    <joint joint1=\"" << name(j.name) << "\" polycoef=\""
+                   << nums({placed_.joints[k], 0, 0, 0, 0}) << "\"/>\n";
       }
     }
     for (std::size_t k = 0; k < hand_.joints.size(); ++k)
@@ -203,8 +211,9 @@ class HandWriter {
     std::ostream& o = *out_;
     const std::string pad(std::size_t(2 * indent), ' ');
     const grasp::Link& l = hand_.links[link];
-    const bool proxies = l.capsules.size() > kMostSpheres &&
-                         std::all_of(l.capsules.begin(), l.capsules.end(), [](const grasp::Capsule& c) { return c.a == c.b; });
+    const bool proxies =
+        l.capsules.size() > kMostSpheres &&
+        std::all_of(l.capsules.begin(), l.capsules.end(), [](const grasp::Capsule& c) { return c.a == c.b; });
     if (proxies) {
       const std::vector<geometry::TriangleMesh> hulls = sphere_cluster_hulls(l.capsules);
       for (std::size_t k = 0; k < hulls.size(); ++k) {
@@ -215,13 +224,14 @@ class HandWriter {
     }
     for (const grasp::Capsule& c : proxies ? std::vector<grasp::Capsule>{} : l.capsules) {
       if ((c.a - c.b).norm() > 1e-9)
-        o << pad << "<geom class=\"" << geom_class() << "\" type=\"capsule\" size=\"" << num(c.radius) << "\" fromto=\""
-          << nums({c.a.x(), c.a.y(), c.a.z(), c.b.x(), c.b.y(), c.b.z()}) << "\"/>\n";
+        o << pad << "<geom class=\"" << geom_class() << "\" type=\"capsule\" size=\"" << num(c.radius)
+          << "\" fromto=\"" << nums({c.a.x(), c.a.y(), c.a.z(), c.b.x(), c.b.y(), c.b.z()}) << "\"/>\n";
       else
-        o << pad << "<geom class=\"" << geom_class() << "\" type=\"sphere\" size=\"" << num(c.radius) << "\" pos=\""
-          << nums({c.a.x(), c.a.y(), c.a.z()}) << "\"/>\n";
+        o << pad << "<geom class=\"" << geom_class() << "\" type=\"sphere\" size=\"" << num(c.radius)
+          << "\" pos=\"" << nums({c.a.x(), c.a.y(), c.a.z()}) << "\"/>\n";
     }
-    if (l.capsules.empty()) o << pad << "<inertial pos=\"0 0 0\" mass=\"0.001\" diaginertia=\"1e-8 1e-8 1e-8\"/>\n";
+    if (l.capsules.empty())
+      o << pad << "<inertial pos=\"0 0 0\" mass=\"0.001\" diaginertia=\"1e-8 1e-8 1e-8\"/>\n";
     for (int k : children_[link]) {
       const Joint& j = hand_.joints[k];
       o << pad << "<body name=\"" << name(hand_.links[j.child].name) << "\" " << pos_quat(j.origin) << ">\n";
@@ -245,9 +255,10 @@ class HandWriter {
       damping = 2 * std::sqrt(kp * armature);
     }
     *out_ << pad << "<joint name=\"" << name(j.name) << "\" type=\""
-          << (j.type == JointType::prismatic ? "slide" : "hinge") << "\" axis=\"" << nums({j.axis.x(), j.axis.y(), j.axis.z()})
-          << "\" limited=\"true\" range=\"" << nums({j.lower, j.upper}) << "\" armature=\"" << num(armature)
-          << "\" damping=\"" << num(damping) << "\"/>\n";
+          << (j.type == JointType::prismatic ? "slide" : "hinge") << "\" axis=\""
+          << nums({j.axis.x(), j.axis.y(), j.axis.z()}) << "\" limited=\"true\" range=\""
+          << nums({j.lower, j.upper}) << "\" armature=\"" << num(armature) << "\" damping=\"" << num(damping)
+          << "\"/>\n";
   }
 
   const PlacedHand& placed_;
@@ -260,9 +271,11 @@ class HandWriter {
 };
 
 void write_object(std::ostream& assets, std::ostream& body, const ObjectBody& object) {
-  for (std::size_t k = 0; k < object.parts.size(); ++k) assets << mesh_asset("part" + std::to_string(k), object.parts[k], object.center);
+  for (std::size_t k = 0; k < object.parts.size(); ++k)
+    assets << mesh_asset("part" + std::to_string(k), object.parts[k], object.center);
   const Eigen::Matrix3d& I = object.inertia;
-  body << "    <body name=\"object\" pos=\"" << nums({object.center.x(), object.center.y(), object.center.z()}) << "\">\n"
+  body << "    <body name=\"object\" pos=\""
+       << nums({object.center.x(), object.center.y(), object.center.z()}) << "\">\n"
        << "      <freejoint name=\"object\"/>\n"
        << "      <inertial pos=\"0 0 0\" mass=\"" << num(object.mass) << "\" fullinertia=\""
        << nums({I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)}) << "\"/>\n";
@@ -275,17 +288,19 @@ std::string key(const char* name, const std::vector<double>& qpos, const std::ve
   std::string q, c;
   for (double v : qpos) q += (q.empty() ? "" : " ") + num(v);
   for (double v : ctrl) c += (c.empty() ? "" : " ") + num(v);
-  return std::string("    <key name=\"") + name + "\" qpos=\"" + q + "\"" + (ctrl.empty() ? "" : " ctrl=\"" + c + "\"") +
-         "/>\n";
+  return std::string("    <key name=\"") + name + "\" qpos=\"" + q + "\"" +
+         (ctrl.empty() ? "" : " ctrl=\"" + c + "\"") + "/>\n";
 }
 
 }  // namespace
 
 ObjectBody object_body(const geometry::TriangleMesh& solid, const decomposition::ConvexDecomposition& parts,
                        double density) {
-  if (!(density > 0) || !std::isfinite(density)) throw Error("the density must be a positive number (kg/m^3)");
+  if (!(density > 0) || !std::isfinite(density))
+    throw Error("the density must be a positive number (kg/m^3)");
   const geometry::MassProperties mass = geometry::mass_properties(solid);
-  if (!(mass.volume > 0)) throw Error("the object encloses no positive volume: it must be a closed, outward solid");
+  if (!(mass.volume > 0))
+    throw Error("the object encloses no positive volume: it must be a closed, outward solid");
   if (parts.parts.empty()) throw Error("the object's convex decomposition has no part");
   ObjectBody out;
   for (const decomposition::ConvexPart& p : parts.parts) out.parts.push_back(p.hull);
@@ -296,15 +311,16 @@ ObjectBody object_body(const geometry::TriangleMesh& solid, const decomposition:
   return out;
 }
 
-Scene physics_scene(const ObjectBody& object, const std::vector<PlacedHand>& hands, const PhysicsOptions& options,
-                    bool release) {
+Scene physics_scene(const ObjectBody& object, const std::vector<PlacedHand>& hands,
+                    const PhysicsOptions& options, bool release) {
   std::ostringstream assets, bodies, actuators, equalities;
   write_object(assets, bodies, object);
   Scene scene;
   std::vector<double> qpos = {object.center.x(), object.center.y(), object.center.z(), 1, 0, 0, 0};
   for (std::size_t h = 0; h < hands.size(); ++h) {
     std::vector<double> grasp_ctrl, release_ctrl;
-    HandWriter(hands[h], options).write(assets, bodies, actuators, equalities, qpos, grasp_ctrl, release_ctrl);
+    HandWriter(hands[h], options)
+        .write(assets, bodies, actuators, equalities, qpos, grasp_ctrl, release_ctrl);
     scene.grasp_ctrl.insert(scene.grasp_ctrl.end(), grasp_ctrl.begin(), grasp_ctrl.end());
     const std::vector<double>& after = release && h == 0 ? release_ctrl : grasp_ctrl;
     scene.release_ctrl.insert(scene.release_ctrl.end(), after.begin(), after.end());
@@ -318,15 +334,19 @@ Scene physics_scene(const ObjectBody& object, const std::vector<PlacedHand>& han
       << "noslip_iterations=\"10\"/>\n"
       << "  <size njmax=\"1000\" nconmax=\"400\"/>\n"
       << "  <default>\n"
-      << "    <geom solref=\"0.004 1\" solimp=\"0.95 0.99 0.001\" friction=\"" << nums({options.mu, options.torsion, 0.0001})
-      << "\"/>\n"
+      << "    <geom solref=\"0.004 1\" solimp=\"0.95 0.99 0.001\" friction=\""
+      << nums({options.mu, options.torsion, 0.0001}) << "\"/>\n"
       << "    <equality solref=\"0.004 1\" solimp=\"0.95 0.99 0.001\"/>\n"
       << "    <default class=\"object\"><geom contype=\"1\" conaffinity=\"2\" condim=\"3\"/></default>\n"
-      << "    <default class=\"hand\"><geom contype=\"2\" conaffinity=\"1\" condim=\"3\" density=\"1000\"/></default>\n"
-      << "    <default class=\"hand_soft\"><geom contype=\"2\" conaffinity=\"1\" condim=\"4\" density=\"1000\"/></default>\n"
+      << "    <default class=\"hand\"><geom contype=\"2\" conaffinity=\"1\" condim=\"3\" "
+         "density=\"1000\"/></default>\n"
+      << "    <default class=\"hand_soft\"><geom contype=\"2\" conaffinity=\"1\" condim=\"4\" "
+         "density=\"1000\"/></default>\n"
       << "  </default>\n"
-      << "  <asset>\n" << assets.str() << "  </asset>\n"
-      << "  <worldbody>\n" << bodies.str() << "  </worldbody>\n";
+      << "  <asset>\n"
+      << assets.str() << "  </asset>\n"
+      << "  <worldbody>\n"
+      << bodies.str() << "  </worldbody>\n";
   if (!equalities.str().empty()) xml << "  <equality>\n" << equalities.str() << "  </equality>\n";
   if (!actuators.str().empty()) xml << "  <actuator>\n" << actuators.str() << "  </actuator>\n";
   xml << "  <keyframe>\n" << key("grasp", qpos, scene.grasp_ctrl);

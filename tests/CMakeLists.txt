@@ -21,7 +21,8 @@ graspkit_test_suite(geometry_tests
   geometry/validity_test.cpp
   geometry/repair_test.cpp
   geometry/plane_split_test.cpp
-  geometry/surface_queries_test.cpp)
+  geometry/surface_queries_test.cpp
+  geometry/convex_hull_3d_test.cpp)
 graspkit_test_suite(decomposition_tests decomposition/inertial_decomposition_test.cpp
   decomposition/convex_decomposition_test.cpp)
 graspkit_test_suite(physics_tests physics/physics_scene_test.cpp physics/grasp_physics_test.cpp)

@@ -1,5 +1,6 @@
-// The convex decomposition (SPEC §15): parts convex and closed, every vertex of the solid in some part, every part
-// inside the solid's hull of its own points, and the concavity reported an upper bound of what dense sampling finds.
+// The convex decomposition (SPEC §15): parts convex and closed, every vertex of the solid in some part, every
+// part inside the solid's hull of its own points, and the concavity reported an upper bound of what dense
+// sampling finds.
 #include <graspkit/common/error.h>
 #include <graspkit/decomposition/convex_decomposition.h>
 #include <graspkit/geometry/mass_properties.h>
@@ -37,7 +38,8 @@ void expect_valid(const TriangleMesh& solid, const ConvexDecomposition& d) {
   double parts_volume = 0;
   for (const auto& part : d.parts) {
     EXPECT_TRUE(is_closed_solid(part.hull));
-    for (const Vec3& v : part.hull.vertices) EXPECT_LE(height_above(part.hull, v), 1e-9 * diagonal);  // convex
+    for (const Vec3& v : part.hull.vertices)
+      EXPECT_LE(height_above(part.hull, v), 1e-9 * diagonal);  // convex
     parts_volume += geometry::mass_properties(part.hull).volume;
     EXPECT_LE(part.concavity, d.max_concavity);
   }
@@ -57,7 +59,8 @@ double sampled_concavity(const TriangleMesh& solid, const ConvexDecomposition& d
   double worst = 0;
   for (const auto& part : d.parts)
     for (int i = 0; i < per_part; ++i) {
-      const auto& t = part.hull.triangles[std::size_t(unit(random) * double(part.hull.triangles.size())) % part.hull.triangles.size()];
+      const auto& t = part.hull.triangles[std::size_t(unit(random) * double(part.hull.triangles.size())) %
+                                          part.hull.triangles.size()];
       double u = unit(random), v = unit(random);
       if (u + v > 1) u = 1 - u, v = 1 - v;
       const Vec3& a = part.hull.vertices[t[0]];
@@ -96,7 +99,8 @@ TEST(ConvexDecomposition, AConvexSolidIsOnePartItsOwnHull) {
 }
 
 TEST(ConvexDecomposition, AnLShapeIsCutAtItsReflexEdge) {
-  // [0,3]x[0,1]x[0,1] united with [0,1]x[0,3]x[0,1]: its hull strays 0.7 from it; slabs along its faces do not.
+  // [0,3]x[0,1]x[0,1] united with [0,1]x[0,3]x[0,1]: its hull strays 0.7 from it; slabs along its faces do
+  // not.
   const TriangleMesh l_shape = l_prism();
   ASSERT_NEAR(geometry::mass_properties(l_shape).volume, 5.0, 1e-14);
   const ConvexDecomposition d = convex_decomposition(l_shape);
@@ -116,13 +120,15 @@ TEST(ConvexDecomposition, AGlassStaysHollow) {
   EXPECT_LE(sampled_concavity(g, d, 2000), d.max_concavity * (1 + 1e-9));
   // The cavity is not filled: its axis, halfway up, lies in no part.
   const geometry::BoundingBox box = geometry::bounding_box(g);
-  const Vec3 inside_cavity(box.center().x(), box.center().y(), box.min.z() + 0.7 * (box.max.z() - box.min.z()));
+  const Vec3 inside_cavity(box.center().x(), box.center().y(),
+                           box.min.z() + 0.7 * (box.max.z() - box.min.z()));
   for (const auto& part : d.parts) EXPECT_GT(height_above(part.hull, inside_cavity), 0);
 }
 
 TEST(ConvexDecomposition, TheScannedMugsPartsHoldItAndTheirConcavityIsAnUpperBound) {
   geometry::RepairReport report;
-  const TriangleMesh mug = geometry::repair_mesh(io::read_mesh(data_path("ycb_025_mug.obj")).mesh, {}, report);
+  const TriangleMesh mug =
+      geometry::repair_mesh(io::read_mesh(data_path("ycb_025_mug.obj")).mesh, {}, report);
   const ConvexDecomposition d = convex_decomposition(mug);
   EXPECT_NEAR(d.bound, 0.01 * geometry::bounding_box(mug).diagonal(), 1e-15);
   EXPECT_LE(d.parts.size(), 64u);

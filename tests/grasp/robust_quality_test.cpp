@@ -1,5 +1,5 @@
-// Robust quality (Dex-Net's, SPEC §15): without noise a grasp closes again to its own ε; with a hand far off it
-// never holds; the samples are the same for any thread count.
+// Robust quality (Dex-Net's, SPEC §15): without noise a grasp closes again to its own ε; with a hand far off
+// it never holds; the samples are the same for any thread count.
 #include <graspkit/common/parallel_for.h>
 #include <graspkit/geometry/mass_properties.h>
 #include <graspkit/geometry/surface_queries.h>
@@ -22,7 +22,8 @@ struct Planned {
   explicit Planned(const std::string& name) : hand(grasp::load_hand(name)) {
     options.count = 2;
     options.threads = 1;
-    options.wrench = grasp::default_wrench_options(surface.mesh(), geometry::mass_properties(surface.mesh()).center_of_mass);
+    options.wrench = grasp::default_wrench_options(surface.mesh(),
+                                                   geometry::mass_properties(surface.mesh()).center_of_mass);
     result = grasp::plan_grasps(hand, grasp::GraspTarget::of(surface), {}, options);
     world.object = &surface;
   }
@@ -35,7 +36,8 @@ TEST(RobustQuality, WithoutNoiseAGraspClosesAgainToItsOwnEpsilon) {
     grasp::RobustOptions quiet;
     quiet.samples = 4;
     quiet.translation = quiet.rotation = quiet.mu_sigma = 0;
-    const grasp::RobustQuality q = grasp::robust_quality(p.hand, p.result.grasps[0], p.world, p.options, quiet);
+    const grasp::RobustQuality q =
+        grasp::robust_quality(p.hand, p.result.grasps[0], p.world, p.options, quiet);
     EXPECT_EQ(q.samples, 4);
     EXPECT_EQ(q.p_force_closure, 1.0) << name;
     EXPECT_NEAR(q.epsilon_mean, p.result.grasps[0].quality.epsilon, 1e-9) << name;
@@ -60,8 +62,10 @@ TEST(RobustQuality, TheSameSamplesForAnyThreadCount) {
   grasp::RobustOptions options;
   options.samples = 12;
   ParallelFor three(3);
-  const grasp::RobustQuality one = grasp::robust_quality(p.hand, p.result.grasps[0], p.world, p.options, options, 5);
-  const grasp::RobustQuality many = grasp::robust_quality(p.hand, p.result.grasps[0], p.world, p.options, options, 5, &three);
+  const grasp::RobustQuality one =
+      grasp::robust_quality(p.hand, p.result.grasps[0], p.world, p.options, options, 5);
+  const grasp::RobustQuality many =
+      grasp::robust_quality(p.hand, p.result.grasps[0], p.world, p.options, options, 5, &three);
   EXPECT_EQ(one.p_force_closure, many.p_force_closure);
   EXPECT_EQ(one.epsilon_mean, many.epsilon_mean);
   EXPECT_GT(one.p_force_closure, 0);

@@ -1,5 +1,5 @@
-// The physics test of a grasp (SPEC §15) in MuJoCo: a pinched box holds with friction and slips without it, a push
-// from one side does not hold, the verdict is the same for any thread count, a filter keeps what holds.
+// The physics test of a grasp (SPEC §15) in MuJoCo: a pinched box holds with friction and slips without it, a
+// push from one side does not hold, the verdict is the same for any thread count, a filter keeps what holds.
 #include <graspkit/common/parallel_for.h>
 #include <graspkit/physics/grasp_physics.h>
 

@@ -1,5 +1,6 @@
-// The physics test's scene (SPEC §15): MuJoCo compiles it; the object's mass and inertia are the exact ones; the
-// keyframes put the hand where the plan did and the drives past it by the squeeze; the release opens the giver.
+// The physics test's scene (SPEC §15): MuJoCo compiles it; the object's mass and inertia are the exact ones;
+// the keyframes put the hand where the plan did and the drives past it by the squeeze; the release opens the
+// giver.
 #include <graspkit/common/error.h>
 #include <graspkit/geometry/mass_properties.h>
 #include <graspkit/physics/physics_scene.h>
@@ -36,7 +37,8 @@ struct Compiled {
 };
 
 TEST(PhysicsScene, TheObjectsMassAndInertiaAreTheExactOnes) {
-  // A 2 x 3 x 5 cm box turned by a rotation, density 700: MuJoCo's principal moments are the tensor's eigenvalues.
+  // A 2 x 3 x 5 cm box turned by a rotation, density 700: MuJoCo's principal moments are the tensor's
+  // eigenvalues.
   Eigen::Matrix3d turn = Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized()).toRotationMatrix();
   TriangleMesh solid = box(0.02, 0.03, 0.05);
   for (Vec3& v : solid.vertices) v = turn * v + Vec3(0.1, -0.2, 0.3);
@@ -45,13 +47,17 @@ TEST(PhysicsScene, TheObjectsMassAndInertiaAreTheExactOnes) {
   const physics::ObjectBody body = physics::object_body(solid, parts, 700);
   EXPECT_NEAR(body.mass, 700 * 3e-5, 1e-15);
   const grasp::HandModel hand = pad_hand(5);
-  const Compiled scene(physics::physics_scene(body, {PlacedHand{&hand, grasp::Pose::Identity(), pinch(hand).joints, "", false, ""}}, {}).xml);
+  const Compiled scene(
+      physics::physics_scene(
+          body, {PlacedHand{&hand, grasp::Pose::Identity(), pinch(hand).joints, "", false, ""}}, {})
+          .xml);
   ASSERT_NE(scene.model, nullptr);
   const int object = mj_name2id(scene.model, mjOBJ_BODY, "object");
   ASSERT_GE(object, 0);
   EXPECT_NEAR(scene.model->body_mass[object], body.mass, 1e-12 * body.mass);
   Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(body.inertia).eigenvalues();
-  std::vector<double> theirs(scene.model->body_inertia + 3 * object, scene.model->body_inertia + 3 * object + 3);
+  std::vector<double> theirs(scene.model->body_inertia + 3 * object,
+                             scene.model->body_inertia + 3 * object + 3);
   std::sort(theirs.begin(), theirs.end());
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(theirs[k], moments[k], 1e-9 * moments.maxCoeff());
   // The body's frame is the centre of mass (what a trial's displacement measures).
@@ -68,7 +74,7 @@ TEST(PhysicsScene, KeyframesHoldThePlanAndTheSqueeze) {
   const Compiled compiled(scene.xml);
   ASSERT_NE(compiled.model, nullptr);
   const mjModel* m = compiled.model;
-  EXPECT_EQ(m->nu, 1);   // one drive; the second jaw follows it by an equality
+  EXPECT_EQ(m->nu, 1);  // one drive; the second jaw follows it by an equality
   EXPECT_EQ(m->neq, 1);
   EXPECT_EQ(m->nkey, 2);
   const int grasp_key = mj_name2id(m, mjOBJ_KEY, "grasp"), release_key = mj_name2id(m, mjOBJ_KEY, "release");
@@ -78,7 +84,7 @@ TEST(PhysicsScene, KeyframesHoldThePlanAndTheSqueeze) {
   EXPECT_EQ(m->nq, 9);
   EXPECT_NEAR(m->key_qpos[grasp_key * m->nq + 7], kCube / 2 + kPadRadius, 1e-15);
   EXPECT_NEAR(m->key_ctrl[grasp_key * m->nu], kCube / 2 + kPadRadius - 0.005, 1e-15);  // closing: towards 0
-  EXPECT_NEAR(m->key_ctrl[release_key * m->nu], 0.06, 1e-15);                        // open
+  EXPECT_NEAR(m->key_ctrl[release_key * m->nu], 0.06, 1e-15);                          // open
   EXPECT_NEAR(m->actuator_forcerange[1], 5, 1e-15);
   EXPECT_GE(mj_name2id(m, mjOBJ_BODY, "giver_jaw_a"), 0);
   const int palm_body = mj_name2id(m, mjOBJ_BODY, "giver_palm");
@@ -107,9 +113,11 @@ TEST(PhysicsScene, EachShippedHandSqueezesTowardsItsFingersClosing) {
   for (const std::string name : {"gripper3", "barrett"}) {
     const grasp::HandModel hand = grasp::load_hand(name);
     std::vector<double> joints = hand.open_configuration(hand.postures.front());
-    for (const grasp::Finger& f : hand.fingers) joints[f.joint] = 0.5 * (hand.joints[f.joint].lower + hand.joints[f.joint].upper);
+    for (const grasp::Finger& f : hand.fingers)
+      joints[f.joint] = 0.5 * (hand.joints[f.joint].lower + hand.joints[f.joint].upper);
     hand.apply_mimics(hand.postures.front(), joints);
-    const physics::Scene scene = physics::physics_scene(cube_body(), {PlacedHand{&hand, grasp::Pose::Identity(), joints, "", false, ""}}, {});
+    const physics::Scene scene = physics::physics_scene(
+        cube_body(), {PlacedHand{&hand, grasp::Pose::Identity(), joints, "", false, ""}}, {});
     ASSERT_FALSE(scene.grasp_ctrl.empty()) << name;
     const grasp::Finger& first = hand.fingers.front();
     const double squeezed = scene.grasp_ctrl.front() - joints[first.joint];

@@ -1,5 +1,5 @@
-// A parallel-jaw test hand and a pinched box, for the physics suites: pads of nine spheres on two prismatic jaws
-// (the second follows the first), closing along x onto a 6 cm cube at the origin.
+// A parallel-jaw test hand and a pinched box, for the physics suites: pads of nine spheres on two prismatic
+// jaws (the second follows the first), closing along x onto a 6 cm cube at the origin.
 #pragma once
 
 #include <graspkit/decomposition/convex_decomposition.h>
@@ -13,7 +13,9 @@ namespace graspkit::testing {
 
 constexpr double kCube = 0.06, kPadRadius = 0.004;
 
-inline TriangleMesh centred_cube() { return translated(box(kCube, kCube, kCube), Vec3::Constant(-kCube / 2)); }
+inline TriangleMesh centred_cube() {
+  return translated(box(kCube, kCube, kCube), Vec3::Constant(-kCube / 2));
+}
 
 /// Jaws on +x (and, with `both`, on −x), each `effort` newtons.
 inline grasp::HandModel pad_hand(double effort, bool both = true) {
