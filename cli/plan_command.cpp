@@ -1,7 +1,7 @@
 #include "commands.h"
 #include "grasp_report.h"
-#include "mesh_report.h"
 #include "jobs.h"
+#include "mesh_report.h"
 #include "planning_options.h"
 
 #include <graspkit/common/error.h>
@@ -21,7 +21,8 @@
 namespace graspkit::cli {
 namespace {
 
-// The returned grasps' verdicts into their JSON, their scenes into --mjcf's directory, the answer's `physics`.
+// The returned grasps' verdicts into their JSON, their scenes into --mjcf's directory, the answer's
+// `physics`.
 void report_physics(const PlanJob& job, const physics::GraspPhysics& test, const grasp::PlanResult& result,
                     ParallelFor& threads, double setup_ms, json& out, std::vector<bool>& held) {
   const auto start = std::chrono::steady_clock::now();
@@ -30,9 +31,11 @@ void report_physics(const PlanJob& job, const physics::GraspPhysics& test, const
     out["grasps"][i]["physics"] = verdict_json(verdict);
     held.push_back(verdict.held);
     if (!job.physics.mjcf.empty())
-      write_scene_file(job.physics.mjcf, "grasp" + std::to_string(i) + ".xml", test.scene(result.grasps[i]).xml);
+      write_scene_file(job.physics.mjcf, "grasp" + std::to_string(i) + ".xml",
+                       test.scene(result.grasps[i]).xml);
   }
-  const double ms = setup_ms + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double ms =
+      setup_ms + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   out["physics"] = physics_summary(test.object(), test.options(), ms);
 }
 
@@ -49,12 +52,28 @@ void report_robust(const PlanJob& job, const grasp::HandModel& hand, const grasp
   options.samples = job.robust;
   options.seed = job.search.seed;
   for (std::size_t i = 0; i < result.grasps.size(); ++i) {
-    const grasp::RobustQuality q = grasp::robust_quality(hand, result.grasps[i], world, planner, options, i, &threads);
+    const grasp::RobustQuality q =
+        grasp::robust_quality(hand, result.grasps[i], world, planner, options, i, &threads);
     out["grasps"][i]["robust"] = {{"samples", q.samples},
                                   {"p_force_closure", q.p_force_closure},
                                   {"epsilon_mean", q.epsilon_mean},
                                   {"epsilon_p10", q.epsilon_p10}};
   }
+}
+
+// The physics test of the plan's grasps (none without --physics): the object decomposed before the planning's
+// time starts, `setup_ms` what that took.
+std::unique_ptr<physics::GraspPhysics> physics_of(const PlanJob& job, const grasp::HandModel& hand,
+                                                  const geometry::TriangleMesh& object, ParallelFor& threads,
+                                                  double& setup_ms) {
+  if (!job.physics.on()) return nullptr;
+  const auto start = std::chrono::steady_clock::now();
+  const grasp::PlannerOptions settings = job.search.planner(object, threads);
+  auto test = std::make_unique<physics::GraspPhysics>(hand, physics_object(object, job.physics.density),
+                                                      job.physics.options(settings, job.search.threads),
+                                                      soft_contacts(hand, settings));
+  setup_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return test;
 }
 
 }  // namespace
@@ -63,25 +82,19 @@ json run_plan(const PlanJob& job, std::string* text_out) {
   json ignored;
   std::optional<grasp::RobotModel> robot;
   if (!job.robot.empty()) robot = load_robot_spec(job.robot, job.height, job.descriptions);
-  const grasp::HandModel hand = robot ? robot->hand : grasp::load_hand(job.hand.empty() ? "barrett" : job.hand,
-                                                                      job.descriptions.hand(job.hand_scale));
+  const grasp::HandModel hand = robot ? robot->hand
+                                      : grasp::load_hand(job.hand.empty() ? "barrett" : job.hand,
+                                                         job.descriptions.hand(job.hand_scale));
   ParallelFor threads(job.search.threads);  // started with the I/O, outside the planning's time
   json repaired;
-  geometry::TriangleMesh object = cleaned_solid(job.mesh ? *job.mesh : job.input.load().mesh, repaired);  // moved below
+  geometry::TriangleMesh object =
+      cleaned_solid(job.mesh ? *job.mesh : job.input.load().mesh, repaired);  // moved below
   std::vector<geometry::TriangleMesh> env = job.environment.load();
   for (const geometry::TriangleMesh& m : job.environment_meshes) env.push_back(cleaned_solid(m, ignored));
 
-  // The physics test's object (its convex decomposition) is made before the planning's time starts.
-  std::optional<physics::GraspPhysics> physics_test;
-  const auto physics_start = std::chrono::steady_clock::now();
-  if (job.physics.on()) {
-    const grasp::PlannerOptions settings = job.search.planner(object, threads);
-    physics_test.emplace(hand, physics_object(object, job.physics.density), job.physics.options(settings, job.search.threads),
-                         soft_contacts(hand, settings));
-  }
-  const double physics_setup_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - physics_start).count();
-
+  double physics_setup_ms = 0;
+  const std::unique_ptr<physics::GraspPhysics> physics_test =
+      physics_of(job, hand, object, threads, physics_setup_ms);
   const auto start = std::chrono::steady_clock::now();
   grasp::PlannerOptions planner = job.search.planner(object, threads);  // the solid's centre and torque scale
   planner.volumes = job.volumes;
@@ -99,12 +112,14 @@ json run_plan(const PlanJob& job, std::string* text_out) {
     reach.emplace(*robot);
     planner.reachability = &*reach;
   }
-  if (physics_test && job.physics.mode == "filter") planner.filter = &*physics_test;
+  if (physics_test && job.physics.mode == "filter") planner.filter = physics_test.get();
   const grasp::PlanResult result = grasp::plan_grasps(hand, target, environment.obstacles, planner);
-  const double time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
   json grasps = json::array();
-  for (const auto& g : result.grasps) grasps.push_back(grasp_json(hand, g, job.volumes, robot ? &*robot : nullptr));
+  for (const auto& g : result.grasps)
+    grasps.push_back(grasp_json(hand, g, job.volumes, robot ? &*robot : nullptr));
   const grasp::PlanStatistics& s = result.statistics;
   json out = {{"hand", hand.name},
               {"grasps", grasps},
@@ -121,13 +136,19 @@ json run_plan(const PlanJob& job, std::string* text_out) {
   if (!job.scene.empty()) {
     std::vector<io::SceneGroup> groups = object_and_environment(surface.mesh(), env);
     for (std::size_t i = 0; i < result.grasps.size(); ++i)
-      append_grasp_groups(hand, result.grasps[i], robot ? &*robot : nullptr, "grasp" + std::to_string(i) + "_",
-                          {0.3f, 0.4f, 0.8f}, groups);
-    io::SceneNotes notes{"graspkit plan: " + (job.input.path.empty() ? std::string("object") : std::filesystem::path(job.input.path).filename().string()) + ", " +
-                             hand.name + (robot ? " on " + robot->name : ""), {}, planner.wrench.mu};
+      append_grasp_groups(hand, result.grasps[i], robot ? &*robot : nullptr,
+                          "grasp" + std::to_string(i) + "_", {0.3f, 0.4f, 0.8f}, groups);
+    io::SceneNotes notes{
+        "graspkit plan: " +
+            (job.input.path.empty() ? std::string("object")
+                                    : std::filesystem::path(job.input.path).filename().string()) +
+            ", " + hand.name + (robot ? " on " + robot->name : ""),
+        {},
+        planner.wrench.mu};
     for (std::size_t i = 0; i < result.grasps.size(); ++i) {
       const std::string verdict = i < held.size() ? held[i] ? " (holds)" : " (slips)" : "";
-      notes.grasps.push_back(scene_grasp("grasp " + std::to_string(i) + verdict, "grasp" + std::to_string(i) + "_", result.grasps[i]));
+      notes.grasps.push_back(scene_grasp("grasp " + std::to_string(i) + verdict,
+                                         "grasp" + std::to_string(i) + "_", result.grasps[i]));
     }
     io::write_scene(job.scene, groups, notes);
     out["scene"] = job.scene;
@@ -137,8 +158,8 @@ json run_plan(const PlanJob& job, std::string* text_out) {
   text << hand.name << (robot ? " on " + robot->name : "") << ": " << result.grasps.size()
        << " force-closure grasps from " << s.candidates << " candidates in " << time_ms << " ms\n";
   for (std::size_t i = 0; i < result.grasps.size(); ++i)
-    text << "  " << i << ": epsilon " << result.grasps[i].quality.epsilon << ", " << result.grasps[i].contacts.size()
-         << " contacts, " << result.grasps[i].posture << "\n";
+    text << "  " << i << ": epsilon " << result.grasps[i].quality.epsilon << ", "
+         << result.grasps[i].contacts.size() << " contacts, " << result.grasps[i].posture << "\n";
   if (text_out) *text_out = text.str();
   return out;
 }
@@ -150,27 +171,39 @@ void add_plan_command(CLI::App& app) {
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("plan", "plan grasps of one hand on an object (paper Algorithm 1)");
   add_mesh_input(*command, options->input, "object mesh (closed; repaired first when it is not)");
-  auto* hand_option = command->add_option("--hand", options->hand,
-                                          "gripper3, barrett (the default), human, or a hand file: JSON, or URDF "
-                                          "(FILE.urdf, FILE.urdf#LINK for the subtree at LINK)");
-  command->add_option("--hand-scale", options->hand_scale, "scale every length of the hand (human: hand length / 0.19 m)")
+  auto* hand_option =
+      command->add_option("--hand", options->hand,
+                          "gripper3, barrett (the default), human, or a hand file: JSON, or URDF "
+                          "(FILE.urdf, FILE.urdf#LINK for the subtree at LINK)");
+  command
+      ->add_option("--hand-scale", options->hand_scale,
+                   "scale every length of the hand (human: hand length / 0.19 m)")
       ->capture_default_str();
-  auto* robot_option = command->add_option("--robot", options->robot,
-                                           "plan for the hand on this arm: ur5e, panda, human or a robot file (JSON, "
-                                           "URDF), with :HAND for another hand than its own (the arm must reach each grasp)");
+  auto* robot_option =
+      command->add_option("--robot", options->robot,
+                          "plan for the hand on this arm: ur5e, panda, human or a robot file (JSON, "
+                          "URDF), with :HAND for another hand than its own (the arm must reach each grasp)");
   robot_option->excludes(hand_option);
-  command->add_option("--base", options->base, "where the robot stands: x,y,z,yaw (default: facing the object from -x)")
+  command
+      ->add_option("--base", options->base,
+                   "where the robot stands: x,y,z,yaw (default: facing the object from -x)")
       ->needs(robot_option);
-  command->add_option("--height", options->height, "body height of a human robot (m; default 1.75)")->needs(robot_option);
+  command->add_option("--height", options->height, "body height of a human robot (m; default 1.75)")
+      ->needs(robot_option);
   options->environment.add_to(*command);
   options->descriptions.add_to(*command);
   options->search.add_to(*command, "grasps to report, best first");
   options->physics.add_to(*command, true);
-  command->add_option("--robust", options->robust,
-                      "robust quality of each grasp from N samples of hand pose (5 mm, 0.05 rad) and friction (0.1) noise")
+  command
+      ->add_option("--robust", options->robust,
+                   "robust quality of each grasp from N samples of hand pose (5 mm, 0.05 rad) and friction "
+                   "(0.1) noise")
       ->check(CLI::Range(0, 100000));
-  command->add_flag("--volume", options->volumes, "also report each grasp's wrench-hull volume (the whole 6D hull)");
-  command->add_option("--scene", options->scene, "write the object, environment and posed hands (.obj, .glb, .ply, or .html: a page that opens in a browser)");
+  command->add_flag("--volume", options->volumes,
+                    "also report each grasp's wrench-hull volume (the whole 6D hull)");
+  command->add_option("--scene", options->scene,
+                      "write the object, environment and posed hands (.obj, .glb, .ply, or .html: a page "
+                      "that opens in a browser)");
   command->add_flag("--json", options->json, "print the result as JSON");
   command->callback([options] {
     std::string text;
