@@ -37,7 +37,7 @@ void report_transfer(const HandoverJob& job, const std::vector<grasp::RobotModel
                      const grasp::HandoverResult& result, const geometry::TriangleMesh& solid,
                      const grasp::PlannerOptions& planner, ParallelFor& threads, json& out) {
   const auto start = std::chrono::steady_clock::now();
-  const physics::PhysicsOptions options = job.physics.options(planner, job.search.threads);
+  const physics::PhysicsOptions options = job.physics.options(planner);
   const physics::ObjectBody object = physics_object(solid, job.physics.density);
   std::vector<physics::PlacedHand> hands;
   for (int r = 0; r < 2; ++r)

@@ -24,12 +24,11 @@ void PhysicsInput::add_to(CLI::App& command, bool filter) {
       ->needs(physics);
 }
 
-physics::PhysicsOptions PhysicsInput::options(const grasp::PlannerOptions& planner, int threads) const {
+physics::PhysicsOptions PhysicsInput::options(const grasp::PlannerOptions& planner) const {
   physics::PhysicsOptions o;
   o.density = density;
   o.mu = planner.wrench.mu;
   o.torsion = planner.torsion;
-  o.threads = threads;
   return o;
 }
 

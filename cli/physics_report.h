@@ -18,8 +18,8 @@ struct PhysicsInput {
   /// `filter`: whether the command offers --physics filter (a hand-over reports only).
   void add_to(CLI::App& command, bool filter);
   bool on() const { return !mode.empty(); }
-  /// The physics options of a plan with `planner`'s μ, torsion and threads.
-  physics::PhysicsOptions options(const grasp::PlannerOptions& planner, int threads) const;
+  /// The physics options of a plan with `planner`'s μ and torsion.
+  physics::PhysicsOptions options(const grasp::PlannerOptions& planner) const;
 };
 
 /// The object as a free body: `solid`'s convex decomposition (SPEC §15 defaults) and exact mass properties.

@@ -31,7 +31,6 @@ struct PhysicsOptions {
   double max_rotation = 15;        // degrees: and its orientation this close
   double default_force = 20;       // N: a prismatic drive whose description states no effort
   double default_torque = 1;       // N·m: a revolute one
-  int threads = 0;                 // trials in parallel (0: one per hardware thread)
 };
 
 /// The free body: convex parts in the world frame, its mass and inertia.
