@@ -2,6 +2,7 @@
 
 #include "../common/error.h"
 #include "../geometry/convex_hull_3d.h"
+#include "../geometry/detail/mesh_topology.h"
 #include "../geometry/mass_properties.h"
 #include "../geometry/surface_queries.h"
 
@@ -53,22 +54,16 @@ class Decomposer {
   // The patches of `triangles` that share no vertex (a plane can leave a handle's two ends apart), each
   // hulled.
   std::vector<Piece> hulled(const std::vector<std::int32_t>& triangles, double tolerance) const {
-    std::vector<int> parent(solid_.vertices.size());
-    for (std::int32_t t : triangles)
-      for (int k = 0; k < 3; ++k) parent[solid_.triangles[t][k]] = solid_.triangles[t][k];
-    const auto root = [&](int v) {
-      while (parent[v] != v) v = parent[v] = parent[parent[v]];
-      return v;
-    };
+    geometry::detail::DisjointSets connected(solid_.vertices.size());
     for (std::int32_t t : triangles) {
       const auto& v = solid_.triangles[t];
-      parent[root(v[1])] = root(v[0]);
-      parent[root(v[2])] = root(v[0]);
+      connected.unite(std::size_t(v[0]), std::size_t(v[1]));
+      connected.unite(std::size_t(v[0]), std::size_t(v[2]));
     }
     std::vector<int> piece_of(solid_.vertices.size(), -1);
     std::vector<Piece> out;
     for (std::int32_t t : triangles) {
-      int& p = piece_of[root(solid_.triangles[t][0])];
+      int& p = piece_of[connected.find(std::size_t(solid_.triangles[t][0]))];
       if (p < 0) p = int(out.size()), out.emplace_back();
       out[p].triangles.push_back(t);
     }

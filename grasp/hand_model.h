@@ -76,6 +76,8 @@ struct HandModel : KinematicTree {
 
   /// Joint values of a posture with every finger open.
   std::vector<double> open_configuration(const Posture& posture) const;
+  /// The posture of that name (a planned grasp's), or the first when none has it.
+  const Posture& posture(const std::string& wanted) const;
   /// Recomputes the mimic joints from the joints they follow, with the posture's ratios.
   void apply_mimics(const Posture& posture, std::vector<double>& values) const;
   using KinematicTree::apply_mimics;

@@ -11,13 +11,6 @@ namespace graspkit::grasp {
 
 namespace {
 
-const Posture& posture_named(const HandModel& hand, const std::string& name) {
-  for (const Posture& p : hand.postures)
-    if (p.name == name) return p;
-  if (hand.postures.empty()) throw Error("hand " + hand.name + " has no posture");
-  return hand.postures.front();
-}
-
 // The contacts of the hand closed again with its palm moved by `moved` (a world transform): articulated
 // fingers close from the open posture (parallel jaws centring first); gripper3's fingertips are placed again
 // about the moved first contact (P1: the ray from just inside it along the closing direction leaves the
@@ -33,7 +26,7 @@ std::optional<std::vector<FingerContact>> closed_again(const HandModel& hand, co
     if (!placed) return std::nullopt;
     return placed->contacts;
   }
-  const Posture& posture = posture_named(hand, grasp.posture);
+  const Posture& posture = hand.posture(grasp.posture);
   std::vector<double> values = hand.open_configuration(posture);
   Pose palm = moved * grasp.hand_pose;
   for (std::size_t f = 0; f < hand.fingers.size(); ++f) {

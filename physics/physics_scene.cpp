@@ -4,8 +4,8 @@
 #include "../geometry/convex_hull_3d.h"
 #include "../geometry/mass_properties.h"
 
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 namespace graspkit::physics {
@@ -17,14 +17,10 @@ using grasp::Pose;
 
 namespace {
 
-// Shortest text that reads back to the same double, as MJCF numbers.
+// Shortest text that reads back to the same double (as the mesh writer writes coordinates), as MJCF numbers.
 std::string num(double v) {
   char buffer[32];
-  for (int digits = 15; digits <= 17; ++digits) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
-    if (std::strtod(buffer, nullptr) == v) break;
-  }
-  return buffer;
+  return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, v).ptr);
 }
 
 std::string nums(std::initializer_list<double> values) {
@@ -47,21 +43,16 @@ struct JointPlan {
   double sense = 1;       // the closing sense of a driven joint
   double effort = 0;      // of a driven joint
   double multiplier = 1;  // of a coupled joint, the posture's
+  double squeeze = 0;     // of a driven joint: how far past the plan it is driven (rad or m)
+  double kp = 0;          // its position gain: it saturates at the effort once the finger is stopped
 };
-
-const grasp::Posture& posture_of(const grasp::HandModel& hand, const std::string& name) {
-  for (const grasp::Posture& p : hand.postures)
-    if (p.name == name) return p;
-  if (hand.postures.empty()) throw Error("hand " + hand.name + " has no posture");
-  return hand.postures.front();
-}
 
 // Each joint's role: a finger's drive is driven; a mimic joint whose planned value keeps its coupling is
 // coupled, one that does not (a Barrett tip past its breakaway) is driven on its own, in its leader's closing
 // sense; any other movable joint (a spread) is held where the plan put it.
 std::vector<JointPlan> joint_plans(const PlacedHand& placed, const PhysicsOptions& options) {
   const grasp::HandModel& hand = *placed.hand;
-  const grasp::Posture& posture = posture_of(hand, placed.posture);
+  const grasp::Posture& posture = hand.posture(placed.posture);
   std::vector<JointPlan> plans(hand.joints.size());
   const auto default_effort = [&](const Joint& j) {
     return j.effort > 0                     ? j.effort
@@ -96,6 +87,10 @@ std::vector<JointPlan> joint_plans(const PlacedHand& placed, const PhysicsOption
       }
     } else if (p.role != Role::driven) {
       p.role = Role::held;
+    }
+    if (p.role == Role::driven) {
+      p.squeeze = j.type == JointType::prismatic ? options.squeeze_slide : options.squeeze_angle;
+      p.kp = 2 * p.effort / p.squeeze;
     }
   }
   return plans;
@@ -176,19 +171,16 @@ class HandWriter {
     bodies << "    <body name=\"" << name(hand_.links[0].name) << "\" " << pos_quat(placed_.palm) << ">\n";
     link_contents(0, 3);
     bodies << "    </body>\n";
-    const grasp::Posture& posture = posture_of(hand_, placed_.posture);
+    const grasp::Posture& posture = hand_.posture(placed_.posture);
     const std::vector<double> open = hand_.open_configuration(posture);
     for (std::size_t k = 0; k < hand_.joints.size(); ++k) {
       const Joint& j = hand_.joints[k];
       const JointPlan& p = plans_[k];
       if (p.role == Role::driven) {
-        const double squeeze =
-            j.type == JointType::prismatic ? options_.squeeze_slide : options_.squeeze_angle;
-        const double kp = 2 * p.effort / squeeze;  // saturates at the effort once the finger is stopped
         actuators << "    <position name=\"" << name(j.name) << "\" joint=\"" << name(j.name) << "\" kp=\""
-                  << num(kp) << "\" forcelimited=\"true\" forcerange=\"" << nums({-p.effort, p.effort})
+                  << num(p.kp) << "\" forcelimited=\"true\" forcerange=\"" << nums({-p.effort, p.effort})
                   << "\"/>\n";
-        grasp_ctrl.push_back(placed_.joints[k] + p.sense * squeeze);
+        grasp_ctrl.push_back(placed_.joints[k] + p.sense * p.squeeze);
         release_ctrl.push_back(open[k]);
       } else if (p.role == Role::coupled) {
         equalities << "    <joint joint1=\"" << name(j.name) << "\" joint2=\""
@@ -248,11 +240,9 @@ class HandWriter {
     const JointPlan& p = plans_[k];
     double armature = 1e-4, damping = 0.01;
     if (p.role == Role::driven) {
-      const double squeeze = j.type == JointType::prismatic ? options_.squeeze_slide : options_.squeeze_angle;
-      const double kp = 2 * p.effort / squeeze;
       const double period = 20 * options_.timestep;
-      armature = kp * std::pow(period / (2 * M_PI), 2);
-      damping = 2 * std::sqrt(kp * armature);
+      armature = p.kp * std::pow(period / (2 * M_PI), 2);
+      damping = 2 * std::sqrt(p.kp * armature);
     }
     *out_ << pad << "<joint name=\"" << name(j.name) << "\" type=\""
           << (j.type == JointType::prismatic ? "slide" : "hinge") << "\" axis=\""
