@@ -69,11 +69,36 @@ std::unique_ptr<physics::GraspPhysics> physics_of(const PlanJob& job, const gras
   if (!job.physics.on()) return nullptr;
   const auto start = std::chrono::steady_clock::now();
   const grasp::PlannerOptions settings = job.search.planner(object, threads);
-  auto test = std::make_unique<physics::GraspPhysics>(hand, physics_object(object, job.physics.density),
-                                                      job.physics.options(settings),
-                                                      soft_contacts(hand, settings));
+  auto test =
+      std::make_unique<physics::GraspPhysics>(hand, physics_object(object, job.physics.density),
+                                              job.physics.options(settings), soft_contacts(hand, settings));
   setup_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return test;
+}
+
+// The page (or scene file) of --scene: the object, the environment, each grasp's hand, labelled with its
+// verdict when the physics test ran.
+void write_plan_scene(const PlanJob& job, const grasp::HandModel& hand, const grasp::RobotModel* robot,
+                      const grasp::PlanResult& result, const geometry::TriangleMesh& object,
+                      const std::vector<geometry::TriangleMesh>& env, double mu,
+                      const std::vector<bool>& held) {
+  std::vector<io::SceneGroup> groups = object_and_environment(object, env);
+  for (std::size_t i = 0; i < result.grasps.size(); ++i)
+    append_grasp_groups(hand, result.grasps[i], robot, "grasp" + std::to_string(i) + "_", {0.3f, 0.4f, 0.8f},
+                        groups);
+  io::SceneNotes notes{
+      "graspkit plan: " +
+          (job.input.path.empty() ? std::string("object")
+                                  : std::filesystem::path(job.input.path).filename().string()) +
+          ", " + hand.name + (robot ? " on " + robot->name : ""),
+      {},
+      mu};
+  for (std::size_t i = 0; i < result.grasps.size(); ++i) {
+    const std::string verdict = i < held.size() ? held[i] ? " (holds)" : " (slips)" : "";
+    notes.grasps.push_back(scene_grasp("grasp " + std::to_string(i) + verdict,
+                                       "grasp" + std::to_string(i) + "_", result.grasps[i]));
+  }
+  io::write_scene(job.scene, groups, notes);
 }
 
 }  // namespace
@@ -134,23 +159,8 @@ json run_plan(const PlanJob& job, std::string* text_out) {
   if (physics_test) report_physics(job, *physics_test, result, threads, physics_setup_ms, out, held);
 
   if (!job.scene.empty()) {
-    std::vector<io::SceneGroup> groups = object_and_environment(surface.mesh(), env);
-    for (std::size_t i = 0; i < result.grasps.size(); ++i)
-      append_grasp_groups(hand, result.grasps[i], robot ? &*robot : nullptr,
-                          "grasp" + std::to_string(i) + "_", {0.3f, 0.4f, 0.8f}, groups);
-    io::SceneNotes notes{
-        "graspkit plan: " +
-            (job.input.path.empty() ? std::string("object")
-                                    : std::filesystem::path(job.input.path).filename().string()) +
-            ", " + hand.name + (robot ? " on " + robot->name : ""),
-        {},
-        planner.wrench.mu};
-    for (std::size_t i = 0; i < result.grasps.size(); ++i) {
-      const std::string verdict = i < held.size() ? held[i] ? " (holds)" : " (slips)" : "";
-      notes.grasps.push_back(scene_grasp("grasp " + std::to_string(i) + verdict,
-                                         "grasp" + std::to_string(i) + "_", result.grasps[i]));
-    }
-    io::write_scene(job.scene, groups, notes);
+    write_plan_scene(job, hand, robot ? &*robot : nullptr, result, surface.mesh(), env, planner.wrench.mu,
+                     held);
     out["scene"] = job.scene;
   }
 
