@@ -53,12 +53,42 @@ class CapturedLog : public console_bridge::OutputHandler {
   std::string first_;
 };
 
+// urdfdom keeps a link alive through its own child list when a joint makes it its own ancestor (it then leaks the
+// model, and refuses it or not depending on the loop), so the joint tree is checked before urdfdom sees the file.
+// Elements urdfdom would refuse anyway (a joint without its links) are left to its own message.
+void check_joint_tree(const std::string& xml, const fs::path& file) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  const TiXmlElement* robot = doc.Error() ? nullptr : doc.FirstChildElement("robot");
+  if (!robot) return;
+  std::map<std::string, std::string> parent_of;  // child link -> parent link
+  for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint; joint = joint->NextSiblingElement("joint")) {
+    const TiXmlElement* parent = joint->FirstChildElement("parent");
+    const TiXmlElement* child = joint->FirstChildElement("child");
+    const char* parent_link = parent ? parent->Attribute("link") : nullptr;
+    const char* child_link = child ? child->Attribute("link") : nullptr;
+    if (!parent_link || !child_link) continue;
+    const char* name = joint->Attribute("name");
+    const std::string what = file.string() + ": not a valid URDF (joint '" + (name ? name : "") + "' ";
+    if (std::string(parent_link) == child_link) throw Error(what + "makes link '" + child_link + "' its own parent)");
+    if (!parent_of.emplace(child_link, parent_link).second)
+      throw Error(what + "gives link '" + child_link + "' a second parent)");
+  }
+  for (const auto& [link, parent] : parent_of) {
+    std::set<std::string> seen{link};
+    for (auto up = parent_of.find(parent); up != parent_of.end(); up = parent_of.find(up->second))
+      if (!seen.insert(up->first).second)
+        throw Error(file.string() + ": not a valid URDF (its joints make a loop through link '" + link + "')");
+  }
+}
+
 urdf::ModelInterfaceSharedPtr parse_file(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw Error(file.string() + ": cannot open for reading");
   std::ostringstream bytes;
   bytes << in.rdbuf();
   if (bytes.str().size() > kMaxUrdfBytes) throw Error(file.string() + ": larger than 64 MB, not a robot description");
+  check_joint_tree(bytes.str(), file);
   static std::mutex log_mutex;  // console_bridge's handler is global
   const std::lock_guard<std::mutex> lock(log_mutex);
   CapturedLog log;
