@@ -1,4 +1,5 @@
-// graspkit: one include for the whole library. Data flows io -> geometry -> decomposition -> grasp -> physics.
+// graspkit: one include for the whole library. Data flows io -> geometry -> decomposition -> grasp ->
+// physics.
 #pragma once
 
 #include "common/error.h"
@@ -12,6 +13,7 @@
 #include "geometry/plane_split.h"
 #include "geometry/surface_queries.h"
 #include "geometry/triangle_mesh.h"
+#include "grasp/contact_sets.h"
 #include "grasp/finger_contacts.h"
 #include "grasp/grasp_candidates.h"
 #include "grasp/grasp_evaluator.h"
@@ -27,11 +29,10 @@
 #include "grasp/robot_reach.h"
 #include "grasp/robust_quality.h"
 #include "grasp/urdf_import.h"
-#include "grasp/contact_sets.h"
 #include "grasp/wrench_space.h"
-#include "physics/grasp_physics.h"
-#include "physics/physics_scene.h"
 #include "io/mesh_reader.h"
 #include "io/mesh_writer.h"
 #include "io/scene_writer.h"
 #include "io/units.h"
+#include "physics/grasp_physics.h"
+#include "physics/physics_scene.h"

@@ -19,9 +19,9 @@ const TriangleMesh& million_triangles() {
 
 void per_triangle(benchmark::State& state) {
   // Seconds per triangle, printed with an SI prefix ("2.1n" is 2.1 ns).
-  state.counters["per_triangle"] = benchmark::Counter(double(million_triangles().triangles.size()),
-                                                      benchmark::Counter::kIsIterationInvariantRate |
-                                                          benchmark::Counter::kInvert);
+  state.counters["per_triangle"] =
+      benchmark::Counter(double(million_triangles().triangles.size()),
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void BM_MassProperties_graspkit(benchmark::State& state) {

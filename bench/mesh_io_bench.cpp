@@ -8,8 +8,8 @@
 #include <benchmark/benchmark.h>
 
 #include <cstring>
-#include <fstream>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 
 namespace {
@@ -37,9 +37,10 @@ const std::string& stl_file() {
 const std::string& ply_file() {
   static const std::string path = [] {
     const TriangleMesh& m = million_triangles();
-    std::string bytes = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(m.vertices.size()) +
-                        "\nproperty double x\nproperty double y\nproperty double z\nelement face " +
-                        std::to_string(m.triangles.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
+    std::string bytes =
+        "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(m.vertices.size()) +
+        "\nproperty double x\nproperty double y\nproperty double z\nelement face " +
+        std::to_string(m.triangles.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
     for (const auto& v : m.vertices) bytes.append(reinterpret_cast<const char*>(v.data()), 24);
     for (const auto& t : m.triangles) {
       bytes += '\x03';

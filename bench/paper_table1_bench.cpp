@@ -1,9 +1,10 @@
-// The paper's Table I, whole: its bottle (80 facets) and glass (about 2,750 facets) handed over between two UR5e
-// arms with Barrett hands standing 0.45 m either side of the object (Algorithm 3, stepwise) — cut time, grasp time
-// and total — beside the paper's figures (6.11 s / 42.86 s / 48.97 s and 21.54 s / 301.2 s / 322.74 s on a 500 MHz
-// SunBlade), the cut by the three inertial planes of Fig. 6, and, as the baseline in the same process, one Barrett
-// plan of the whole object without arms. The counters cut_ms and grasp_ms are per hand-over; paper_over_graspkit
-// is the speed-up over the paper's total (a ratio, though Google Benchmark prints rates with "/s").
+// The paper's Table I, whole: its bottle (80 facets) and glass (about 2,750 facets) handed over between two
+// UR5e arms with Barrett hands standing 0.45 m either side of the object (Algorithm 3, stepwise) — cut time,
+// grasp time and total — beside the paper's figures (6.11 s / 42.86 s / 48.97 s and 21.54 s / 301.2 s /
+// 322.74 s on a 500 MHz SunBlade), the cut by the three inertial planes of Fig. 6, and, as the baseline in
+// the same process, one Barrett plan of the whole object without arms. The counters cut_ms and grasp_ms are
+// per hand-over; paper_over_graspkit is the speed-up over the paper's total (a ratio, though Google Benchmark
+// prints rates with "/s").
 #include <graspkit/common/parallel_for.h>
 #include <graspkit/decomposition/inertial_decomposition.h>
 #include <graspkit/grasp/interactive_planner.h>
@@ -35,7 +36,11 @@ void BM_TableI_cut_by_three_inertial_planes(benchmark::State& state) {
   state.counters["paper_over_graspkit"] =
       benchmark::Counter(kPaperCutSeconds[which], benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_TableI_cut_by_three_inertial_planes)->ArgName("glass")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TableI_cut_by_three_inertial_planes)
+    ->ArgName("glass")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMicrosecond);
 
 struct Scene {
   geometry::SurfaceQueries surface;
@@ -48,8 +53,8 @@ struct Scene {
   }
 };
 
-// The hand-over as `graspkit handover OBJECT --robots ur5e,ur5e` plans it, the threads started once (the second
-// argument: 1 thread, or 0: one per core).
+// The hand-over as `graspkit handover OBJECT --robots ur5e,ur5e` plans it, the threads started once (the
+// second argument: 1 thread, or 0: one per core).
 void BM_TableI_handover(benchmark::State& state) {
   const int which = int(state.range(0));
   const Scene scene(object(which));
@@ -61,7 +66,8 @@ void BM_TableI_handover(benchmark::State& state) {
   double cut = 0, grasp_time = 0;
   int found = 0;
   for (auto _ : state) {
-    const grasp::HandoverResult r = grasp::plan_handover(scene.first, scene.second, scene.surface, {}, options);
+    const grasp::HandoverResult r =
+        grasp::plan_handover(scene.first, scene.second, scene.surface, {}, options);
     cut += r.time_cut_ms;
     grasp_time += r.time_grasp_ms;
     found += r.found;
@@ -73,8 +79,14 @@ void BM_TableI_handover(benchmark::State& state) {
   state.counters["paper_over_graspkit"] =
       benchmark::Counter(kPaperTotalSeconds[which], benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_TableI_handover)->ArgNames({"glass", "threads"})->Args({0, 0})->Args({1, 0})->Args({0, 1})->Args({1, 1})
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TableI_handover)
+    ->ArgNames({"glass", "threads"})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Baseline: one Barrett plan of the whole object, no arm, as many threads.
 void BM_Baseline_single_hand_plan(benchmark::State& state) {
@@ -85,9 +97,16 @@ void BM_Baseline_single_hand_plan(benchmark::State& state) {
   options.wrench = scene.wrench;
   options.pool = &pool;
   const grasp::GraspTarget target = grasp::GraspTarget::of(scene.surface);
-  for (auto _ : state) benchmark::DoNotOptimize(grasp::plan_grasps(scene.first.hand, target, {}, options).grasps.data());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(grasp::plan_grasps(scene.first.hand, target, {}, options).grasps.data());
 }
-BENCHMARK(BM_Baseline_single_hand_plan)->ArgNames({"glass", "threads"})->Args({0, 0})->Args({1, 0})->Args({0, 1})
-    ->Args({1, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Baseline_single_hand_plan)
+    ->ArgNames({"glass", "threads"})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace

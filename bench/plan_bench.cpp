@@ -24,7 +24,8 @@ using geometry::Vec3;
 geometry::TriangleMesh table_under(const geometry::TriangleMesh& object) {
   const geometry::BoundingBox box = geometry::bounding_box(object);
   const Vec3 size = box.max - box.min + Vec3(0.6, 0.6, 0);
-  return testing::translated(testing::box(size.x(), size.y(), 0.02), Vec3(box.min.x() - 0.3, box.min.y() - 0.3, box.min.z() - 0.02));
+  return testing::translated(testing::box(size.x(), size.y(), 0.02),
+                             Vec3(box.min.x() - 0.3, box.min.y() - 0.3, box.min.z() - 0.02));
 }
 
 struct Scene {
@@ -33,10 +34,11 @@ struct Scene {
   grasp::GraspTarget target;
   grasp::WrenchSpaceOptions wrench;
   grasp::Obstacles obstacles;
-  Scene() : object(io::read_mesh(testing::data_path("ycb_021_bleach_cleanser.obj")).mesh),
-            table(table_under(object.mesh())),
-            target(grasp::GraspTarget::of(object)),
-            wrench(grasp::default_wrench_options(object.mesh(), target.center_of_mass)) {
+  Scene()
+      : object(io::read_mesh(testing::data_path("ycb_021_bleach_cleanser.obj")).mesh),
+        table(table_under(object.mesh())),
+        target(grasp::GraspTarget::of(object)),
+        wrench(grasp::default_wrench_options(object.mesh(), target.center_of_mass)) {
     obstacles.meshes.push_back(&table);
   }
 };
@@ -46,8 +48,8 @@ const Scene& scene() {
   return s;
 }
 
-// The argument is the thread count (1: one core, as the throughput target is stated; 0: one per core); rates are
-// per second of wall time.
+// The argument is the thread count (1: one core, as the throughput target is stated; 0: one per core); rates
+// are per second of wall time.
 void BM_PlanCandidates(benchmark::State& state, const std::string& hand_name) {
   const std::string file = hand_name.substr(0, hand_name.find('#'));
   if (file.find('/') != std::string::npos && !std::filesystem::exists(file)) {
@@ -68,22 +70,47 @@ void BM_PlanCandidates(benchmark::State& state, const std::string& hand_name) {
   }
   state.counters["candidates_per_s"] = benchmark::Counter(double(candidates), benchmark::Counter::kIsRate);
 }
-BENCHMARK_CAPTURE(BM_PlanCandidates, gripper3, "gripper3")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_PlanCandidates, barrett, "barrett")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
-BENCHMARK_CAPTURE(BM_PlanCandidates, human, "human")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK_CAPTURE(BM_PlanCandidates, gripper3, "gripper3")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_PlanCandidates, barrett, "barrett")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_PlanCandidates, human, "human")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime();
 
-// Parallel jaws from URDF (pads, soft contacts, the jaws centring themselves): the Franka hand out of the whole
-// Panda ($GRASPKIT_PANDA_URDF, else the workplace's data beside the source tree), and the tests' fixture gripper.
+// Parallel jaws from URDF (pads, soft contacts, the jaws centring themselves): the Franka hand out of the
+// whole Panda ($GRASPKIT_PANDA_URDF, else the workplace's data beside the source tree), and the tests'
+// fixture gripper.
 std::string franka_hand() {
   const char* given = std::getenv("GRASPKIT_PANDA_URDF");
   return given ? given : std::string(GRASPKIT_SHARED_DATA_DIR) + "/urdf/franka_panda/panda.urdf#panda_hand";
 }
-BENCHMARK_CAPTURE(BM_PlanCandidates, franka_urdf, franka_hand())->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
-BENCHMARK_CAPTURE(BM_PlanCandidates, jaw_fixture_urdf, testing::data_path("urdf/jaw_gripper.urdf"))->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK_CAPTURE(BM_PlanCandidates, franka_urdf, franka_hand())
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_PlanCandidates, jaw_fixture_urdf, testing::data_path("urdf/jaw_gripper.urdf"))
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime();
 
-// The paper's objects (Table I) planned with the Barrett hand and the planner's defaults, as `graspkit plan` does:
-// the 80-facet bottle (paper: 42.86 s on a 500 MHz SunBlade; target 10 ms) and a glass of 2688 facets (paper's
-// 2750: 301.2 s; target 50 ms). The argument is the thread count (0: one per core); the plan is the same for any.
+// The paper's objects (Table I) planned with the Barrett hand and the planner's defaults, as `graspkit plan`
+// does: the 80-facet bottle (paper: 42.86 s on a 500 MHz SunBlade; target 10 ms) and a glass of 2688 facets
+// (paper's 2750: 301.2 s; target 50 ms). The argument is the thread count (0: one per core); the plan is the
+// same for any.
 void BM_PaperObject(benchmark::State& state, bool glass) {
   const geometry::SurfaceQueries object(glass ? testing::glass(48, 14) : testing::paper_bottle());
   const grasp::GraspTarget target = grasp::GraspTarget::of(object);
@@ -99,8 +126,16 @@ void BM_PaperObject(benchmark::State& state, bool glass) {
   }
   state.counters["candidates"] = double(candidates) / double(state.iterations());
 }
-BENCHMARK_CAPTURE(BM_PaperObject, bottle80, false)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_PaperObject, glass2688, true)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_PaperObject, bottle80, false)
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_PaperObject, glass2688, true)
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // The open Barrett hand coming down onto the bleach bottle until a link touches.
 void BM_ApproachUntilContact(benchmark::State& state) {
@@ -115,7 +150,8 @@ void BM_ApproachUntilContact(benchmark::State& state) {
   world.object = &scene().object;
   world.obstacles = scene().obstacles;
   const std::vector<double> open = hand.open_configuration(hand.postures.front());
-  for (auto _ : state) benchmark::DoNotOptimize(grasp::approach_until_contact(hand, open, start, a, 2.0, world));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(grasp::approach_until_contact(hand, open, start, a, 2.0, world));
 }
 BENCHMARK(BM_ApproachUntilContact)->Unit(benchmark::kMicrosecond);
 
@@ -135,7 +171,8 @@ void BM_CloseFinger(benchmark::State& state) {
   int touched = 0;
   for (auto _ : state) {
     std::vector<double> values = open;
-    touched += grasp::close_finger(hand, hand.postures.front(), 2, palm, values, world).outcome == grasp::FingerOutcome::touched;
+    touched += grasp::close_finger(hand, hand.postures.front(), 2, palm, values, world).outcome ==
+               grasp::FingerOutcome::touched;
   }
   state.counters["touched"] = double(touched) / double(state.iterations());
 }

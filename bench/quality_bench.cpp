@@ -1,6 +1,6 @@
-// Force closure and ε of random grasps (contacts on a sphere and a box), graspkit beside qhull ("Qt", the library
-// GraspIt, Simox, OpenRAVE and Dex-Net call) on the same wrench sets. Targets: 20x qhull at 3 contacts x 8
-// edges (<= 50 us), 10x at 5 x 8.
+// Force closure and ε of random grasps (contacts on a sphere and a box), graspkit beside qhull ("Qt", the
+// library GraspIt, Simox, OpenRAVE and Dex-Net call) on the same wrench sets. Targets: 20x qhull at 3
+// contacts x 8 edges (<= 50 us), 10x at 5 x 8.
 #include <graspkit/grasp/wrench_space.h>
 
 #include "support/qhull_reference.h"
@@ -12,8 +12,8 @@
 
 namespace {
 
-using graspkit::grasp::Contact;
 using graspkit::geometry::Vec3;
+using graspkit::grasp::Contact;
 
 struct Grasp {
   std::vector<Contact> contacts;
@@ -55,7 +55,8 @@ void BM_Quality_qhull(benchmark::State& state) {
   std::vector<std::vector<graspkit::geometry::Point6>> wrenches;
   for (const Grasp& g : set) wrenches.push_back(graspkit::grasp::contact_wrenches(g.contacts, g.options));
   std::size_t i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(graspkit::testing::qhull_epsilon(wrenches[i++ % wrenches.size()]));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(graspkit::testing::qhull_epsilon(wrenches[i++ % wrenches.size()]));
 }
 BENCHMARK(BM_Quality_qhull)->Arg(3)->Arg(5)->Unit(benchmark::kMicrosecond);
 

@@ -1,6 +1,6 @@
-// Cutting a glass (a solid of revolution with a cavity) across its wall, both sides with caps: graspkit's split
-// beside CGAL's PMP::clip with clip_volume run on both sides of the same plane, at 2.7k, 100k and 1M triangles.
-// Targets: <= 0.1 ms at 2.7k, <= 40 ms at 1M, >= 20x faster than the CGAL clip.
+// Cutting a glass (a solid of revolution with a cavity) across its wall, both sides with caps: graspkit's
+// split beside CGAL's PMP::clip with clip_volume run on both sides of the same plane, at 2.7k, 100k and 1M
+// triangles. Targets: <= 0.1 ms at 2.7k, <= 40 ms at 1M, >= 20x faster than the CGAL clip.
 #include <graspkit/geometry/plane_split.h>
 
 #include "support/mesh_generators.h"
@@ -46,7 +46,8 @@ void BM_Split_CGAL_clip_both_sides(benchmark::State& state) {
   SurfaceMesh sm;
   for (const auto& v : mesh.vertices) sm.add_vertex(K::Point_3(v.x(), v.y(), v.z()));
   for (const auto& t : mesh.triangles)
-    sm.add_face(SurfaceMesh::Vertex_index(t[0]), SurfaceMesh::Vertex_index(t[1]), SurfaceMesh::Vertex_index(t[2]));
+    sm.add_face(SurfaceMesh::Vertex_index(t[0]), SurfaceMesh::Vertex_index(t[1]),
+                SurfaceMesh::Vertex_index(t[2]));
   const K::Plane_3 plane(K::Point_3(0, 0, 0.06), K::Vector_3(0, 0, 1));
   for (auto _ : state) {
     state.PauseTiming();
@@ -58,6 +59,11 @@ void BM_Split_CGAL_clip_both_sides(benchmark::State& state) {
   }
   label(state);
 }
-BENCHMARK(BM_Split_CGAL_clip_both_sides)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_Split_CGAL_clip_both_sides)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
 
 }  // namespace

@@ -1,6 +1,6 @@
-// Planning a whole data set (SPEC §11): a manifest of meshes, shards of it for many processes or machines, one
-// result file per mesh written atomically, a status line per mesh, resumable. `graspkit batch` and the Python
-// package's Dask runner do the same per-mesh work through batch_item().
+// Planning a whole data set (SPEC §11): a manifest of meshes, shards of it for many processes or machines,
+// one result file per mesh written atomically, a status line per mesh, resumable. `graspkit batch` and the
+// Python package's Dask runner do the same per-mesh work through batch_item().
 #pragma once
 
 #include "jobs.h"
@@ -12,20 +12,21 @@
 namespace graspkit::cli {
 
 struct ManifestEntry {
-  std::string mesh;   // as the manifest writes it
-  std::string path;   // resolved against the manifest's folder
+  std::string mesh;  // as the manifest writes it
+  std::string path;  // resolved against the manifest's folder
   std::string units = "m";
 };
 
-/// The manifest's entries: one mesh a line (relative to the manifest's folder), an optional second column with
-/// its units (m, cm, mm); blank lines and lines starting with # are not entries. Throws Error naming the file.
+/// The manifest's entries: one mesh a line (relative to the manifest's folder), an optional second column
+/// with its units (m, cm, mm); blank lines and lines starting with # are not entries. Throws Error naming the
+/// file.
 std::vector<ManifestEntry> read_manifest(const std::string& manifest);
 
 struct BatchJob {
   PlanJob plan;          // everything but the mesh, for `plan`
   HandoverJob handover;  // for `handover` (when `robots` is set)
   bool handovers = false;
-  std::string output;    // the folder
+  std::string output;  // the folder
 };
 
 /// The job of `graspkit batch ARGS...` (its options besides the manifest, -o and --shard: --hand, --robot,

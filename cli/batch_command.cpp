@@ -28,10 +28,11 @@ std::string trimmed(const std::string& s) {
   return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
 }
 
-// Writes `text` to `path` through a temporary name in the same folder and a rename: readers see the whole file
-// or none.
+// Writes `text` to `path` through a temporary name in the same folder and a rename: readers see the whole
+// file or none.
 void write_atomically(const fs::path& path, const std::string& text) {
-  const fs::path temporary = path.parent_path() / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()));
+  const fs::path temporary =
+      path.parent_path() / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()));
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     out << text;
@@ -57,7 +58,8 @@ std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
   } catch (const std::exception&) {
     n = -1;
   }
-  if (slash == std::string::npos || used_i != slash || used_n != text.size() - slash - 1 || n < 1 || i < 0 || i >= n)
+  if (slash == std::string::npos || used_i != slash || used_n != text.size() - slash - 1 || n < 1 || i < 0 ||
+      i >= n)
     throw Error("--shard \"" + text + "\": give i/N with 0 <= i < N");
   return {std::size_t(i), std::size_t(n)};
 }
@@ -87,7 +89,8 @@ std::vector<ManifestEntry> read_manifest(const std::string& manifest) {
 }
 
 std::string status_file(const std::string& output, std::size_t shard, std::size_t shards) {
-  return (fs::path(output) / ("status-" + std::to_string(shard) + "-of-" + std::to_string(shards) + ".jsonl")).string();
+  return (fs::path(output) / ("status-" + std::to_string(shard) + "-of-" + std::to_string(shards) + ".jsonl"))
+      .string();
 }
 
 void append_status(const std::string& file, const json& line) {
@@ -101,7 +104,8 @@ void append_status(const std::string& file, const json& line) {
 
 json batch_item(const BatchJob& job, const ManifestEntry& entry, std::size_t index) {
   const fs::path out = fs::path(job.output) / (std::to_string(index) + ".json");
-  json line = {{"index", index}, {"mesh", entry.mesh}, {"status", "ok"}, {"error", nullptr}, {"time_ms", 0.0}};
+  json line = {
+      {"index", index}, {"mesh", entry.mesh}, {"status", "ok"}, {"error", nullptr}, {"time_ms", 0.0}};
   if (fs::exists(out)) {
     line["status"] = "skipped";
     return line;
@@ -126,7 +130,8 @@ json batch_item(const BatchJob& job, const ManifestEntry& entry, std::size_t ind
   } catch (const std::exception& e) {  // a bad mesh is a line, and the batch goes on
     line["status"] = "error", line["error"] = e.what();
   }
-  line["time_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  line["time_ms"] =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return line;
 }
 
@@ -144,7 +149,8 @@ void add_job_options(CLI::App& command, BatchOptions& o) {
   auto* hand = command.add_option("--hand", plan.hand, "as for plan (default barrett)");
   command.add_option("--hand-scale", plan.hand_scale, "as for plan");
   auto* robot = command.add_option("--robot", plan.robot, "as for plan: every mesh planned for this robot");
-  auto* robots = command.add_option("--robots", o.robots, "as for handover: every mesh handed over between them");
+  auto* robots =
+      command.add_option("--robots", o.robots, "as for handover: every mesh handed over between them");
   robot->excludes(hand)->excludes(robots);
   robots->excludes(hand);
   command.add_option("--base", plan.base, "as for plan")->needs(robot);
@@ -196,11 +202,15 @@ BatchJob parse_batch_job(const std::vector<std::string>& args) {
 
 void add_batch_command(CLI::App& app) {
   auto options = std::make_shared<BatchOptions>();
-  CLI::App* command = app.add_subcommand(
-      "batch", "plan every mesh of a manifest (a path a line, optional units), one DIR/<line>.json each; shardable, resumable");
-  command->add_option("manifest", options->manifest, "text file: a mesh path a line (relative to it), optionally its units")
+  CLI::App* command = app.add_subcommand("batch",
+                                         "plan every mesh of a manifest (a path a line, optional units), one "
+                                         "DIR/<line>.json each; shardable, resumable");
+  command
+      ->add_option("manifest", options->manifest,
+                   "text file: a mesh path a line (relative to it), optionally its units")
       ->required();
-  command->add_option("-o,--output", options->job.output, "folder for <k>.json and status-<i>-of-<N>.jsonl")->required();
+  command->add_option("-o,--output", options->job.output, "folder for <k>.json and status-<i>-of-<N>.jsonl")
+      ->required();
   add_job_options(*command, *options);
   command->add_option("--shard", options->shard, "i/N: only the lines k with k mod N = i (0-based)");
   command->add_flag("--json", options->json, "print the summary as JSON");
@@ -224,23 +234,29 @@ void add_batch_command(CLI::App& app) {
       const json line = batch_item(job, entries[k], k);
       append_status(status, line);
       ++done;
-      if (line["status"] == "error") ++failed;
-      else if (line["status"] == "skipped") ++skipped;
-      else ++planned;
+      if (line["status"] == "error")
+        ++failed;
+      else if (line["status"] == "skipped")
+        ++skipped;
+      else
+        ++planned;
       if (terminal) {
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const double rate = planned > 0 ? planned / seconds : 0;
         const double left = rate > 0 ? (mine.size() - done) / rate : 0;
-        std::fprintf(stderr, "\r%zu/%zu meshes, %.2f/s, %.0f s left, %zu errors   ", done, mine.size(), rate, left, failed);
+        std::fprintf(stderr, "\r%zu/%zu meshes, %.2f/s, %.0f s left, %zu errors   ", done, mine.size(), rate,
+                     left, failed);
       }
     }
     if (terminal) std::fprintf(stderr, "\n");
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const json summary = {{"shard", shard}, {"shards", shards}, {"meshes", mine.size()}, {"ok", planned},
-                          {"skipped", skipped}, {"errors", failed}, {"time_s", seconds}, {"status", status}};
+    const json summary = {{"shard", shard},    {"shards", shards},   {"meshes", mine.size()},
+                          {"ok", planned},     {"skipped", skipped}, {"errors", failed},
+                          {"time_s", seconds}, {"status", status}};
     std::ostringstream text;
-    text << "shard " << shard << "/" << shards << ": " << planned << " planned, " << skipped << " skipped, " << failed
-         << " errors of " << mine.size() << " meshes in " << seconds << " s (" << status << ")\n";
+    text << "shard " << shard << "/" << shards << ": " << planned << " planned, " << skipped << " skipped, "
+         << failed << " errors of " << mine.size() << " meshes in " << seconds << " s (" << status << ")\n";
     print_result(summary, options->json, text.str());
     if (failed > 0) throw ExitCode{1};  // every mesh was tried; some could not be planned
   });

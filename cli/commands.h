@@ -1,4 +1,5 @@
-// The subcommands of `graspkit`, one file each. The CLI is a thin driver: it reads, calls the library, prints.
+// The subcommands of `graspkit`, one file each. The CLI is a thin driver: it reads, calls the library,
+// prints.
 #pragma once
 
 #include <CLI/CLI.hpp>

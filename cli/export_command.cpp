@@ -36,10 +36,12 @@ class H5Writer {
   hid_t dataset(const char* name, const std::vector<hsize_t>& shape, const std::vector<double>& values) {
     const hid_t space = H5Screate_simple(int(shape.size()), shape.data(), nullptr);
     check(space, name);
-    const hid_t set = H5Dcreate2(file_, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t set =
+        H5Dcreate2(file_, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     H5Sclose(space);
     check(set, name);
-    const herr_t written = values.empty() ? 0 : H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+    const herr_t written =
+        values.empty() ? 0 : H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
     if (written < 0) H5Dclose(set);
     check(written, name);
     return set;
@@ -50,7 +52,8 @@ class H5Writer {
     H5Tset_size(type, value.empty() ? 1 : value.size());
     const hid_t space = H5Screate(H5S_SCALAR);
     const hid_t set = H5Dcreate2(file_, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    const herr_t written = set < 0 ? -1 : H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, value.empty() ? "" : value.c_str());
+    const herr_t written =
+        set < 0 ? -1 : H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, value.empty() ? "" : value.c_str());
     if (set >= 0) H5Dclose(set);
     H5Sclose(space);
     H5Tclose(type);
@@ -90,10 +93,13 @@ void add_export_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "export", "a plan's grasps (plan --json, a batch's <k>.json) in the ACRONYM data set's HDF5 layout");
   command->add_option("plan", options->plan, "the JSON of plan --json or of a batch output")->required();
-  command->add_option("--h5", options->h5, "HDF5 file to write: grasps/transforms (N,4,4) palm poses in the object's "
-                                           "frame, grasps/qualities/epsilon (N), grasps/qualities/physics_held (N, 1 or 0, when the plan "
-                                           "tested its grasps), grasps/joints (N,J), object/file, "
-                                           "object/scale")
+  command
+      ->add_option(
+          "--h5", options->h5,
+          "HDF5 file to write: grasps/transforms (N,4,4) palm poses in the object's "
+          "frame, grasps/qualities/epsilon (N), grasps/qualities/physics_held (N, 1 or 0, when the plan "
+          "tested its grasps), grasps/joints (N,J), object/file, "
+          "object/scale")
       ->required();
   command->callback([options] {
     std::ifstream in(options->plan);
@@ -109,8 +115,10 @@ void add_export_command(CLI::App& app) {
     const nlohmann::json& grasps = plan["grasps"];
     std::vector<std::string> names;
     if (!grasps.empty() && grasps[0].contains("joints") && grasps[0]["joints"].is_object())
-      for (auto it = grasps[0]["joints"].begin(); it != grasps[0]["joints"].end(); ++it) names.push_back(it.key());
-    std::vector<double> transforms, epsilon, joints, held;  // held: 1 or 0 where the plan tested its grasps in physics
+      for (auto it = grasps[0]["joints"].begin(); it != grasps[0]["joints"].end(); ++it)
+        names.push_back(it.key());
+    std::vector<double> transforms, epsilon, joints,
+        held;  // held: 1 or 0 where the plan tested its grasps in physics
     try {
       for (const nlohmann::json& g : grasps) {
         const nlohmann::json& pose = g.at("hand_pose");

@@ -12,9 +12,12 @@ namespace {
 
 const char* type_name(const grasp::Joint& j) {
   switch (j.type) {
-    case grasp::JointType::prismatic: return "prismatic";
-    case grasp::JointType::fixed: return "fixed";
-    default: return j.continuous ? "continuous" : "revolute";
+    case grasp::JointType::prismatic:
+      return "prismatic";
+    case grasp::JointType::fixed:
+      return "fixed";
+    default:
+      return j.continuous ? "continuous" : "revolute";
   }
 }
 
@@ -28,10 +31,14 @@ void add_hand_command(CLI::App& app) {
     bool json = false;
   };
   auto options = std::make_shared<Options>();
-  CLI::App* command = app.add_subcommand("hand", "what a hand is, as loaded and inferred (JSON hands, URDF hands)");
-  command->add_option("hand", options->hand, "gripper3, barrett, human, a hand JSON file, FILE.urdf or FILE.urdf#LINK")
+  CLI::App* command =
+      app.add_subcommand("hand", "what a hand is, as loaded and inferred (JSON hands, URDF hands)");
+  command
+      ->add_option("hand", options->hand,
+                   "gripper3, barrett, human, a hand JSON file, FILE.urdf or FILE.urdf#LINK")
       ->required();
-  command->add_option("--hand-scale", options->scale, "scale every length of a JSON hand")->capture_default_str();
+  command->add_option("--hand-scale", options->scale, "scale every length of a JSON hand")
+      ->capture_default_str();
   options->descriptions.add_to(*command);
   command->add_flag("--json", options->json, "print the result as JSON");
   command->callback([options] {
@@ -40,16 +47,28 @@ void add_hand_command(CLI::App& app) {
     for (const grasp::Link& l : hand.links) links.push_back(l.name);
     for (const grasp::Joint& j : hand.joints) {
       json mimic = nullptr;
-      if (j.mimic >= 0) mimic = {{"joint", hand.joints[j.mimic].name}, {"multiplier", j.multiplier}, {"offset", j.offset}};
-      joints.push_back({{"name", j.name}, {"type", type_name(j)}, {"parent", hand.links[j.parent].name},
-                        {"child", hand.links[j.child].name}, {"lower", j.lower}, {"upper", j.upper}, {"mimic", mimic}});
+      if (j.mimic >= 0)
+        mimic = {{"joint", hand.joints[j.mimic].name}, {"multiplier", j.multiplier}, {"offset", j.offset}};
+      joints.push_back({{"name", j.name},
+                        {"type", type_name(j)},
+                        {"parent", hand.links[j.parent].name},
+                        {"child", hand.links[j.child].name},
+                        {"lower", j.lower},
+                        {"upper", j.upper},
+                        {"mimic", mimic}});
     }
     for (const grasp::Finger& f : hand.fingers) {
       json moved = json::array();
       for (int l : f.links) moved.push_back(hand.links[l].name);
-      fingers.push_back({{"name", f.name}, {"joint", hand.joints[f.joint].name}, {"closing", f.closed >= f.open ? 1 : -1},
-                         {"open", f.open}, {"closed", f.closed}, {"links", moved}, {"jaws", f.branches.size()},
-                         {"breakaway", f.breakaway}, {"active", f.active}});
+      fingers.push_back({{"name", f.name},
+                         {"joint", hand.joints[f.joint].name},
+                         {"closing", f.closed >= f.open ? 1 : -1},
+                         {"open", f.open},
+                         {"closed", f.closed},
+                         {"links", moved},
+                         {"jaws", f.branches.size()},
+                         {"breakaway", f.breakaway},
+                         {"active", f.active}});
     }
     for (const grasp::Posture& p : hand.postures) {
       json values = json::object();
@@ -72,19 +91,23 @@ void add_hand_command(CLI::App& app) {
                       {"pads", hand.pads},
                       {"collision_spheres", proxies}};
     std::ostringstream text;
-    text << hand.name << " (" << hand.source << (hand.sidecar.empty() ? "" : ", sidecar " + hand.sidecar) << ")\n"
-         << "  palm " << hand.links.front().name << ", " << hand.links.size() << " links, " << hand.joints.size()
-         << " joints, " << proxies << " collision spheres" << (hand.pads ? ", pads" : "") << "\n";
+    text << hand.name << " (" << hand.source << (hand.sidecar.empty() ? "" : ", sidecar " + hand.sidecar)
+         << ")\n"
+         << "  palm " << hand.links.front().name << ", " << hand.links.size() << " links, "
+         << hand.joints.size() << " joints, " << proxies << " collision spheres"
+         << (hand.pads ? ", pads" : "") << "\n";
     for (const grasp::Joint& j : hand.joints) {
       if (j.type == grasp::JointType::fixed) continue;
       text << "  joint " << j.name << ": " << type_name(j) << " [" << j.lower << ", " << j.upper << "]";
-      if (j.mimic >= 0) text << " = " << j.multiplier << " * " << hand.joints[j.mimic].name << " + " << j.offset;
+      if (j.mimic >= 0)
+        text << " = " << j.multiplier << " * " << hand.joints[j.mimic].name << " + " << j.offset;
       text << "\n";
     }
     for (const grasp::Finger& f : hand.fingers)
       text << "  finger " << f.name << ": driven by " << hand.joints[f.joint].name << ", closing "
-           << (f.closed >= f.open ? "+" : "-") << " from " << f.open << " to " << f.closed << ", " << f.links.size()
-           << " links" << (f.branches.size() > 1 ? ", " + std::to_string(f.branches.size()) + " jaws" : "")
+           << (f.closed >= f.open ? "+" : "-") << " from " << f.open << " to " << f.closed << ", "
+           << f.links.size() << " links"
+           << (f.branches.size() > 1 ? ", " + std::to_string(f.branches.size()) + " jaws" : "")
            << (f.breakaway ? ", breakaway" : "") << "\n";
     for (const grasp::Posture& p : hand.postures) text << "  posture " << p.name << "\n";
     print_result(out, options->json, text.str());

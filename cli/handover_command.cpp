@@ -1,7 +1,7 @@
 #include "commands.h"
 #include "grasp_report.h"
-#include "mesh_report.h"
 #include "jobs.h"
+#include "mesh_report.h"
 #include "planning_options.h"
 
 #include <graspkit/common/error.h>
@@ -27,12 +27,13 @@ std::vector<std::string> split(const std::string& text, char separator) {
 
 json component_json(const grasp::HandoverComponent& c) {
   json planes = json::array();
-  for (const geometry::Plane& p : c.region) planes.push_back({{"point", json_vector(p.point)}, {"normal", json_vector(p.normal)}});
+  for (const geometry::Plane& p : c.region)
+    planes.push_back({{"point", json_vector(p.point)}, {"normal", json_vector(p.normal)}});
   return {{"path", c.path}, {"planes", planes}, {"volume", c.volume}, {"triangles", c.triangles}};
 }
 
-// The transfer test (SPEC §15): both hands squeeze, robot 0 (the giver) opens while the object is pulled along −z,
-// robot 1 (the receiver) alone holds through the six loads.
+// The transfer test (SPEC §15): both hands squeeze, robot 0 (the giver) opens while the object is pulled
+// along −z, robot 1 (the receiver) alone holds through the six loads.
 void report_transfer(const HandoverJob& job, const std::vector<grasp::RobotModel>& robots,
                      const grasp::HandoverResult& result, const geometry::TriangleMesh& solid,
                      const grasp::PlannerOptions& planner, ParallelFor& threads, json& out) {
@@ -41,8 +42,9 @@ void report_transfer(const HandoverJob& job, const std::vector<grasp::RobotModel
   const physics::ObjectBody object = physics_object(solid, job.physics.density);
   std::vector<physics::PlacedHand> hands;
   for (int r = 0; r < 2; ++r)
-    hands.push_back({&robots[r].hand, result.grasps[r].hand_pose, result.grasps[r].joints, result.grasps[r].posture,
-                     soft_contacts(robots[r].hand, planner), "robot" + std::to_string(r) + "_"});
+    hands.push_back({&robots[r].hand, result.grasps[r].hand_pose, result.grasps[r].joints,
+                     result.grasps[r].posture, soft_contacts(robots[r].hand, planner),
+                     "robot" + std::to_string(r) + "_"});
   const physics::Scene scene = physics::physics_scene(object, hands, options, true);
   const physics::PhysicsVerdict verdict = physics::run_protocol(scene, options, true, &threads);
   if (!job.physics.mjcf.empty()) write_scene_file(job.physics.mjcf, "handover.xml", scene.xml);
@@ -50,8 +52,9 @@ void report_transfer(const HandoverJob& job, const std::vector<grasp::RobotModel
   transfer["transfer_held"] = transfer["held"];
   transfer.erase("held");
   out["pair"]["physics"] = transfer;
-  out["physics"] = physics_summary(object, options,
-                                   std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  out["physics"] = physics_summary(
+      object, options,
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
 }
 
 }  // namespace
@@ -76,20 +79,23 @@ json run_handover(const HandoverJob& job, std::string* text_out) {
   grasp::HandoverOptions handover;
   // The whole solid's centre and torque scale; a hand-over's patience unless one is given.
   handover.planner = job.search.planner(object, threads, grasp::handover_planner_defaults());
-  handover.strategy = job.strategy == "complete" ? grasp::HandoverStrategy::complete : grasp::HandoverStrategy::stepwise;
+  handover.strategy =
+      job.strategy == "complete" ? grasp::HandoverStrategy::complete : grasp::HandoverStrategy::stepwise;
   handover.max_tries = job.max_tries;
   handover.depth = job.depth;
   handover.clearance = job.clearance;
   const geometry::SurfaceQueries surface(std::move(object));
   const Environment environment(env);
-  for (int r = 0; r < 2; ++r) robots[r].base = bases.empty() ? grasp::facing_base(robots[r], surface.bounds(), 2 * r - 1) : bases[r];
+  for (int r = 0; r < 2; ++r)
+    robots[r].base = bases.empty() ? grasp::facing_base(robots[r], surface.bounds(), 2 * r - 1) : bases[r];
   grasp::HandoverResult result;
   try {
     result = grasp::plan_handover(robots[0], robots[1], surface, environment.obstacles, handover);
   } catch (const Error& e) {
     throw Error(job.input.path + ": " + e.what());
   }
-  const double time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
   json grasps = json::array();
   json components = json::array();
@@ -116,16 +122,23 @@ json run_handover(const HandoverJob& job, std::string* text_out) {
               {"time_grasp_ms", result.time_grasp_ms},
               {"time_ms", time_ms},
               {"repaired", repaired}};
-  if (job.physics.on() && result.found) report_transfer(job, robots, result, surface.mesh(), handover.planner, threads, out);
+  if (job.physics.on() && result.found)
+    report_transfer(job, robots, result, surface.mesh(), handover.planner, threads, out);
 
   if (!job.scene.empty()) {
     std::vector<io::SceneGroup> groups = object_and_environment(surface.mesh(), env);
     const std::array<float, 3> colors[2] = {{0.3f, 0.4f, 0.8f}, {0.3f, 0.7f, 0.4f}};
     if (result.found)
       for (int r = 0; r < 2; ++r)
-        append_grasp_groups(robots[r].hand, result.grasps[r], &robots[r], "robot" + std::to_string(r) + "_", colors[r], groups);
-    io::SceneNotes notes{"graspkit handover: " + (job.input.path.empty() ? std::string("object") : std::filesystem::path(job.input.path).filename().string()) + ", " +
-                             robots[0].name + " and " + robots[1].name, {}, handover.planner.wrench.mu};
+        append_grasp_groups(robots[r].hand, result.grasps[r], &robots[r], "robot" + std::to_string(r) + "_",
+                            colors[r], groups);
+    io::SceneNotes notes{
+        "graspkit handover: " +
+            (job.input.path.empty() ? std::string("object")
+                                    : std::filesystem::path(job.input.path).filename().string()) +
+            ", " + robots[0].name + " and " + robots[1].name,
+        {},
+        handover.planner.wrench.mu};
     if (result.found)
       for (int r = 0; r < 2; ++r)
         notes.grasps.push_back(scene_grasp("robot " + std::to_string(r) + " (" + robots[r].name + ")",
@@ -136,15 +149,15 @@ json run_handover(const HandoverJob& job, std::string* text_out) {
 
   std::ostringstream text;
   if (result.found) {
-    text << "hand-over: " << robots[0].name << " on component " << result.components[result.component[0]].path << " (epsilon "
-         << result.grasps[0].quality.epsilon << "), " << robots[1].name << " on "
+    text << "hand-over: " << robots[0].name << " on component " << result.components[result.component[0]].path
+         << " (epsilon " << result.grasps[0].quality.epsilon << "), " << robots[1].name << " on "
          << result.components[result.component[1]].path << " (epsilon " << result.grasps[1].quality.epsilon
          << "); both " << result.both.epsilon << ", robots " << 1000 * result.clearance << " mm apart\n";
   } else {
     text << "no pair of grasps found in " << result.tries << " tries\n";
   }
-  text << result.tries << " tries, " << result.statistics.candidates << " candidates, cut " << result.time_cut_ms
-       << " ms, grasps " << result.time_grasp_ms << " ms, total " << time_ms << " ms\n";
+  text << result.tries << " tries, " << result.statistics.candidates << " candidates, cut "
+       << result.time_cut_ms << " ms, grasps " << result.time_grasp_ms << " ms, total " << time_ms << " ms\n";
   if (text_out) *text_out = text.str();
   return out;
 }
@@ -155,34 +168,44 @@ void add_handover_command(CLI::App& app) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
-      "handover", "plan two grasps on two components of an object, one per robot, held at once (paper Algorithm 3)");
+      "handover",
+      "plan two grasps on two components of an object, one per robot, held at once (paper Algorithm 3)");
   add_mesh_input(*command, options->input, "object mesh (closed; repaired first when it is not)");
-  command->add_option("--robots", options->robots,
-                      "the two robots, A[:HAND],B[:HAND]: ur5e, panda, human or robot files (default hands: barrett on "
-                      "the arms, the human hand on a person)")
+  command
+      ->add_option(
+          "--robots", options->robots,
+          "the two robots, A[:HAND],B[:HAND]: ur5e, panda, human or robot files (default hands: barrett on "
+          "the arms, the human hand on a person)")
       ->required();
-  command->add_option("--bases", options->bases,
-                      "where they stand: x,y,z,yaw;x,y,z,yaw (default: facing the object from -x and from +x)");
+  command->add_option(
+      "--bases", options->bases,
+      "where they stand: x,y,z,yaw;x,y,z,yaw (default: facing the object from -x and from +x)");
   command->add_option("--height", options->height, "body height of a human robot (m; default 1.75)");
   options->environment.add_to(*command);
   options->descriptions.add_to(*command);
-  options->search.add_to(*command, "grasps each robot plans on a component before they are paired (default 3; patience "
-                                    "10)");
-  command->add_option("--strategy", options->strategy,
-                      "stepwise: cut, plan robot 1, then robot 2 around it, deeper on failure; complete: decompose "
-                      "fully, plan both on every component, pair the best")
+  options->search.add_to(*command,
+                         "grasps each robot plans on a component before they are paired (default 3; patience "
+                         "10)");
+  command
+      ->add_option(
+          "--strategy", options->strategy,
+          "stepwise: cut, plan robot 1, then robot 2 around it, deeper on failure; complete: decompose "
+          "fully, plan both on every component, pair the best")
       ->check(CLI::IsMember({"stepwise", "complete"}))
       ->capture_default_str();
   command->add_option("--max-tries", options->max_tries, "pairings of components tried at most")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
-  command->add_option("--depth", options->depth, "levels of cuts at most")->capture_default_str()->check(CLI::Range(1, 8));
+  command->add_option("--depth", options->depth, "levels of cuts at most")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 8));
   command->add_option("--clearance", options->clearance, "least distance between the two robots' links (m)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   options->physics.add_to(*command, false);
   command->add_option("--scene", options->scene,
-                      "write the object, environment and both robots (groups robot<r>_<link>; .obj, .glb, .ply, or .html: a page)");
+                      "write the object, environment and both robots (groups robot<r>_<link>; .obj, .glb, "
+                      ".ply, or .html: a page)");
   command->add_flag("--json", options->json, "print the result as JSON");
   command->callback([options] {
     std::string text;

@@ -1,5 +1,5 @@
-// One plan or one hand-over as the commands run it: what `plan`, `handover`, `batch` and the Python package share,
-// so that each answers with the same JSON, the same numbers, for the same inputs and seed.
+// One plan or one hand-over as the commands run it: what `plan`, `handover`, `batch` and the Python package
+// share, so that each answers with the same JSON, the same numbers, for the same inputs and seed.
 #pragma once
 
 #include "mesh_report.h"
@@ -13,9 +13,9 @@
 namespace graspkit::cli {
 
 struct PlanJob {
-  MeshInput input;                               // read from input.path unless `mesh` is given
-  std::optional<geometry::TriangleMesh> mesh;    // in memory (Python), in metres
-  std::string hand;                              // empty: barrett (or the robot's)
+  MeshInput input;                             // read from input.path unless `mesh` is given
+  std::optional<geometry::TriangleMesh> mesh;  // in memory (Python), in metres
+  std::string hand;                            // empty: barrett (or the robot's)
   double hand_scale = 1.0;
   std::string robot;
   std::string base;

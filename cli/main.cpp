@@ -7,7 +7,8 @@
 #include <new>
 
 int main(int argc, char** argv) {
-  CLI::App app{"graspkit: grasp planning and mesh preprocessing on triangle meshes (metres, SPEC conventions)"};
+  CLI::App app{
+      "graspkit: grasp planning and mesh preprocessing on triangle meshes (metres, SPEC conventions)"};
   app.set_version_flag("--version", std::string("graspkit ") + GRASPKIT_VERSION);
   app.require_subcommand(1);
   graspkit::cli::add_inspect_command(app);

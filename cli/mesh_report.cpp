@@ -10,10 +10,9 @@
 namespace graspkit::cli {
 namespace {
 
-
 json json_rows(const Eigen::Matrix3d& m) {
-  return json::array(
-      {json_vector(m.row(0).transpose()), json_vector(m.row(1).transpose()), json_vector(m.row(2).transpose())});
+  return json::array({json_vector(m.row(0).transpose()), json_vector(m.row(1).transpose()),
+                      json_vector(m.row(2).transpose())});
 }
 
 }  // namespace
@@ -47,8 +46,9 @@ json mesh_report(const geometry::TriangleMesh& mesh) {
   for (const char* key : {"volume", "center_of_mass", "inertia", "principal_moments", "principal_axes"})
     j[key] = nullptr;
   if (!v.closed) {
-    warnings.push_back("open surface (" + std::to_string(v.boundary_edges) +
-                       " boundary edges): it bounds no volume, so no mass properties are given; try `repair`");
+    warnings.push_back(
+        "open surface (" + std::to_string(v.boundary_edges) +
+        " boundary edges): it bounds no volume, so no mass properties are given; try `repair`");
   } else {
     geometry::MassProperties mp = geometry::mass_properties(mesh);
     if (mp.volume < 0) {
@@ -58,7 +58,8 @@ json mesh_report(const geometry::TriangleMesh& mesh) {
     }
     if (!v.is_solid())
       warnings.push_back(
-          "closed but not a clean solid (non-manifold, misoriented or self-intersecting): the volume integrals count "
+          "closed but not a clean solid (non-manifold, misoriented or self-intersecting): the volume "
+          "integrals count "
           "overlapping regions by their winding number; try `repair`");
     if (mp.volume > 0) {
       const geometry::PrincipalFrame frame = geometry::principal_frame(mp.inertia);
@@ -93,8 +94,8 @@ std::string format_mesh_report(const json& r) {
   out << "triangles          " << r["triangles"] << "\n"
       << "vertices           " << r["vertices"] << "\n"
       << "closed             " << yes(r["closed"]) << " (" << r["boundary_edges"] << " boundary edges)\n"
-      << "manifold           " << yes(r["manifold"]) << " (" << r["non_manifold_edges"] << " non-manifold edges, "
-      << r["non_manifold_vertices"] << " non-manifold vertices)\n"
+      << "manifold           " << yes(r["manifold"]) << " (" << r["non_manifold_edges"]
+      << " non-manifold edges, " << r["non_manifold_vertices"] << " non-manifold vertices)\n"
       << "outward            " << yes(r["outward"]) << "\n"
       << "degenerate faces   " << r["degenerate_faces"] << "\n"
       << "self-intersections " << r["self_intersections"] << "\n"
@@ -118,7 +119,8 @@ io::LoadedMesh MeshInput::load() const {
 }
 
 void add_mesh_input(CLI::App& command, MeshInput& input, const std::string& what) {
-  command.add_option("mesh", input.path, what + " (OBJ, OFF, PLY, STL, or any format assimp reads)")->required();
+  command.add_option("mesh", input.path, what + " (OBJ, OFF, PLY, STL, or any format assimp reads)")
+      ->required();
   command.add_option("--units", input.units, "length unit of the file; results are in metres")
       ->check(CLI::IsMember({"m", "cm", "mm"}))
       ->capture_default_str();

@@ -12,14 +12,15 @@
 
 namespace graspkit::cli {
 
-/// The CLI's JSON: keys in the order they are written (a robot's joints in chain order, results in reading order).
+/// The CLI's JSON: keys in the order they are written (a robot's joints in chain order, results in reading
+/// order).
 using json = nlohmann::ordered_json;
 
 /// [x, y, z].
 json json_vector(const Eigen::Vector3d& v);
 
-/// Validity, mass properties and principal axes of a mesh as the JSON object of `inspect`. Mass properties are
-/// given only for closed meshes (null otherwise); `warnings` says when they need care.
+/// Validity, mass properties and principal axes of a mesh as the JSON object of `inspect`. Mass properties
+/// are given only for closed meshes (null otherwise); `warnings` says when they need care.
 json mesh_report(const geometry::TriangleMesh& mesh);
 
 /// The same, for people: a few aligned lines.
@@ -34,9 +35,9 @@ struct MeshInput {
 void add_mesh_input(CLI::App& command, MeshInput& input, const std::string& what = "mesh file");
 
 /// The input as split, decompose and plan need it: a closed, manifold, outward surface without zero-area
-/// triangles. A scan that is not (coincident vertices leave collapsed triangles and zero-volume fins, exporters
-/// leave zero-area triangles or wind every triangle inside out) is repaired first; `report` says what changed
-/// (null when nothing did).
+/// triangles. A scan that is not (coincident vertices leave collapsed triangles and zero-volume fins,
+/// exporters leave zero-area triangles or wind every triangle inside out) is repaired first; `report` says
+/// what changed (null when nothing did).
 geometry::TriangleMesh cleaned_solid(geometry::TriangleMesh mesh, json& report);
 
 /// Prints `result` as JSON (`json`) or through `text`.

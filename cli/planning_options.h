@@ -36,8 +36,8 @@ struct Environment {
 std::vector<io::SceneGroup> object_and_environment(const geometry::TriangleMesh& object,
                                                    const std::vector<geometry::TriangleMesh>& environment);
 
-/// Where URDF descriptions find what they refer to: --package-path (package://NAME/...) and --hand-config (a URDF
-/// hand's sidecar).
+/// Where URDF descriptions find what they refer to: --package-path (package://NAME/...) and --hand-config (a
+/// URDF hand's sidecar).
 struct DescriptionInput {
   std::vector<std::string> package_paths;
   std::string hand_config;
@@ -58,7 +58,8 @@ struct SearchInput {
   double torsion = grasp::kDefaultTorsion;
   /// `count_help` says what --count counts.
   void add_to(CLI::App& command, const std::string& count_help);
-  /// `defaults` with what was given: the whole object's SPEC §4 wrench defaults with μ and the cone edges, the pool.
+  /// `defaults` with what was given: the whole object's SPEC §4 wrench defaults with μ and the cone edges,
+  /// the pool.
   grasp::PlannerOptions planner(const geometry::TriangleMesh& object, ParallelFor& pool,
                                 grasp::PlannerOptions defaults = {}) const;
 };

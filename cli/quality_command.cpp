@@ -25,18 +25,25 @@ void add_quality_command(CLI::App& app) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
-      "quality", "force closure and Ferrari-Canny epsilon of contact sets (a JSON object, or a list of them)");
-  command->add_option("contacts", options->file, "JSON: {contacts: [{position, normal}], mu, cone_edges, center, "
-                                                 "torque_scale}, or a list of such objects")
+      "quality",
+      "force closure and Ferrari-Canny epsilon of contact sets (a JSON object, or a list of them)");
+  command
+      ->add_option("contacts", options->file,
+                   "JSON: {contacts: [{position, normal}], mu, cone_edges, center, "
+                   "torque_scale}, or a list of such objects")
       ->required();
-  command->add_option("--mesh", options->mesh.path,
-                      "object mesh, repaired into a solid as plan does: its centre of mass and torque scale (largest "
-                      "centre-vertex distance) by default");
+  command->add_option(
+      "--mesh", options->mesh.path,
+      "object mesh, repaired into a solid as plan does: its centre of mass and torque scale (largest "
+      "centre-vertex distance) by default");
   command->add_option("--units", options->mesh.units, "length unit of the mesh")
       ->check(CLI::IsMember({"m", "cm", "mm"}));
   command->add_option("--mu", options->mu, "default friction coefficient")->capture_default_str();
-  command->add_option("--cone-edges", options->cone_edges, "default friction cone edges")->capture_default_str();
-  command->add_option("--norm", options->norm, "l1 (hull of the cone edges) or linf (Minkowski sum of the cones)")
+  command->add_option("--cone-edges", options->cone_edges, "default friction cone edges")
+      ->capture_default_str();
+  command
+      ->add_option("--norm", options->norm,
+                   "l1 (hull of the cone edges) or linf (Minkowski sum of the cones)")
       ->check(CLI::IsMember({"l1", "linf"}))
       ->capture_default_str();
   command->add_flag("--json", options->json, "print the result as JSON");
@@ -54,7 +61,8 @@ void add_quality_command(CLI::App& app) {
       json repaired;
       const geometry::TriangleMesh solid = cleaned_solid(options->mesh.load().mesh, repaired);
       const geometry::MassProperties mass = geometry::mass_properties(solid);
-      if (!(mass.volume > 0)) throw Error(options->mesh.path + ": encloses no volume, even repaired: no centre of mass");
+      if (!(mass.volume > 0))
+        throw Error(options->mesh.path + ": encloses no volume, even repaired: no centre of mass");
       const grasp::WrenchSpaceOptions from_mesh = grasp::default_wrench_options(solid, mass.center_of_mass);
       defaults.center = from_mesh.center;
       defaults.torque_scale = from_mesh.torque_scale;
@@ -84,8 +92,8 @@ void add_quality_command(CLI::App& app) {
                          {"epsilon", q.epsilon},
                          {"volume", q.volume},
                          {"time_us", us}});
-      text << i << ": " << grasp::to_string(q.status) << ", epsilon " << q.epsilon << ", volume " << q.volume << ", "
-           << us << " us\n";
+      text << i << ": " << grasp::to_string(q.status) << ", epsilon " << q.epsilon << ", volume " << q.volume
+           << ", " << us << " us\n";
     }
     print_result(document.is_list ? results : results[0], options->json, text.str());
   });

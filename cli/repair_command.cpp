@@ -21,12 +21,15 @@ void add_repair_command(CLI::App& app) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
-      "repair", "weld, remove degenerate faces, split non-manifold vertices, stitch, fill holes, orient outward");
+      "repair",
+      "weld, remove degenerate faces, split non-manifold vertices, stitch, fill holes, orient outward");
   add_mesh_input(*command, options->input, "mesh to repair");
-  command->add_option("-o,--output", options->output, "repaired mesh (.off, .obj, .ply, .stl; full precision)")
+  command
+      ->add_option("-o,--output", options->output, "repaired mesh (.off, .obj, .ply, .stl; full precision)")
       ->required();
-  command->add_option("--max-hole-edges", options->repair.max_hole_edges,
-                      "fill holes bounded by at most this many edges (0: fill none)")
+  command
+      ->add_option("--max-hole-edges", options->repair.max_hole_edges,
+                   "fill holes bounded by at most this many edges (0: fill none)")
       ->capture_default_str();
   command->add_flag("--keep-largest", options->repair.keep_largest_component,
                     "keep only the connected component with the most triangles");
@@ -43,30 +46,33 @@ void add_repair_command(CLI::App& app) {
       topology_only.check_self_intersections = false;
       const geometry::ValidityReport v = geometry::check_validity(repaired, topology_only);
       if (!v.closed || !v.manifold() || !v.oriented)
-        throw Error(options->input.path + ": --resolve-self-intersections needs a closed, manifold mesh; after repair it has " +
-                    std::to_string(v.boundary_edges) + " boundary edges and " + std::to_string(v.non_manifold_vertices) +
+        throw Error(options->input.path +
+                    ": --resolve-self-intersections needs a closed, manifold mesh; after repair it has " +
+                    std::to_string(v.boundary_edges) + " boundary edges and " +
+                    std::to_string(v.non_manifold_vertices) +
                     " non-manifold vertices (raise --max-hole-edges?)");
       repaired = geometry::resolve_self_intersections(repaired, united);
     }
     io::write_mesh(options->output, repaired);
-    json changed = {
-        {"welded_vertices", loaded.welded_vertices + changes.welded_vertices},
-        {"collapsed_faces_removed", changes.collapsed_faces_removed},
-        {"duplicate_faces_removed", changes.duplicate_faces_removed},
-        {"unused_vertices_removed", changes.unused_vertices_removed},
-        {"non_manifold_vertices_split", changes.non_manifold_vertices_split},
-        {"border_edges_stitched", changes.border_edges_stitched},
-        {"degenerate_faces_removed", changes.degenerate_faces_removed},
-        {"holes_filled", changes.holes_filled},
-        {"holes_left", changes.holes_left},
-        {"reoriented", changes.reoriented},
-        {"components_removed", changes.components_removed}};
+    json changed = {{"welded_vertices", loaded.welded_vertices + changes.welded_vertices},
+                    {"collapsed_faces_removed", changes.collapsed_faces_removed},
+                    {"duplicate_faces_removed", changes.duplicate_faces_removed},
+                    {"unused_vertices_removed", changes.unused_vertices_removed},
+                    {"non_manifold_vertices_split", changes.non_manifold_vertices_split},
+                    {"border_edges_stitched", changes.border_edges_stitched},
+                    {"degenerate_faces_removed", changes.degenerate_faces_removed},
+                    {"holes_filled", changes.holes_filled},
+                    {"holes_left", changes.holes_left},
+                    {"reoriented", changes.reoriented},
+                    {"components_removed", changes.components_removed}};
     if (options->resolve) {
       changed["self_intersecting_pairs_resolved"] = united.self_intersecting_pairs;
       changed["triangles_added_by_the_union"] = united.triangles_added;
     }
-    json result = {{"input", options->input.path}, {"output", options->output}, {"changed", changed},
-                             {"mesh", mesh_report(repaired)}};
+    json result = {{"input", options->input.path},
+                   {"output", options->output},
+                   {"changed", changed},
+                   {"mesh", mesh_report(repaired)}};
     std::ostringstream text;
     text << "wrote " << options->output << "\nchanged:\n";
     for (const auto& [key, value] : changed.items()) text << "  " << key << " " << value << "\n";

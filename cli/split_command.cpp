@@ -52,23 +52,28 @@ void add_split_command(CLI::App& app) {
     bool json = false;
   };
   auto options = std::make_shared<Options>();
-  CLI::App* command = app.add_subcommand("split", "cut a closed mesh by a plane into two closed meshes with caps");
+  CLI::App* command =
+      app.add_subcommand("split", "cut a closed mesh by a plane into two closed meshes with caps");
   add_mesh_input(*command, options->input);
-  auto* axis = command->add_option("--axis", options->axis,
-                                   "cut through the centre of mass, normal to principal axis 0, 1 or 2")
+  auto* axis = command
+                   ->add_option("--axis", options->axis,
+                                "cut through the centre of mass, normal to principal axis 0, 1 or 2")
                    ->check(CLI::Range(0, 2));
   auto* plane = command->add_option("--plane", options->plane, "the plane as px,py,pz,nx,ny,nz (metres)")
                     ->delimiter(',')
                     ->expected(6);
   axis->excludes(plane);
-  command->add_option("-o,--output", options->prefix, "prefix of the part files: PREFIX.below.EXT, PREFIX.above.EXT")
+  command
+      ->add_option("-o,--output", options->prefix,
+                   "prefix of the part files: PREFIX.below.EXT, PREFIX.above.EXT")
       ->required();
   command->add_option("--format", options->format, "part file format")
       ->check(CLI::IsMember({"off", "obj", "ply", "stl"}))
       ->capture_default_str();
   command->add_flag("--json", options->json, "print the result as JSON");
   command->callback([options, axis, plane] {
-    if ((axis->count() > 0) == (plane->count() > 0)) throw CLI::ValidationError("split", "give exactly one of --axis or --plane");
+    if ((axis->count() > 0) == (plane->count() > 0))
+      throw CLI::ValidationError("split", "give exactly one of --axis or --plane");
     json repaired;
     const geometry::TriangleMesh mesh = cleaned_solid(options->input.load().mesh, repaired);
     geometry::Plane cut_plane;
@@ -90,16 +95,17 @@ void add_split_command(CLI::App& app) {
       json part = part_summary(side->mesh, file);
       part["side"] = name;
       part["cap_triangles"] = side->cap_triangles;
-      text << name << ": " << file << ", " << part["triangles"] << " triangles, volume " << part["volume"] << " m^3, "
-           << (part["closed"].get<bool>() ? "closed" : "open") << "\n";
+      text << name << ": " << file << ", " << part["triangles"] << " triangles, volume " << part["volume"]
+           << " m^3, " << (part["closed"].get<bool>() ? "closed" : "open") << "\n";
       parts.push_back(part);
     }
-    const json out = {{"input_volume", geometry::mass_properties(mesh).volume},
-                                {"repaired", repaired},
-                                {"plane", {{"point", json_vector(cut_plane.point)}, {"normal", json_vector(cut_plane.normal)}}},
-                                {"parts", parts},
-                                {"cut_vertices", result.cut_vertices},
-                                {"time_ms", time_ms}};
+    const json out = {
+        {"input_volume", geometry::mass_properties(mesh).volume},
+        {"repaired", repaired},
+        {"plane", {{"point", json_vector(cut_plane.point)}, {"normal", json_vector(cut_plane.normal)}}},
+        {"parts", parts},
+        {"cut_vertices", result.cut_vertices},
+        {"time_ms", time_ms}};
     text << "split in " << time_ms << " ms\n";
     print_result(out, options->json, text.str());
   });
@@ -120,7 +126,8 @@ struct DecomposeOptions {
 };
 
 // Algorithm 2: the leaves of the inertial-axes decomposition.
-void run_inertial_decomposition(const DecomposeOptions& options, const geometry::TriangleMesh& mesh, json repaired) {
+void run_inertial_decomposition(const DecomposeOptions& options, const geometry::TriangleMesh& mesh,
+                                json repaired) {
   decomposition::DecompositionOptions settings;
   settings.depth = options.depth;
   for (int k = 0; k < 3; ++k) settings.axis_order[k] = options.axes[k % options.axes.size()];
@@ -150,7 +157,8 @@ void run_inertial_decomposition(const DecomposeOptions& options, const geometry:
 }
 
 // SPEC §15: convex parts for a physics engine, DIR/part<k>.<format>.
-void run_convex_decomposition(const DecomposeOptions& options, const geometry::TriangleMesh& mesh, json repaired) {
+void run_convex_decomposition(const DecomposeOptions& options, const geometry::TriangleMesh& mesh,
+                              json repaired) {
   decomposition::ConvexDecompositionOptions settings;
   settings.max_concavity = options.max_concavity;
   settings.max_parts = options.max_parts;
@@ -167,14 +175,17 @@ void run_convex_decomposition(const DecomposeOptions& options, const geometry::T
     entry["concavity"] = result.parts[k].concavity;
     files.push_back(entry);
   }
-  const json out = {{"parts", result.parts.size()},       {"max_concavity", result.max_concavity},
-                    {"concavity_bound", result.bound},     {"diagonal", geometry::bounding_box(mesh).diagonal()},
+  const json out = {{"parts", result.parts.size()},
+                    {"max_concavity", result.max_concavity},
+                    {"concavity_bound", result.bound},
+                    {"diagonal", geometry::bounding_box(mesh).diagonal()},
                     {"input_volume", geometry::mass_properties(mesh).volume},
-                    {"files", files},                      {"repaired", repaired},
+                    {"files", files},
+                    {"repaired", repaired},
                     {"time_ms", time_ms}};
   std::ostringstream text;
-  text << result.parts.size() << " convex parts in " << options.directory << ", concavity " << result.max_concavity
-       << " m (bound " << result.bound << " m), in " << time_ms << " ms\n";
+  text << result.parts.size() << " convex parts in " << options.directory << ", concavity "
+       << result.max_concavity << " m (bound " << result.bound << " m), in " << time_ms << " ms\n";
   print_result(out, options.json, text.str());
 }
 
@@ -183,17 +194,23 @@ void run_convex_decomposition(const DecomposeOptions& options, const geometry::T
 void add_decompose_command(CLI::App& app) {
   auto options = std::make_shared<DecomposeOptions>();
   CLI::App* command = app.add_subcommand(
-      "decompose", "inertial-axes decomposition: recursive cuts through each part's centre of mass (Algorithm 2), "
-                   "or with --convex convex parts for a physics engine");
+      "decompose",
+      "inertial-axes decomposition: recursive cuts through each part's centre of mass (Algorithm 2), "
+      "or with --convex convex parts for a physics engine");
   add_mesh_input(*command, options->input);
-  command->add_option("--depth", options->depth, "levels of cuts")->check(CLI::Range(0, 20))->capture_default_str();
+  command->add_option("--depth", options->depth, "levels of cuts")
+      ->check(CLI::Range(0, 20))
+      ->capture_default_str();
   command->add_option("--axes", options->axes, "principal axis cut at each level, repeating (e.g. 0,1,2)")
       ->delimiter(',')
       ->expected(1, 3)
       ->check(CLI::Range(0, 2));
-  auto* convex = command->add_flag("--convex", options->convex,
-                                   "convex parts whose union holds the mesh, each within --max-concavity of its surface");
-  command->add_option("--max-concavity", options->max_concavity, "metres (default: 1% of the bounding-box diagonal)")
+  auto* convex = command->add_flag(
+      "--convex", options->convex,
+      "convex parts whose union holds the mesh, each within --max-concavity of its surface");
+  command
+      ->add_option("--max-concavity", options->max_concavity,
+                   "metres (default: 1% of the bounding-box diagonal)")
       ->check(CLI::PositiveNumber)
       ->needs(convex);
   command->add_option("--max-parts", options->max_parts, "at most this many convex parts")

@@ -7,8 +7,8 @@
 namespace graspkit {
 
 /// Thrown for bad input (unreadable or invalid files, meshes a function cannot work on) and failed writes.
-/// Expected outcomes of an algorithm (a grasp without force closure, a plane that misses the mesh) are values,
-/// never exceptions.
+/// Expected outcomes of an algorithm (a grasp without force closure, a plane that misses the mesh) are
+/// values, never exceptions.
 class Error : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

@@ -7,7 +7,8 @@ namespace graspkit::decomposition {
 Component whole_object(geometry::TriangleMesh mesh) {
   Component c;
   c.mass = geometry::mass_properties(mesh);
-  if (!(c.mass.volume > 0)) throw Error("the object encloses no positive volume: it must be a closed, outward solid");
+  if (!(c.mass.volume > 0))
+    throw Error("the object encloses no positive volume: it must be a closed, outward solid");
   c.frame = geometry::principal_frame(c.mass.inertia);
   c.source_triangle.resize(mesh.triangles.size());
   for (std::size_t i = 0; i < c.source_triangle.size(); ++i) c.source_triangle[i] = std::int32_t(i);
@@ -29,7 +30,8 @@ std::pair<Component, Component> cut_in_two(const Component& component, int axis)
     c.region = component.region;
     c.region.push_back({plane.point, side_sign * plane.normal});
     c.source_triangle.reserve(side.source_triangle.size());
-    for (std::int32_t s : side.source_triangle) c.source_triangle.push_back(s < 0 ? -1 : component.source_triangle[s]);
+    for (std::int32_t s : side.source_triangle)
+      c.source_triangle.push_back(s < 0 ? -1 : component.source_triangle[s]);
     c.mesh = std::move(side.mesh);
     if (!c.mesh.empty()) {
       c.mass = geometry::mass_properties(c.mesh);

@@ -1,6 +1,6 @@
 // The inertial-axes decomposition (IAD, paper Algorithm 2): cut a closed object through its centre of mass,
-// normal to one of its principal axes, and recurse on the parts with their own axes. Each hand of an interactive
-// grasp (Algorithm 3) then gets its own component.
+// normal to one of its principal axes, and recurse on the parts with their own axes. Each hand of an
+// interactive grasp (Algorithm 3) then gets its own component.
 #pragma once
 
 #include "../geometry/mass_properties.h"
@@ -23,11 +23,11 @@ struct Component {
   geometry::MassProperties mass;
   geometry::PrincipalFrame frame;
   std::vector<std::int32_t> source_triangle;  // into the whole object's triangles; -1 for cap triangles
-  /// The cuts that made it, as the half-spaces normal · (x − point) ≤ 0 whose intersection with the whole object
-  /// it is (empty for the whole object).
+  /// The cuts that made it, as the half-spaces normal · (x − point) ≤ 0 whose intersection with the whole
+  /// object it is (empty for the whole object).
   std::vector<geometry::Plane> region;
-  int parent = -1;                            // index in Decomposition::nodes
-  std::array<int, 2> children = {-1, -1};     // below, above; -1 for a leaf
+  int parent = -1;                         // index in Decomposition::nodes
+  std::array<int, 2> children = {-1, -1};  // below, above; -1 for a leaf
 };
 
 /// The component of a whole mesh: its mass properties and axes.
@@ -41,7 +41,7 @@ geometry::Plane inertial_cut_plane(const Component& component, int axis);
 std::pair<Component, Component> cut_in_two(const Component& component, int axis);
 
 struct DecompositionOptions {
-  int depth = 1;                          // levels of cuts
+  int depth = 1;                              // levels of cuts
   std::array<int, 3> axis_order = {0, 1, 2};  // level k cuts normal to principal axis axis_order[k % 3]
   /// Called after each cut with (cuts done, cuts planned at most); return false to stop early.
   std::function<bool(std::size_t, std::size_t)> progress;

@@ -1,5 +1,5 @@
-// Force closure and the Ferrari-Canny epsilon of a contact set (paper §III.A): three fingertips on a 6 cm cube, then
-// the same with the third contact moved so that the grasp is no longer force closure.
+// Force closure and the Ferrari-Canny epsilon of a contact set (paper §III.A): three fingertips on a 6 cm
+// cube, then the same with the third contact moved so that the grasp is no longer force closure.
 #include <graspkit/graspkit.h>
 
 #include <cstdio>
@@ -12,8 +12,8 @@ int main() {
   gk::grasp::WrenchSpaceOptions options;  // mu 0.5, 8 cone edges, about the origin
   options.torque_scale = 0.052;           // the largest distance from the centre to a vertex of the cube
   gk::grasp::GraspQuality q = gk::grasp::grasp_quality(contacts, options);
-  std::printf("three fingertips: %s, epsilon %.6f, hull volume %.3g\n", gk::grasp::to_string(q.status).c_str(), q.epsilon,
-              q.volume);
+  std::printf("three fingertips: %s, epsilon %.6f, hull volume %.3g\n",
+              gk::grasp::to_string(q.status).c_str(), q.epsilon, q.volume);
   contacts[2] = {{0.0, 0.0, 0.03}, {0, 0, 1}};  // the opposing finger on the top face instead
   q = gk::grasp::grasp_quality(contacts, options);
   std::printf("third finger on top: %s, epsilon %.6f\n", gk::grasp::to_string(q.status).c_str(), q.epsilon);

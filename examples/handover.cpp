@@ -1,5 +1,5 @@
-// A hand-over (paper Algorithm 3): a UR5e with a Barrett hand and a person hold one object at once, each on its own
-// component of the object's decomposition, the person's arm and hand kept clear of the robot's.
+// A hand-over (paper Algorithm 3): a UR5e with a Barrett hand and a person hold one object at once, each on
+// its own component of the object's decomposition, the person's arm and hand kept clear of the robot's.
 //   handover [MESH [UNITS]]   (without a mesh: a 5 cm thick bar 0.36 m long lying 0.1 m above the floor)
 #include <graspkit/graspkit.h>
 
@@ -41,13 +41,15 @@ int main(int argc, char** argv) {
     const gk::geometry::TriangleMesh mesh = argc > 1 ? gk::io::read_mesh(argv[1], read).mesh : bar();
     const gk::geometry::SurfaceQueries object(mesh);
 
-    gk::grasp::RobotModel robot = gk::grasp::load_robot("ur5e");   // its default hand: barrett
-    gk::grasp::RobotModel person = gk::grasp::load_robot("human"); // the human hand, for a body height of 1.75 m
+    gk::grasp::RobotModel robot = gk::grasp::load_robot("ur5e");  // its default hand: barrett
+    gk::grasp::RobotModel person =
+        gk::grasp::load_robot("human");  // the human hand, for a body height of 1.75 m
     robot.base = gk::grasp::facing_base(robot, object.bounds(), -1);
     person.base = gk::grasp::facing_base(person, object.bounds(), +1);
 
     gk::grasp::HandoverOptions options;
-    options.planner.wrench = gk::grasp::default_wrench_options(mesh, gk::geometry::mass_properties(mesh).center_of_mass);
+    options.planner.wrench =
+        gk::grasp::default_wrench_options(mesh, gk::geometry::mass_properties(mesh).center_of_mass);
     const gk::grasp::HandoverResult pair = gk::grasp::plan_handover(robot, person, object, {}, options);
     if (!pair.found) {
       std::printf("no pair of grasps in %d tries\n", pair.tries);
@@ -58,8 +60,8 @@ int main(int argc, char** argv) {
       std::printf("%s on component %s: epsilon %.4f, %zu contacts\n", robots[k]->name.c_str(),
                   pair.components[pair.component[k]].path.c_str(), pair.grasps[k].quality.epsilon,
                   pair.grasps[k].contacts.size());
-    std::printf("held by both: epsilon %.4f; the robots %.1f mm apart; %d tries, %.1f ms\n", pair.both.epsilon,
-                1000 * pair.clearance, pair.tries, pair.time_cut_ms + pair.time_grasp_ms);
+    std::printf("held by both: epsilon %.4f; the robots %.1f mm apart; %d tries, %.1f ms\n",
+                pair.both.epsilon, 1000 * pair.clearance, pair.tries, pair.time_cut_ms + pair.time_grasp_ms);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "handover: %s\n", e.what());

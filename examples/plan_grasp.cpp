@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
     namespace gk = graspkit;
     gk::io::ReadOptions read;
     if (argc > 2) read.units = gk::io::parse_units(argv[2]);
-    const gk::geometry::TriangleMesh mesh = argc > 1 ? gk::io::read_mesh(argv[1], read).mesh : cylinder(0.03, 0.16, 48);
+    const gk::geometry::TriangleMesh mesh =
+        argc > 1 ? gk::io::read_mesh(argv[1], read).mesh : cylinder(0.03, 0.16, 48);
     const gk::geometry::MassProperties mass = gk::geometry::mass_properties(mesh);
 
     const gk::geometry::SurfaceQueries object(mesh);
@@ -45,13 +46,15 @@ int main(int argc, char** argv) {
     gk::grasp::PlannerOptions options;
     options.count = 3;
     options.wrench = gk::grasp::default_wrench_options(mesh, mass.center_of_mass);
-    const gk::grasp::PlanResult plan = gk::grasp::plan_grasps(hand, gk::grasp::GraspTarget::of(object), {}, options);
+    const gk::grasp::PlanResult plan =
+        gk::grasp::plan_grasps(hand, gk::grasp::GraspTarget::of(object), {}, options);
 
-    std::printf("%zu force-closure grasps from %zu candidates\n", plan.grasps.size(), plan.statistics.candidates);
+    std::printf("%zu force-closure grasps from %zu candidates\n", plan.grasps.size(),
+                plan.statistics.candidates);
     for (const gk::grasp::PlannedGrasp& g : plan.grasps) {
       const gk::geometry::Vec3 p = g.hand_pose.translation();
-      std::printf("  epsilon %.4f, %zu contacts, %s, palm at (%.3f, %.3f, %.3f)\n", g.quality.epsilon, g.contacts.size(),
-                  g.posture.c_str(), p.x(), p.y(), p.z());
+      std::printf("  epsilon %.4f, %zu contacts, %s, palm at (%.3f, %.3f, %.3f)\n", g.quality.epsilon,
+                  g.contacts.size(), g.posture.c_str(), p.x(), p.y(), p.z());
     }
     return plan.grasps.empty() ? 1 : 0;
   } catch (const std::exception& e) {

@@ -20,8 +20,8 @@ struct Facet {
   std::array<int, 6> v;
   std::array<int, 6> neighbor;  // across the ridge opposite v[i]
   FilteredHyperplane plane;
-  int sign = 1;       // outside is where sign · det[v1−v0, …, p−v0] > 0
-  int outside = -1;   // first point of its outside set, a list threaded through ConvexHull6::Impl::next
+  int sign = 1;      // outside is where sign · det[v1−v0, …, p−v0] > 0
+  int outside = -1;  // first point of its outside set, a list threaded through ConvexHull6::Impl::next
   int furthest = -1;
   double furthest_distance = 0;
   bool alive = true;
@@ -53,7 +53,8 @@ double distance_to_simplex(const std::array<const Point6*, 6>& p) {
       const int k = int(corral.size()) - 1;
       Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> q(6, k);  // fixed capacity: no allocation
       for (int i = 0; i < k; ++i) q.col(i) = *p[corral[i + 1]] - *p[corral[0]];
-      const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> beta = q.colPivHouseholderQr().solve(-*p[corral[0]]);
+      const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> beta =
+          q.colPivHouseholderQr().solve(-*p[corral[0]]);
       std::vector<double> alpha(corral.size());
       alpha[0] = 1.0 - beta.sum();
       for (int i = 0; i < k; ++i) alpha[i + 1] = beta[i];
@@ -89,8 +90,9 @@ struct ConvexHull6::Impl {
   std::vector<int> alive;  // indices of the hull's facets after compute()
   Point6 interior = Point6::Zero();
   HullStatus status = HullStatus::flat;
-  bool exact = false;         // predicates: filtered only, or exact (the fallback when the first run is inconsistent)
-  bool consistent = true;     // the horizon ridges of every step paired up
+  bool exact =
+      false;  // predicates: filtered only, or exact (the fallback when the first run is inconsistent)
+  bool consistent = true;  // the horizon ridges of every step paired up
   // Work arrays kept between calls.
   std::vector<int> next;   // outside-set lists: the point after each point, -1 at the end
   std::vector<int> owner;  // the facet whose outside set holds each point, -1 for none
@@ -100,8 +102,8 @@ struct ConvexHull6::Impl {
     int facet, slot, outside;
   };
   std::vector<Horizon> horizon;
-  // Open-addressing table of the ridges through the apex, keyed by their four other vertices, to pair new facets.
-  // A slot is in use when its stamp is the current step's, so the table is never cleared.
+  // Open-addressing table of the ridges through the apex, keyed by their four other vertices, to pair new
+  // facets. A slot is in use when its stamp is the current step's, so the table is never cleared.
   struct Ridge {
     std::uint64_t key;
     int facet, slot, stamp;
@@ -281,7 +283,8 @@ void ConvexHull6::Impl::add_point(int start) {
       for (int j = 1; j < 6; ++j)
         if (j != i) key = key << 16 | std::uint64_t(nf.v[j]);
       std::size_t slot = std::size_t((key * 0x9E3779B97F4A7C15ull) >> shift);
-      while (ridge_table[slot].stamp == ridge_stamp && ridge_table[slot].key != key) slot = (slot + 1) & (capacity - 1);
+      while (ridge_table[slot].stamp == ridge_stamp && ridge_table[slot].key != key)
+        slot = (slot + 1) & (capacity - 1);
       Ridge& r = ridge_table[slot];
       if (r.stamp != ridge_stamp) {
         r = {key, n, i, ridge_stamp};
@@ -319,10 +322,10 @@ int ConvexHull6::Impl::point_above(const Facet& f) const {
   return -1;
 }
 
-// Quickhull steered to the origin (the idea of Zheng's 2013 quality algorithm): the facet nearest the origin is
-// refined first, and the hull is left unfinished once that facet is certain to be one of the hull's, no point
-// lying above it. Whatever is built later lies outside the current polytope, so the origin's depth can only
-// grow: the nearest facet's distance is the depth already, and the origin inside or outside is decided.
+// Quickhull steered to the origin (the idea of Zheng's 2013 quality algorithm): the facet nearest the origin
+// is refined first, and the hull is left unfinished once that facet is certain to be one of the hull's, no
+// point lying above it. Whatever is built later lies outside the current polytope, so the origin's depth can
+// only grow: the nearest facet's distance is the depth already, and the origin inside or outside is decided.
 void ConvexHull6::Impl::expand_towards_origin() {
   struct Entry {
     double key;
@@ -339,9 +342,12 @@ void ConvexHull6::Impl::expand_towards_origin() {
     above[f] = side(facets[f], origin) >= 0;
     origin_above += above[f];
     double distance = 0;
-    if (above[f]) queue.push({-1.0, f, true});  // first: such a facet decides or must go
-    else if (accurate_distance(facets[f], distance)) queue.push({distance, f, true});
-    else queue.push({sliver_bound(facets[f]), f, false});
+    if (above[f])
+      queue.push({-1.0, f, true});  // first: such a facet decides or must go
+    else if (accurate_distance(facets[f], distance))
+      queue.push({distance, f, true});
+    else
+      queue.push({sliver_bound(facets[f]), f, false});
   };
   for (std::size_t f = 0; f < facets.size(); ++f)
     if (facets[f].alive) enqueue(int(f));
@@ -351,12 +357,14 @@ void ConvexHull6::Impl::expand_towards_origin() {
     Facet& f = facets[e.facet];
     if (!f.alive) continue;
     const int q = point_above(f);
-    if (q < 0 && !e.settled) {  // a final sliver: its distance to the simplex, exactly as origin_depth takes it
+    if (q < 0 &&
+        !e.settled) {  // a final sliver: its distance to the simplex, exactly as origin_depth takes it
       queue.push({distance_to_simplex(corners(f)), e.facet, true});
       continue;
     }
     if (q >= 0 && give_up_at > -std::numeric_limits<double>::infinity()) {
-      // ε <= max over the points of u·p for every unit u: along this facet's normal it may already be low enough.
+      // ε <= max over the points of u·p for every unit u: along this facet's normal it may already be low
+      // enough.
       const Point6 u = (f.sign * f.plane.normal).normalized();
       double support = -std::numeric_limits<double>::infinity();
       for (const Point6& p : points) support = std::max(support, u.dot(p));
@@ -388,14 +396,16 @@ void ConvexHull6::Impl::expand_towards_origin() {
   expand_all();  // not decided early: the whole hull
 }
 
-HullStatus ConvexHull6::Impl::compute(const std::vector<Point6>& input, bool exact_predicates, bool around_origin) {
+HullStatus ConvexHull6::Impl::compute(const std::vector<Point6>& input, bool exact_predicates,
+                                      bool around_origin) {
   // Exact duplicates carry nothing: keep one of each.
   points = input;
   std::sort(points.begin(), points.end(), [](const Point6& a, const Point6& b) {
     return std::lexicographical_compare(a.data(), a.data() + 6, b.data(), b.data() + 6);
   });
   points.erase(std::unique(points.begin(), points.end()), points.end());
-  if (points.size() > 65535) throw Error("a 6D hull of more than 65535 distinct points");  // ridge keys: 16 bits a vertex
+  if (points.size() > 65535)
+    throw Error("a 6D hull of more than 65535 distinct points");  // ridge keys: 16 bits a vertex
   exact = exact_predicates;
   if (run(around_origin) == HullStatus::full && !consistent) {
     exact = true;
@@ -442,8 +452,10 @@ HullStatus ConvexHull6::Impl::run(bool around_origin) {
   std::iota(first_seven.begin(), first_seven.end(), 0);
   for (int q = 0; q < int(points.size()); ++q)
     if (std::find(simplex.begin(), simplex.end(), q) == simplex.end()) assign(q, first_seven);
-  if (around_origin) expand_towards_origin();
-  else expand_all();
+  if (around_origin)
+    expand_towards_origin();
+  else
+    expand_all();
   for (std::size_t f = 0; f < facets.size(); ++f)
     if (facets[f].alive) alive.push_back(int(f));
   status = HullStatus::full;
@@ -504,8 +516,10 @@ double ConvexHull6::origin_depth() const {
   std::vector<int> slivers;
   for (int index : impl_->alive) {
     double distance = 0;
-    if (impl_->accurate_distance(impl_->facets[index], distance)) depth = std::min(depth, distance);
-    else slivers.push_back(index);
+    if (impl_->accurate_distance(impl_->facets[index], distance))
+      depth = std::min(depth, distance);
+    else
+      slivers.push_back(index);
   }
   for (int index : slivers) {
     const Facet& f = impl_->facets[index];

@@ -27,19 +27,23 @@ struct VertexId {
 template <class K>
 using Tds = CGAL::Triangulation_data_structure_2<
     CGAL::Triangulation_vertex_base_with_info_2<VertexId, K>,
-    CGAL::Constrained_triangulation_face_base_2<K, CGAL::Triangulation_face_base_with_info_2<int, K>>>;  // winding
+    CGAL::Constrained_triangulation_face_base_2<
+        K, CGAL::Triangulation_face_base_with_info_2<int, K>>>;  // winding
 
-// Clean sections (every cut of a solid without overlaps): the cut's own vertices only, and a constraint that would
-// need a new vertex throws rather than rounding one the side does not have.
-using SimpleCdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds<Kernel>,
-                                                             CGAL::No_constraint_intersection_requiring_constructions_tag>;
+// Clean sections (every cut of a solid without overlaps): the cut's own vertices only, and a constraint that
+// would need a new vertex throws rather than rounding one the side does not have.
+using SimpleCdt =
+    CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds<Kernel>,
+                                               CGAL::No_constraint_intersection_requiring_constructions_tag>;
 // Loops that cross, touch or overlap (overlapping solids): crossings constructed exactly, and the constraint
 // hierarchy keeps, for every border edge, the vertices it now passes through.
 using ExactKernel = CGAL::Exact_predicates_exact_constructions_kernel;
 using ExactCdt = CGAL::Constrained_triangulation_plus_2<
     CGAL::Constrained_Delaunay_triangulation_2<ExactKernel, Tds<ExactKernel>, CGAL::Exact_intersections_tag>>;
 
-std::uint64_t key(std::int32_t a, std::int32_t b) { return std::uint64_t(std::uint32_t(a)) << 32 | std::uint32_t(b); }
+std::uint64_t key(std::int32_t a, std::int32_t b) {
+  return std::uint64_t(std::uint32_t(a)) << 32 | std::uint32_t(b);
+}
 
 // How often the border runs along each directed edge of the triangulation.
 using EdgeCount = std::unordered_map<std::uint64_t, int>;
@@ -53,8 +57,8 @@ void wind(Cdt& cdt, const EdgeCount& count, std::vector<Triangle>& triangles) {
     const auto it = count.find(key(p, q));
     return it == count.end() ? 0 : it->second;
   };
-  // Points all on a line (a section of no area: a cut through an edge of a degenerate solid) make no faces and a
-  // one-dimensional triangulation whose "faces" have no neighbours to walk: nothing to fill.
+  // Points all on a line (a section of no area: a cut through an edge of a degenerate solid) make no faces
+  // and a one-dimensional triangulation whose "faces" have no neighbours to walk: nothing to fill.
   if (cdt.dimension() < 2) return;
   constexpr int kUnset = std::numeric_limits<int>::min();
   for (auto f : cdt.all_face_handles()) f->info() = kUnset;
@@ -76,15 +80,18 @@ void wind(Cdt& cdt, const EdgeCount& count, std::vector<Triangle>& triangles) {
   }
   for (auto f : cdt.finite_face_handles()) {
     const std::int32_t p = f->vertex(0)->info().id, q = f->vertex(1)->info().id, r = f->vertex(2)->info().id;
-    for (int k = 0; k < std::abs(f->info()); ++k) triangles.push_back(f->info() > 0 ? Triangle{p, r, q} : Triangle{p, q, r});
+    for (int k = 0; k < std::abs(f->info()); ++k)
+      triangles.push_back(f->info() > 0 ? Triangle{p, r, q} : Triangle{p, q, r});
   }
 }
 
 // The common case, without new vertices. False when the section needs them (crossing or overlapping edges,
 // coincident points) or has an edge through another cut vertex.
-bool simple_cap(const std::vector<Vec3>& vertices, const std::vector<DirectedEdge>& border, int u, int v, Cap& cap) {
-  // All points at once: CGAL sorts them along a Hilbert curve first, which matters here, since cut points come in
-  // loop order and often lie on a common circle (a solid of revolution), the worst order for one-by-one insertion.
+bool simple_cap(const std::vector<Vec3>& vertices, const std::vector<DirectedEdge>& border, int u, int v,
+                Cap& cap) {
+  // All points at once: CGAL sorts them along a Hilbert curve first, which matters here, since cut points
+  // come in loop order and often lie on a common circle (a solid of revolution), the worst order for
+  // one-by-one insertion.
   std::vector<std::int32_t> ids;
   ids.reserve(2 * border.size());
   for (const auto& [a, b] : border) {
@@ -95,7 +102,8 @@ bool simple_cap(const std::vector<Vec3>& vertices, const std::vector<DirectedEdg
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
   std::vector<std::pair<Kernel::Point_2, VertexId>> points;
   points.reserve(ids.size());
-  for (std::int32_t i : ids) points.emplace_back(Kernel::Point_2(vertices[i][u], vertices[i][v]), VertexId{i});
+  for (std::int32_t i : ids)
+    points.emplace_back(Kernel::Point_2(vertices[i][u], vertices[i][v]), VertexId{i});
   SimpleCdt cdt;
   cdt.insert(points.begin(), points.end());
   if (cdt.number_of_vertices() != points.size()) return false;
@@ -140,9 +148,11 @@ void exact_cap(const std::vector<Vec3>& vertices, const std::vector<DirectedEdge
   for (std::int32_t i : ids) points.emplace_back(vertices[i][u], vertices[i][v]);
   std::vector<std::size_t> order(ids.size());
   std::iota(order.begin(), order.end(), std::size_t(0));
-  CGAL::spatial_sort(order.begin(), order.end(),
-                     CGAL::Spatial_sort_traits_adapter_2<ExactKernel, CGAL::Pointer_property_map<ExactKernel::Point_2>::type>(
-                         CGAL::make_property_map(points)));
+  CGAL::spatial_sort(
+      order.begin(), order.end(),
+      CGAL::Spatial_sort_traits_adapter_2<ExactKernel,
+                                          CGAL::Pointer_property_map<ExactKernel::Point_2>::type>(
+          CGAL::make_property_map(points)));
 
   ExactCdt cdt;
   std::unordered_map<std::int32_t, ExactCdt::Vertex_handle> handle;
@@ -186,7 +196,8 @@ void exact_cap(const std::vector<Vec3>& vertices, const std::vector<DirectedEdge
     x[u] = CGAL::to_double(vh->point().x());
     x[v] = CGAL::to_double(vh->point().y());
     x[axis] = plane.point[axis] -
-              (plane.normal[u] * (x[u] - plane.point[u]) + plane.normal[v] * (x[v] - plane.point[v])) / plane.normal[axis];
+              (plane.normal[u] * (x[u] - plane.point[u]) + plane.normal[v] * (x[v] - plane.point[v])) /
+                  plane.normal[axis];
     cap.new_vertices.push_back(x);
   }
   EdgeCount count;
@@ -202,8 +213,8 @@ void exact_cap(const std::vector<Vec3>& vertices, const std::vector<DirectedEdge
 
 }  // namespace
 
-Cap triangulate_cap(const std::vector<Vec3>& vertices, const std::vector<DirectedEdge>& border, const Plane& plane,
-                    int axis) {
+Cap triangulate_cap(const std::vector<Vec3>& vertices, const std::vector<DirectedEdge>& border,
+                    const Plane& plane, int axis) {
   Cap cap;
   if (border.empty()) return cap;
   // Dropping the dominant coordinate projects onto the plane without arithmetic, so without rounding.

@@ -12,8 +12,16 @@ namespace {
 struct Sums {
   double v6 = 0, mx = 0, my = 0, mz = 0, xx = 0, yy = 0, zz = 0, xy = 0, yz = 0, zx = 0;
   void add(const Sums& o) {
-    v6 += o.v6; mx += o.mx; my += o.my; mz += o.mz;
-    xx += o.xx; yy += o.yy; zz += o.zz; xy += o.xy; yz += o.yz; zx += o.zx;
+    v6 += o.v6;
+    mx += o.mx;
+    my += o.my;
+    mz += o.mz;
+    xx += o.xx;
+    yy += o.yy;
+    zz += o.zz;
+    xy += o.xy;
+    yz += o.yz;
+    zx += o.zx;
   }
 };
 
@@ -26,7 +34,9 @@ Sums integrate_block(const Vec3* v, const Triangle* t, const Triangle* end, cons
     const double d = a.dot(b.cross(c));
     const Vec3 m = a + b + c;
     s.v6 += d;
-    s.mx += d * m.x(); s.my += d * m.y(); s.mz += d * m.z();
+    s.mx += d * m.x();
+    s.my += d * m.y();
+    s.mz += d * m.z();
     s.xx += d * (a.x() * a.x() + b.x() * b.x() + c.x() * c.x() + m.x() * m.x());
     s.yy += d * (a.y() * a.y() + b.y() * b.y() + c.y() * c.y() + m.y() * m.y());
     s.zz += d * (a.z() * a.z() + b.z() * b.z() + c.z() * c.z() + m.z() * m.z());

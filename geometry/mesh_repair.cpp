@@ -30,7 +30,8 @@ SurfaceMesh soup_to_surface(const TriangleMesh& mesh, RepairReport& report) {
   for (const Vec3& p : mesh.vertices) points.push_back(detail::to_point(p));
   std::vector<std::array<std::size_t, 3>> polygons;
   polygons.reserve(mesh.triangles.size());
-  for (const Triangle& t : mesh.triangles) polygons.push_back({std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])});
+  for (const Triangle& t : mesh.triangles)
+    polygons.push_back({std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])});
   const std::size_t before = points.size();
   PMP::orient_polygon_soup(points, polygons);
   report.non_manifold_vertices_split = points.size() - before;
@@ -74,11 +75,12 @@ bool same_cyclic_order(const std::array<std::uint32_t, 3>& a, const std::array<s
   return false;
 }
 
-// orient_to_bound_a_volume takes a component as nested in another (a cavity, turned inward) when one point of it
-// lies inside; a component that overlaps another, partly in and partly out (a handle pushed through a wall,
-// SPEC §13), is no cavity. Such a component gets back the orientation it had, where that bounded a volume on
-// its own. `before` holds every face's vertices as they were.
-void keep_overlapping_components_outward(SurfaceMesh& sm, const std::vector<std::array<std::uint32_t, 3>>& before) {
+// orient_to_bound_a_volume takes a component as nested in another (a cavity, turned inward) when one point of
+// it lies inside; a component that overlaps another, partly in and partly out (a handle pushed through a
+// wall, SPEC §13), is no cavity. Such a component gets back the orientation it had, where that bounded a
+// volume on its own. `before` holds every face's vertices as they were.
+void keep_overlapping_components_outward(SurfaceMesh& sm,
+                                         const std::vector<std::array<std::uint32_t, 3>>& before) {
   auto component = sm.add_property_map<SurfaceMesh::Face_index, std::size_t>("f:graspkit_component").first;
   const std::size_t n = PMP::connected_components(sm, component);
   if (n < 2) {
@@ -99,7 +101,7 @@ void keep_overlapping_components_outward(SurfaceMesh& sm, const std::vector<std:
     if (!turned[c] || !(volume[c] > 0)) continue;
     SurfaceMesh others;  // every other component, to test c's vertices against
     std::vector<SurfaceMesh::Vertex_index> copy(sm.number_of_vertices() + sm.number_of_removed_vertices(),
-                                               SurfaceMesh::null_vertex());
+                                                SurfaceMesh::null_vertex());
     for (auto f : sm.faces()) {
       if (component[f] == c) continue;
       std::array<SurfaceMesh::Vertex_index, 3> v;
@@ -114,7 +116,8 @@ void keep_overlapping_components_outward(SurfaceMesh& sm, const std::vector<std:
     bool partly_out = false;
     for (auto f : sm.faces()) {
       if (component[f] != c) continue;
-      for (auto u : CGAL::vertices_around_face(sm.halfedge(f), sm)) partly_out |= inside(sm.point(u)) == CGAL::ON_UNBOUNDED_SIDE;
+      for (auto u : CGAL::vertices_around_face(sm.halfedge(f), sm))
+        partly_out |= inside(sm.point(u)) == CGAL::ON_UNBOUNDED_SIDE;
       if (partly_out) break;
     }
     if (!partly_out) continue;

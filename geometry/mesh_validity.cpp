@@ -6,7 +6,6 @@
 
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 
-
 namespace graspkit::geometry {
 namespace {
 
@@ -51,8 +50,7 @@ ValidityReport check_validity(const TriangleMesh& mesh, const ValidityOptions& o
   report.vertex_manifold = stars.non_manifold_vertices == 0;
   report.components = stars.components;
 
-  report.euler_characteristic =
-      long(report.used_vertices) - long(report.edges) + long(proper.size());
+  report.euler_characteristic = long(report.used_vertices) - long(report.edges) + long(proper.size());
   if (report.closed && report.manifold() && report.oriented)
     report.genus = (2 * long(report.components) - report.euler_characteristic) / 2;
 

@@ -1,4 +1,5 @@
-// What is wrong with a mesh, if anything: the figures `graspkit inspect` prints and the planner's preconditions.
+// What is wrong with a mesh, if anything: the figures `graspkit inspect` prints and the planner's
+// preconditions.
 #pragma once
 
 #include "triangle_mesh.h"
@@ -8,8 +9,9 @@
 
 namespace graspkit::geometry {
 
-/// Topology is that of the triangles as indexed (weld by position first, see weld_by_position); triangles with a
-/// repeated vertex index take no part in it. Counts are of undirected edges and of vertices that triangles use.
+/// Topology is that of the triangles as indexed (weld by position first, see weld_by_position); triangles
+/// with a repeated vertex index take no part in it. Counts are of undirected edges and of vertices that
+/// triangles use.
 struct ValidityReport {
   std::size_t used_vertices = 0;
   std::size_t edges = 0;
@@ -23,13 +25,14 @@ struct ValidityReport {
   bool closed = false;                    // every directed edge a→b is matched by as many b→a
   bool edge_manifold = false;             // no edge on more than two triangles
   bool vertex_manifold = false;
-  bool oriented = false;                  // neighbouring triangles agree on their orientation
-  bool outward = false;                   // closed, manifold, oriented and bounding a positive volume
-  long euler_characteristic = 0;          // V - E + F
-  std::optional<long> genus;              // sum over components; for closed, manifold, oriented meshes only
+  bool oriented = false;          // neighbouring triangles agree on their orientation
+  bool outward = false;           // closed, manifold, oriented and bounding a positive volume
+  long euler_characteristic = 0;  // V - E + F
+  std::optional<long> genus;      // sum over components; for closed, manifold, oriented meshes only
 
   bool manifold() const { return edge_manifold && vertex_manifold; }
-  /// The volume integrals mean what they say: a closed, manifold, oriented surface without self-intersections.
+  /// The volume integrals mean what they say: a closed, manifold, oriented surface without
+  /// self-intersections.
   bool is_solid() const { return closed && manifold() && oriented && self_intersections == 0; }
 };
 

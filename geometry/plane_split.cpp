@@ -26,11 +26,13 @@ int exact_side(const Vec3& v, const Plane& plane) {
     sum += term;
     magnitude += std::abs(term);
   }
-  const double bound = 4 * std::numeric_limits<double>::epsilon() * magnitude + std::numeric_limits<double>::min();
+  const double bound =
+      4 * std::numeric_limits<double>::epsilon() * magnitude + std::numeric_limits<double>::min();
   if (sum > bound) return 1;
   if (sum < -bound) return -1;
   CGAL::Mpzf exact(0);
-  for (int k = 0; k < 3; ++k) exact = exact + CGAL::Mpzf(plane.normal[k]) * (CGAL::Mpzf(v[k]) - CGAL::Mpzf(plane.point[k]));
+  for (int k = 0; k < 3; ++k)
+    exact = exact + CGAL::Mpzf(plane.normal[k]) * (CGAL::Mpzf(v[k]) - CGAL::Mpzf(plane.point[k]));
   return exact.sign();
 }
 
@@ -54,16 +56,18 @@ double crossing_parameter(const Vec3& a, const Vec3& b, const Plane& plane) {
   return std::clamp(da / (da - db), 0.0, 1.0);
 }
 
-// A crossing this close to an endpoint (as a fraction of the edge) is that endpoint: otherwise the crossings of
-// the endpoint's edges would lie within rounding of it and of each other, and the cap could not tell them apart.
+// A crossing this close to an endpoint (as a fraction of the edge) is that endpoint: otherwise the crossings
+// of the endpoint's edges would lie within rounding of it and of each other, and the cap could not tell them
+// apart.
 constexpr double kSnap = 1e-9;
 
 std::uint64_t edge_key(std::int32_t a, std::int32_t b) {
   return a < b ? std::uint64_t(a) << 32 | std::uint32_t(b) : std::uint64_t(b) << 32 | std::uint32_t(a);
 }
 
-// The output being built for one side. Its vertices are laid out as [strictly on this side][on the plane][crossings],
-// so that the cut's vertices are the tail: a vertex lies on the cut iff its index is at least `first_on_plane`.
+// The output being built for one side. Its vertices are laid out as [strictly on this side][on the
+// plane][crossings], so that the cut's vertices are the tail: a vertex lies on the cut iff its index is at
+// least `first_on_plane`.
 struct SideBuilder {
   SplitSide& out;
   std::int32_t first_on_plane = 0, first_crossing = 0;
@@ -85,7 +89,8 @@ struct SideBuilder {
     }
   }
 
-  // The cut edges not cancelled by their twins, each as often as it is in excess: the boundary the cap must close.
+  // The cut edges not cancelled by their twins, each as often as it is in excess: the boundary the cap must
+  // close.
   std::vector<detail::DirectedEdge> border() const {
     std::vector<detail::DirectedEdge> edges;
     std::unordered_map<std::int32_t, int> balance;
@@ -116,9 +121,11 @@ struct SideBuilder {
       // Undirected edge -> where its vertices start from, and the vertices.
       std::unordered_map<std::uint64_t, std::pair<std::int32_t, const std::vector<std::int32_t>*>> inside;
       for (const auto& [edge, path] : cap.subdivided)
-        inside.emplace(edge_key(edge.first + shift, edge.second + shift), std::make_pair(edge.first + shift, &path));
+        inside.emplace(edge_key(edge.first + shift, edge.second + shift),
+                       std::make_pair(edge.first + shift, &path));
       std::vector<Triangle> band(triangles.begin() + std::ptrdiff_t(first_band), triangles.end());
-      std::vector<std::int32_t> source(out.source_triangle.begin() + std::ptrdiff_t(first_band), out.source_triangle.end());
+      std::vector<std::int32_t> source(out.source_triangle.begin() + std::ptrdiff_t(first_band),
+                                       out.source_triangle.end());
       triangles.resize(first_band);
       out.source_triangle.resize(first_band);
       while (!band.empty()) {
@@ -154,8 +161,8 @@ struct SideBuilder {
       triangles.push_back(turned ? Triangle{t[0] + shift, t[2] + shift, t[1] + shift} : t);
   }
 
-  // Drops cut vertices that no triangle of this side uses (the surface touched the plane from the other side, or
-  // the cap welded them). Only the band and cap triangles, from `first_band` on, can refer to them.
+  // Drops cut vertices that no triangle of this side uses (the surface touched the plane from the other side,
+  // or the cap welded them). Only the band and cap triangles, from `first_band` on, can refer to them.
   void drop_unused_cut_vertices(std::size_t first_band) {
     auto& triangles = out.mesh.triangles;
     std::vector<std::int32_t> remap(out.mesh.vertices.size() - first_on_plane, -1);
@@ -253,14 +260,17 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
   }
   for (std::size_t i = 0; i < nv; ++i)
     if (side[i] != 0) builder(side[i]).out.mesh.vertices[local[i]] = position[i];
-  auto id = [&](SideBuilder& s, std::int32_t i) { return side[i] == 0 ? s.first_on_plane + local[i] : local[i]; };
+  auto id = [&](SideBuilder& s, std::int32_t i) {
+    return side[i] == 0 ? s.first_on_plane + local[i] : local[i];
+  };
   auto cut = [&](SideBuilder& s, std::int32_t a, std::int32_t b) {
     return s.first_crossing + crossing_of.at(edge_key(a, b));
   };
 
   // Triangles strictly on one side, as they are (the bulk of the work), then the band.
   for (SideBuilder* s : {&below, &above}) {
-    const std::size_t n = mesh.triangles.size() * std::size_t(s->first_on_plane) / std::max<std::size_t>(nv, 1);
+    const std::size_t n =
+        mesh.triangles.size() * std::size_t(s->first_on_plane) / std::max<std::size_t>(nv, 1);
     reserve_fresh(s->out.mesh.triangles, n + 4 * band.size());
     reserve_fresh(s->out.source_triangle, n + 4 * band.size());
   }
@@ -274,7 +284,7 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
   for (std::int32_t f : band) {
     const Triangle& t = mesh.triangles[f];
     const int s0 = side[t[0]], s1 = side[t[1]], s2 = side[t[2]];
-    const bool any_below = s0 < 0 || s1 < 0 || s2 < 0, any_above = s0 > 0 || s1 > 0 || s2 > 0;
+    const bool any_below = s0 < 0 || s1 < 0 || s2<0, any_above = s0> 0 || s1 > 0 || s2 > 0;
     if (!any_below || !any_above) {  // touches the plane from one side
       SideBuilder* s = any_below ? &below : &above;
       if (!any_below && !any_above) {  // in the plane: it bounds the solid on the side it faces away from
@@ -311,7 +321,8 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
   const detail::Cap cap = detail::triangulate_cap(above.out.mesh.vertices, above.border(), plane, int(axis));
   above.close(cap, 0, false, first_band[1]);
   if (faces_in_plane)  // the two sides' borders differ by the faces in the plane: a cap each
-    below.close(detail::triangulate_cap(below.out.mesh.vertices, below.border(), plane, int(axis)), 0, false, first_band[0]);
+    below.close(detail::triangulate_cap(below.out.mesh.vertices, below.border(), plane, int(axis)), 0, false,
+                first_band[0]);
   else  // the same cap, turned over, in the other side's numbering: only the cut's tail differs
     below.close(cap, below.first_on_plane - above.first_on_plane, true, first_band[0]);
   for (int k = 0; k < 2; ++k) {

@@ -1,8 +1,8 @@
-// The union of a mesh's overlapping parts (SPEC §13, `repair --resolve-self-intersections`), by winding numbers:
-// CGAL's autorefinement cuts every triangle along the others (exactly, each new point rounded once); the cut
-// curves split the surface into patches, and a patch bounds the union where the solid does not wind around the
-// points just outside it. (CGAL's own autorefine_and_remove_self_intersections keeps a wrong handful of
-// triangles of the YCB mug, whose self-intersections are folds rather than overlapping parts.)
+// The union of a mesh's overlapping parts (SPEC §13, `repair --resolve-self-intersections`), by winding
+// numbers: CGAL's autorefinement cuts every triangle along the others (exactly, each new point rounded once);
+// the cut curves split the surface into patches, and a patch bounds the union where the solid does not wind
+// around the points just outside it. (CGAL's own autorefine_and_remove_self_intersections keeps a wrong
+// handful of triangles of the YCB mug, whose self-intersections are folds rather than overlapping parts.)
 #include "mesh_repair.h"
 
 #include "../common/error.h"
@@ -35,8 +35,8 @@ double winding_number(const TriangleMesh& mesh, const Vec3& q) {
   return sum / (4 * kPi);
 }
 
-// Patches: triangles connected across edges that exactly two triangles share (the cut curves, where four meet,
-// and folds bound them).
+// Patches: triangles connected across edges that exactly two triangles share (the cut curves, where four
+// meet, and folds bound them).
 std::vector<std::size_t> patches(const TriangleMesh& mesh, std::size_t& count) {
   std::map<std::pair<std::int32_t, std::int32_t>, std::vector<std::size_t>> faces_of_edge;
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
@@ -54,7 +54,8 @@ std::vector<std::size_t> patches(const TriangleMesh& mesh, std::size_t& count) {
     if (faces.size() == 2) parent[root(faces[0])] = root(faces[1]);
   std::vector<std::size_t> patch(mesh.triangles.size());
   std::map<std::size_t, std::size_t> number;
-  for (std::size_t f = 0; f < patch.size(); ++f) patch[f] = number.emplace(root(f), number.size()).first->second;
+  for (std::size_t f = 0; f < patch.size(); ++f)
+    patch[f] = number.emplace(root(f), number.size()).first->second;
   count = number.size();
   return patch;
 }
@@ -107,9 +108,10 @@ TriangleMesh resolve_self_intersections(const TriangleMesh& mesh, UnionReport& r
   for (std::size_t f = 0; f < refined.triangles.size(); ++f)
     if (keep[patch[f]]) out.triangles.push_back(refined.triangles[f]);
   remove_unused_vertices(out);
-  report.triangles_added = out.triangles.size() > mesh.triangles.size() ? out.triangles.size() - mesh.triangles.size() : 0;
-  // Where the union touches itself along an edge or at a point, the repair separates the fans; rounding the new
-  // points can still fold a sliver into its neighbour: say so rather than return a union that is not one.
+  report.triangles_added =
+      out.triangles.size() > mesh.triangles.size() ? out.triangles.size() - mesh.triangles.size() : 0;
+  // Where the union touches itself along an edge or at a point, the repair separates the fans; rounding the
+  // new points can still fold a sliver into its neighbour: say so rather than return a union that is not one.
   RepairReport repaired;
   out = repair_mesh(out, {}, repaired);
   report.self_intersecting_pairs_left = count_self_intersections(out);

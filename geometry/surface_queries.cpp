@@ -53,7 +53,8 @@ SurfaceQueries::SurfaceQueries(TriangleMesh mesh) : impl_(std::make_unique<Impl>
     if (!v.allFinite()) throw Error("surface queries: the mesh has a non-finite vertex");
   for (const Triangle& t : mesh.triangles)
     for (std::int32_t i : t)
-      if (i < 0 || std::size_t(i) >= mesh.vertices.size()) throw Error("surface queries: a triangle index is out of range");
+      if (i < 0 || std::size_t(i) >= mesh.vertices.size())
+        throw Error("surface queries: a triangle index is out of range");
   impl_->mesh = std::move(mesh);
   impl_->normals.reserve(impl_->mesh.triangles.size());
   for (const Triangle& t : impl_->mesh.triangles) {
@@ -79,7 +80,8 @@ const BoundingBox& SurfaceQueries::bounds() const { return impl_->box; }
 
 const Vec3& SurfaceQueries::normal(int t) const { return impl_->normals[t]; }
 
-std::optional<RayHit> SurfaceQueries::first_hit(const Vec3& origin, const Vec3& direction, double max_t) const {
+std::optional<RayHit> SurfaceQueries::first_hit(const Vec3& origin, const Vec3& direction,
+                                                double max_t) const {
   const double length = direction.norm();
   if (!(length > 0) || !origin.allFinite() || !direction.allFinite() || !(max_t > 0)) return std::nullopt;
   const Vec3 unit = direction / length;
@@ -96,7 +98,8 @@ std::optional<RayHit> SurfaceQueries::first_hit(const Vec3& origin, const Vec3& 
 std::optional<double> SurfaceQueries::sphere_cast(const Vec3& center, double radius, const Vec3& direction,
                                                   double max_t) const {
   const double length = direction.norm();
-  if (!(length > 0) || !(radius > 0) || !center.allFinite() || !direction.allFinite() || !(max_t >= 0)) return std::nullopt;
+  if (!(length > 0) || !(radius > 0) || !center.allFinite() || !direction.allFinite() || !(max_t >= 0))
+    return std::nullopt;
   const auto [triangle, t] = impl_->bvh.first_hit(center, direction / length, max_t, radius);
   if (triangle < 0) return std::nullopt;
   return t;
@@ -104,7 +107,8 @@ std::optional<double> SurfaceQueries::sphere_cast(const Vec3& center, double rad
 
 ClosestPoint SurfaceQueries::closest(const Vec3& p, int hint) const { return impl_->bvh.closest(p, hint); }
 
-double SurfaceQueries::clearance_bound(const Vec3& center, double radius, double slack, int& hint, double enough) const {
+double SurfaceQueries::clearance_bound(const Vec3& center, double radius, double slack, int& hint,
+                                       double enough) const {
   const auto [bound, triangle] = impl_->bvh.clearance_bound(center, radius, slack, hint, enough);
   if (triangle >= 0) hint = triangle;
   return bound;

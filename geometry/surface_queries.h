@@ -14,7 +14,7 @@
 namespace graspkit::geometry {
 
 struct RayHit {
-  double t = 0;              // distance along the unit direction
+  double t = 0;  // distance along the unit direction
   Vec3 point = Vec3::Zero();
   int triangle = -1;
   Vec3 normal = Vec3::UnitZ();  // the triangle's unit outward normal
@@ -46,15 +46,18 @@ class SurfaceQueries {
 
   /// The first surface point on origin + t·direction with 0 < t ≤ max_t (direction need not be unit).
   std::optional<RayHit> first_hit(const Vec3& origin, const Vec3& direction, double max_t) const;
-  /// How far the ball of `radius` > 0 at `center` moves along `direction` before it touches the surface: 0 if it
-  /// touches already, empty if it stays clear up to max_t.
-  std::optional<double> sphere_cast(const Vec3& center, double radius, const Vec3& direction, double max_t) const;
-  /// The nearest surface point; `hint`, a triangle near p (say, the answer for a point close by), speeds it up.
+  /// How far the ball of `radius` > 0 at `center` moves along `direction` before it touches the surface: 0 if
+  /// it touches already, empty if it stays clear up to max_t.
+  std::optional<double> sphere_cast(const Vec3& center, double radius, const Vec3& direction,
+                                    double max_t) const;
+  /// The nearest surface point; `hint`, a triangle near p (say, the answer for a point close by), speeds it
+  /// up.
   ClosestPoint closest(const Vec3& p, int hint = -1) const;
-  /// A lower bound of the clearance (distance − radius) of a ball, for conservative advancement: exact when the
-  /// ball touches or overlaps the surface, else at least (1 − slack) times the clearance; far balls cost a few
-  /// box tests instead of a nearest-point search. `hint` as for closest(), updated to the nearest triangle seen.
-  /// A caller that needs to know only that the clearance is at least `enough` gets any bound beyond it sooner.
+  /// A lower bound of the clearance (distance − radius) of a ball, for conservative advancement: exact when
+  /// the ball touches or overlaps the surface, else at least (1 − slack) times the clearance; far balls cost
+  /// a few box tests instead of a nearest-point search. `hint` as for closest(), updated to the nearest
+  /// triangle seen. A caller that needs to know only that the clearance is at least `enough` gets any bound
+  /// beyond it sooner.
   double clearance_bound(const Vec3& center, double radius, double slack, int& hint,
                          double enough = std::numeric_limits<double>::infinity()) const;
   /// Whether some triangle comes strictly closer than `radius` to `center` (stops at the first one).
@@ -70,10 +73,11 @@ class SurfaceQueries {
   std::unique_ptr<Impl> impl_;
 };
 
-/// How far a point moving from `origin` along the unit `direction` travels before it enters the ball of `radius`
-/// around `center`: 0 if it starts inside, infinity if it does not enter within `limit`. (A sphere of radius r
-/// moving against one of radius R is its centre against the ball of radius r + R.)
-inline double ray_ball_entry(const Vec3& origin, const Vec3& direction, const Vec3& center, double radius, double limit) {
+/// How far a point moving from `origin` along the unit `direction` travels before it enters the ball of
+/// `radius` around `center`: 0 if it starts inside, infinity if it does not enter within `limit`. (A sphere
+/// of radius r moving against one of radius R is its centre against the ball of radius r + R.)
+inline double ray_ball_entry(const Vec3& origin, const Vec3& direction, const Vec3& center, double radius,
+                             double limit) {
   const Vec3 m = origin - center;
   const double b = m.dot(direction), k = m.squaredNorm() - radius * radius;
   const double never = std::numeric_limits<double>::infinity();

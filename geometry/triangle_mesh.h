@@ -16,10 +16,10 @@ namespace graspkit::geometry {
 using Vec3 = Eigen::Vector3d;
 using Triangle = std::array<std::int32_t, 3>;
 
-/// A triangle mesh in metres. Triangles index `vertices`; a closed mesh bounds a volume when its triangles are
-/// counter-clockwise seen from outside (outward normals by the right-hand rule).
+/// A triangle mesh in metres. Triangles index `vertices`; a closed mesh bounds a volume when its triangles
+/// are counter-clockwise seen from outside (outward normals by the right-hand rule).
 struct TriangleMesh {
-  std::vector<Vec3> vertices;      // #V positions
+  std::vector<Vec3> vertices;       // #V positions
   std::vector<Triangle> triangles;  // #F vertex indices
 
   bool empty() const { return triangles.empty(); }

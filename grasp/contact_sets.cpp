@@ -26,18 +26,23 @@ Vec3 vec3(const json& j, const std::string& what) {
 }
 
 ContactSet parse_set(const json& j, const WrenchSpaceOptions& defaults, bool object_centre) {
-  if (!j.is_object() || !j.contains("contacts") || !j["contacts"].is_array()) throw Error("needs a \"contacts\" array");
+  if (!j.is_object() || !j.contains("contacts") || !j["contacts"].is_array())
+    throw Error("needs a \"contacts\" array");
   const json& list = j["contacts"];
   if (list.size() > kMaxWrenches / 3)
-    throw Error(std::to_string(list.size()) + " contacts: a grasp has at most " + std::to_string(kMaxWrenches / 3));
+    throw Error(std::to_string(list.size()) + " contacts: a grasp has at most " +
+                std::to_string(kMaxWrenches / 3));
   ContactSet set;
   for (std::size_t k = 0; k < list.size(); ++k) {
     const json& c = list[k];
     const std::string what = "contact " + std::to_string(k);
-    if (!c.is_object() || !c.contains("position") || !c.contains("normal")) throw Error(what + " needs a position and a normal");
+    if (!c.is_object() || !c.contains("position") || !c.contains("normal"))
+      throw Error(what + " needs a position and a normal");
     Contact contact{vec3(c["position"], what + ": position"), vec3(c["normal"], what + ": normal")};
-    const std::string model = c.contains("model") && c["model"].is_string() ? c["model"].get<std::string>() : "hard";
-    if (c.contains("model") && model != "hard" && model != "soft") throw Error(what + ": model must be \"hard\" or \"soft\"");
+    const std::string model =
+        c.contains("model") && c["model"].is_string() ? c["model"].get<std::string>() : "hard";
+    if (c.contains("model") && model != "hard" && model != "soft")
+      throw Error(what + ": model must be \"hard\" or \"soft\"");
     if (model == "soft") {
       contact.torsion = c.contains("torsion") ? finite(c["torsion"], what + ": torsion") : kDefaultTorsion;
       if (!(contact.torsion > 0)) throw Error(what + ": a soft contact's torsion must be positive");
@@ -63,7 +68,8 @@ ContactSet parse_set(const json& j, const WrenchSpaceOptions& defaults, bool obj
     o.torque_scale = finite(j["torque_scale"], "torque_scale");
   } else if (!object_centre) {
     o.torque_scale = 0;
-    for (const Contact& c : set.contacts) o.torque_scale = std::max(o.torque_scale, (c.position - o.center).norm());
+    for (const Contact& c : set.contacts)
+      o.torque_scale = std::max(o.torque_scale, (c.position - o.center).norm());
     if (o.torque_scale == 0) o.torque_scale = 1;
   }
   return set;
@@ -71,7 +77,8 @@ ContactSet parse_set(const json& j, const WrenchSpaceOptions& defaults, bool obj
 
 }  // namespace
 
-ContactSetDocument parse_contact_sets(std::string_view json_text, const WrenchSpaceOptions& defaults, bool object_centre) {
+ContactSetDocument parse_contact_sets(std::string_view json_text, const WrenchSpaceOptions& defaults,
+                                      bool object_centre) {
   json document;
   try {
     document = json::parse(json_text.begin(), json_text.end());

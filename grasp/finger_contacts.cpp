@@ -12,23 +12,26 @@ namespace graspkit::grasp {
 namespace {
 
 constexpr double kTouch = 1e-6;  // a sphere this close to the surface touches it (then refined by eq. 7)
-constexpr int kMaxSteps = 400;  // motions of conservative advancement before it gives up (a miss)
-constexpr double kOvershoot = 0.25;  // of the object tolerance: how deep a sphere may go before eq. 7 takes over
+constexpr int kMaxSteps = 400;   // motions of conservative advancement before it gives up (a miss)
+constexpr double kOvershoot =
+    0.25;  // of the object tolerance: how deep a sphere may go before eq. 7 takes over
 // A pad (HandModel::pads) touches wherever its proxies come within this of the surface once one touches: the
 // give of a rubber pad, and the proxies' own waviness.
 constexpr double kPadBand = 5e-4;
 constexpr std::size_t kPadContacts = 4;
-constexpr double kJawTouch = 1e-6;  // a jaw this close to the surface when the other touches touches too  // at most, per touching link: the corners of the area, as far as they go
+constexpr double kJawTouch = 1e-6;  // a jaw this close to the surface when the other touches touches too  //
+                                    // at most, per touching link: the corners of the area, as far as they go
 
-// Joint values driven by dt from `base`, every joint at its rate (the mimics are linear), into `out` (which may be
-// `base` itself: element by element).
-void drive_joints(const std::vector<double>& base, const std::vector<double>& rates, double dt, std::vector<double>& out) {
+// Joint values driven by dt from `base`, every joint at its rate (the mimics are linear), into `out` (which
+// may be `base` itself: element by element).
+void drive_joints(const std::vector<double>& base, const std::vector<double>& rates, double dt,
+                  std::vector<double>& out) {
   out.resize(base.size());
   for (std::size_t k = 0; k < base.size(); ++k) out[k] = base[k] + dt * rates[k];
 }
 
-// A sphere moving with a finger link, and how fast it can move per unit of the driven joint: a node of the link's
-// sphere tree, which stands for the spheres below it while it is far.
+// A sphere moving with a finger link, and how fast it can move per unit of the driven joint: a node of the
+// link's sphere tree, which stands for the spheres below it while it is far.
 struct MovingSphere {
   int link = -1;
   int node = 0;
@@ -43,8 +46,9 @@ struct MovingSphere {
   double room(double allowance) const { return std::min(object + allowance, obstacle); }
 };
 
-// Speed bound of a point fixed in `link` per unit change of the driven joint(s): Σ |rate_j| · lever_j, the lever of
-// a revolute joint bounded by the lengths of the chain from it to the point (true in every configuration).
+// Speed bound of a point fixed in `link` per unit change of the driven joint(s): Σ |rate_j| · lever_j, the
+// lever of a revolute joint bounded by the lengths of the chain from it to the point (true in every
+// configuration).
 double speed_bound(const HandModel& hand, const std::vector<int>& chain, const std::vector<double>& rates,
                    const Sphere& local) {
   double speed = 0, lever = local.center.norm() + local.radius;
@@ -56,8 +60,8 @@ double speed_bound(const HandModel& hand, const std::vector<int>& chain, const s
   return speed;
 }
 
-// One sphere of a link moving with the drive x: every joint at base + (x − x0)·rate. The poses of its chain are
-// kept, so that evaluating costs one pass of forward kinematics and no allocation.
+// One sphere of a link moving with the drive x: every joint at base + (x − x0)·rate. The poses of its chain
+// are kept, so that evaluating costs one pass of forward kinematics and no allocation.
 struct Refinement {
   const HandModel* hand;
   const std::vector<int>* chain;  // the joints from the palm to the touching link
@@ -93,7 +97,8 @@ double refinement_objective(unsigned, const double* x, double* gradient, void* d
       const Joint& joint = r.hand->joints[j];
       const Pose frame = r.poses[joint.parent] * joint.origin;
       const Vec3 axis = frame.linear() * joint.axis;
-      velocity += (*r.rates)[j] * (joint.type == JointType::revolute ? Vec3(axis.cross(c - frame.translation())) : axis);
+      velocity += (*r.rates)[j] *
+                  (joint.type == JointType::revolute ? Vec3(axis.cross(c - frame.translation())) : axis);
     }
     gradient[0] = 2 * g * r.normal.dot(velocity);
   }
@@ -111,8 +116,8 @@ FingerContact contact_of(const CollisionWorld& world, const Vec3& centre, int fi
   return fc;
 }
 
-// A one-parameter motion of some links: their poses at t (the other entries of `poses` are left alone) and a bound
-// on how fast a point fixed in a link moves per unit of t, valid over the whole motion.
+// A one-parameter motion of some links: their poses at t (the other entries of `poses` are left alone) and a
+// bound on how fast a point fixed in a link moves per unit of t, valid over the whole motion.
 struct Motion {
   std::vector<int> links;
   std::function<void(double t, std::vector<Pose>& poses)> pose;
@@ -125,15 +130,15 @@ struct Advance {
   double t = 0, previous = 0;  // where it stopped, and the value before the last step
 };
 
-// Moves `motion` from t0 towards t1 until a sphere of its links touches the object. Stops without a touch at t1,
-// when `obstructed` (an obstacle touched first) or `blocked` (a sphere is, or starts, deeper than the tolerances).
-// Conservative advancement: each step is the smallest room-over-speed of all spheres, so no sphere crosses an
-// obstacle's surface or enters the object deeper than the allowance (which turns the geometric tail of plain
-// advancement into a few steps; the caller then finds the exact touch between `previous` and t). A clearance is
-// queried only when its sphere becomes the one that limits the step, and a node's children only once the node
-// comes near.
-Advance advance(const HandModel& hand, const Motion& motion, double t0, double t1, const CollisionWorld& world,
-                std::vector<MovingSphere>& spheres) {
+// Moves `motion` from t0 towards t1 until a sphere of its links touches the object. Stops without a touch at
+// t1, when `obstructed` (an obstacle touched first) or `blocked` (a sphere is, or starts, deeper than the
+// tolerances). Conservative advancement: each step is the smallest room-over-speed of all spheres, so no
+// sphere crosses an obstacle's surface or enters the object deeper than the allowance (which turns the
+// geometric tail of plain advancement into a few steps; the caller then finds the exact touch between
+// `previous` and t). A clearance is queried only when its sphere becomes the one that limits the step, and a
+// node's children only once the node comes near.
+Advance advance(const HandModel& hand, const Motion& motion, double t0, double t1,
+                const CollisionWorld& world, std::vector<MovingSphere>& spheres) {
   const auto moving = [&](int link, int node, double object, double obstacle, int hint) {
     const SphereNode& n = hand.links[link].tree[node];
     return MovingSphere{link,   node,     n.sphere, n.leaf(), motion.speed(link, n.sphere) + 1e-300,
@@ -182,8 +187,10 @@ Advance advance(const HandModel& hand, const Motion& motion, double t0, double t
       spheres.erase(spheres.begin() + best);
       for (int child : hand.links[parent.link].tree[parent.node].children) {
         const Sphere& c = hand.links[parent.link].tree[child].sphere;
-        const double margin = std::max(0.0, parent.local.radius - (c.center - parent.local.center).norm() - c.radius);
-        spheres.push_back(moving(parent.link, child, parent.object + margin, parent.obstacle + margin, parent.hint));
+        const double margin =
+            std::max(0.0, parent.local.radius - (c.center - parent.local.center).norm() - c.radius);
+        spheres.push_back(
+            moving(parent.link, child, parent.object + margin, parent.obstacle + margin, parent.hint));
       }
       continue;
     }
@@ -202,13 +209,15 @@ Advance advance(const HandModel& hand, const Motion& motion, double t0, double t
     out.previous = out.t;
     out.t = at_limit ? t1 : out.t + direction * delta;
     motion.pose(out.t, poses);
-    for (MovingSphere& m : spheres) m.object -= m.speed * delta, m.obstacle -= m.speed * delta, m.fresh = false;
+    for (MovingSphere& m : spheres)
+      m.object -= m.speed * delta, m.obstacle -= m.speed * delta, m.fresh = false;
   }
   out.touching = -1;  // did not converge: treated as a miss, never as a contact
   return out;
 }
 
-// The closing of one finger with t the drive value: the drive from `values`, the joints that follow it at `rates`.
+// The closing of one finger with t the drive value: the drive from `values`, the joints that follow it at
+// `rates`.
 Motion finger_motion(const HandModel& hand, const Pose& palm, const std::vector<int>& links, int drive,
                      const std::vector<double>& rates, const std::vector<double>& values) {
   auto chains = std::make_shared<std::vector<std::vector<int>>>(hand.links.size());
@@ -222,22 +231,25 @@ Motion finger_motion(const HandModel& hand, const Pose& palm, const std::vector<
   auto scratch = std::make_shared<std::vector<double>>(values);
   Motion m;
   m.links = links;
-  m.pose = [&hand, palm, joints, rates, values, t0 = values[drive], scratch](double t, std::vector<Pose>& poses) {
+  m.pose = [&hand, palm, joints, rates, values, t0 = values[drive], scratch](double t,
+                                                                             std::vector<Pose>& poses) {
     drive_joints(values, rates, t - t0, *scratch);
     hand.chain_poses(palm, *scratch, *joints, poses);
   };
-  m.speed = [&hand, chains, rates](int link, const Sphere& local) { return speed_bound(hand, (*chains)[link], rates, local); };
+  m.speed = [&hand, chains, rates](int link, const Sphere& local) {
+    return speed_bound(hand, (*chains)[link], rates, local);
+  };
   return m;
 }
 
-// Solves eq. 7 on the touching facet for the drive value, between `previous` (before the step that reached the
-// touch) and the end, and keeps it when the sphere then touches exactly. The motion up to the current value is
-// verified; beyond it only when the sphere has not yet reached the surface (it is then within kTouch of it).
-// Where the touch is on an edge or a vertex (eq. 7's plane is not the surface there) and the sphere has gone in,
-// a root search on the true clearance finds the touch instead.
-void refine(const HandModel& hand, const Pose& palm, const std::vector<int>& chain, const std::vector<double>& rates,
-            int drive, double previous, double end, const MovingSphere& s, std::vector<double>& values,
-            const CollisionWorld& world) {
+// Solves eq. 7 on the touching facet for the drive value, between `previous` (before the step that reached
+// the touch) and the end, and keeps it when the sphere then touches exactly. The motion up to the current
+// value is verified; beyond it only when the sphere has not yet reached the surface (it is then within kTouch
+// of it). Where the touch is on an edge or a vertex (eq. 7's plane is not the surface there) and the sphere
+// has gone in, a root search on the true clearance finds the touch instead.
+void refine(const HandModel& hand, const Pose& palm, const std::vector<int>& chain,
+            const std::vector<double>& rates, int drive, double previous, double end, const MovingSphere& s,
+            std::vector<double>& values, const CollisionWorld& world) {
   const double current = values[drive];
   Refinement r{&hand, &chain, &rates, values, current, palm, s.link, s.local.center, s.local.radius};
   const auto gap_at = [&](double x, Vec3* centre = nullptr) {
@@ -266,7 +278,8 @@ void refine(const HandModel& hand, const Pose& palm, const std::vector<int>& cha
     double x = current, f = 0;
     const nlopt_result status = nlopt_optimize(opt, &x, &f);
     nlopt_destroy(opt);
-    const bool verified = (x - previous) * (x - current) <= 0 || (gap >= 0 && (x - current) * (end - current) >= 0);
+    const bool verified =
+        (x - previous) * (x - current) <= 0 || (gap >= 0 && (x - current) * (end - current) >= 0);
     if (status >= 0 && verified) {
       Vec3 c;
       if (std::abs(gap_at(x, &c)) <= 1e-9 && world.obstacle_gap({c, r.radius}) >= -world.obstacle_tolerance) {
@@ -279,7 +292,8 @@ void refine(const HandModel& hand, const Pose& palm, const std::vector<int>& cha
   // Illinois regula falsi on the clearance, bracketed by the value before the last step (outside) and now.
   double outside = previous, inside = current, g_out = gap_at(outside), g_in = gap;
   if (g_out < 0) return;  // already in before the last step: the allowance bounds how deep
-  for (int side = 0, k = 0; k < 60 && (side != 1 || g_out > 1e-9) && std::abs(inside - outside) > 1e-15; ++k) {
+  for (int side = 0, k = 0; k < 60 && (side != 1 || g_out > 1e-9) && std::abs(inside - outside) > 1e-15;
+       ++k) {
     const double mid = inside - g_in * (inside - outside) / (g_in - g_out);
     const double g = gap_at(mid);
     if (g < 0) {
@@ -295,11 +309,11 @@ void refine(const HandModel& hand, const Pose& palm, const std::vector<int>& cha
   values = r.values(outside);
 }
 
-// The contacts of a link lying against the object: the closest surface points of its proxies within kPadBand of
-// it, thinned to the few that span them most (farthest-point order from the first touch). Appended after the
-// first touch; the first touch itself becomes a pad contact when any other joins it.
-void add_pad_contacts(const HandModel& hand, const Pose& link_pose, int link, int finger, const CollisionWorld& world,
-                      std::vector<FingerContact>& contacts) {
+// The contacts of a link lying against the object: the closest surface points of its proxies within kPadBand
+// of it, thinned to the few that span them most (farthest-point order from the first touch). Appended after
+// the first touch; the first touch itself becomes a pad contact when any other joins it.
+void add_pad_contacts(const HandModel& hand, const Pose& link_pose, int link, int finger,
+                      const CollisionWorld& world, std::vector<FingerContact>& contacts) {
   const Link& l = hand.links[link];
   std::vector<Vec3> centres;
   std::vector<int> stack{0};
@@ -308,8 +322,10 @@ void add_pad_contacts(const HandModel& hand, const Pose& link_pose, int link, in
     stack.pop_back();
     const Vec3 centre = link_pose * node.sphere.center;
     if (world.object->closest(centre).distance - node.sphere.radius > kPadBand) continue;
-    if (node.leaf()) centres.push_back(centre);
-    else stack.insert(stack.end(), {node.children[0], node.children[1]});
+    if (node.leaf())
+      centres.push_back(centre);
+    else
+      stack.insert(stack.end(), {node.children[0], node.children[1]});
   }
   std::vector<FingerContact> candidates;
   for (const Vec3& c : centres) candidates.push_back(contact_of(world, c, finger, link));
@@ -335,8 +351,9 @@ void add_pad_contacts(const HandModel& hand, const Pose& link_pose, int link, in
 
 // The closing of `links` (all of a finger's, or one jaw's) by the finger's drive until one of them touches;
 // `values` comes back at the touch (or the limit). `touching` is the touching link.
-ClosingResult close_links(const HandModel& hand, const Posture& posture, int finger_index, const std::vector<int>& links,
-                          const Pose& palm, std::vector<double>& values, const CollisionWorld& world, int& touching_link) {
+ClosingResult close_links(const HandModel& hand, const Posture& posture, int finger_index,
+                          const std::vector<int>& links, const Pose& palm, std::vector<double>& values,
+                          const CollisionWorld& world, int& touching_link) {
   const Finger& finger = hand.fingers[finger_index];
   ClosingResult result;
   // Rates of every joint per unit of the driving joint (the mimics are linear).
@@ -379,7 +396,8 @@ ClosingResult close_links(const HandModel& hand, const Posture& posture, int fin
 // The jaw (branch of `finger`) that `link` belongs to.
 int branch_of(const Finger& finger, int link) {
   for (std::size_t b = 0; b < finger.branches.size(); ++b)
-    if (std::find(finger.branches[b].begin(), finger.branches[b].end(), link) != finger.branches[b].end()) return int(b);
+    if (std::find(finger.branches[b].begin(), finger.branches[b].end(), link) != finger.branches[b].end())
+      return int(b);
   return -1;
 }
 
@@ -409,8 +427,10 @@ ClosingResult close_finger(const HandModel& hand, const Posture& posture, int fi
         const Vec3 c = poses[l] * node.sphere.center;
         const double gap = world.object->closest(c).distance - node.sphere.radius;
         if (gap > best) continue;
-        if (!node.leaf()) stack.insert(stack.end(), {node.children[0], node.children[1]});
-        else best = gap, centre = c, touching = l;
+        if (!node.leaf())
+          stack.insert(stack.end(), {node.children[0], node.children[1]});
+        else
+          best = gap, centre = c, touching = l;
       }
     }
     if (touching < 0) continue;
@@ -423,20 +443,24 @@ ClosingResult close_finger(const HandModel& hand, const Posture& posture, int fi
   // Breakaway: the inner link is stopped, the tip joint alone keeps closing.
   std::vector<double> tip_rates(values.size(), 0.0);
   tip_rates[finger.tip_joint] = 1;
-  const Advance tip_closing = advance(hand, finger_motion(hand, palm, {tip}, finger.tip_joint, tip_rates, values),
-                                      values[finger.tip_joint], finger.tip_closed, world, spheres);
-  if (tip_closing.blocked || tip_closing.obstructed || tip_closing.touching < 0) return result;  // the inner link's contact stands alone
+  const Advance tip_closing =
+      advance(hand, finger_motion(hand, palm, {tip}, finger.tip_joint, tip_rates, values),
+              values[finger.tip_joint], finger.tip_closed, world, spheres);
+  if (tip_closing.blocked || tip_closing.obstructed || tip_closing.touching < 0)
+    return result;  // the inner link's contact stands alone
   drive_joints(values, tip_rates, tip_closing.t - values[finger.tip_joint], values);
   refine(hand, palm, hand.chain_to(tip), tip_rates, finger.tip_joint, tip_closing.previous, finger.tip_closed,
          spheres[tip_closing.touching], values, world);
   const Pose tip_pose = hand.link_poses(palm, values)[tip];
-  result.contacts.push_back(contact_of(world, tip_pose * spheres[tip_closing.touching].local.center, finger_index, tip));
+  result.contacts.push_back(
+      contact_of(world, tip_pose * spheres[tip_closing.touching].local.center, finger_index, tip));
   if (hand.pads) add_pad_contacts(hand, tip_pose, tip, finger_index, world, result.contacts);
   return result;
 }
 
-std::optional<Pose> centre_jaws(const HandModel& hand, const Posture& posture, int finger_index, const Pose& palm,
-                                const std::vector<double>& values, const CollisionWorld& world) {
+std::optional<Pose> centre_jaws(const HandModel& hand, const Posture& posture, int finger_index,
+                                const Pose& palm, const std::vector<double>& values,
+                                const CollisionWorld& world) {
   const Finger& finger = hand.fingers[finger_index];
   if (finger.branches.size() != 2) return palm;
   // How far each jaw alone closes, in drive units, with the palm moved by δ along u (from jaw 1 to jaw 0).
@@ -444,7 +468,8 @@ std::optional<Pose> centre_jaws(const HandModel& hand, const Posture& posture, i
     std::vector<double> v = values;
     int link = -1;
     const Pose moved = Eigen::Translation3d(delta * u) * palm;
-    if (close_links(hand, posture, finger_index, finger.branches[branch], moved, v, world, link).outcome != FingerOutcome::touched)
+    if (close_links(hand, posture, finger_index, finger.branches[branch], moved, v, world, link).outcome !=
+        FingerOutcome::touched)
       return std::nullopt;
     return std::abs(v[finger.joint] - values[finger.joint]);
   };
@@ -490,8 +515,9 @@ std::optional<Pose> centre_jaws(const HandModel& hand, const Posture& posture, i
   return Pose(Eigen::Translation3d(d0 * u) * palm);
 }
 
-std::optional<double> approach_until_contact(const HandModel& hand, const std::vector<double>& values, const Pose& start,
-                                             const Vec3& direction, double travel, const CollisionWorld& world) {
+std::optional<double> approach_until_contact(const HandModel& hand, const std::vector<double>& values,
+                                             const Pose& start, const Vec3& direction, double travel,
+                                             const CollisionWorld& world) {
   const Vec3 unit = direction.normalized();
   std::vector<Pose> start_poses;
   hand.link_poses(start, values, start_poses);
@@ -522,25 +548,31 @@ std::optional<double> approach_until_contact(const HandModel& hand, const std::v
 }
 
 std::optional<Gripper3Placement> place_gripper3(const HandModel& hand, const geometry::SurfaceQueries& object,
-                                                const Vec3& origin, const Vec3& approach, const Vec3& closing) {
+                                                const Vec3& origin, const Vec3& approach,
+                                                const Vec3& closing) {
   const Gripper3Geometry& g = hand.gripper3;
   const Vec3 d = closing.normalized(), a = approach.normalized();
-  // P1: where the line leaves the object for the last time, found from outside: the only exit for a frame inside
-  // a solid, the outer wall for one in a cup's hollow.
+  // P1: where the line leaves the object for the last time, found from outside: the only exit for a frame
+  // inside a solid, the outer wall for one in a cup's hollow.
   const geometry::BoundingBox& box = object.bounds();
   const double far = (box.max - box.min).norm() + (origin - 0.5 * (box.min + box.max)).norm() + 1.0;
   const auto p1 = object.first_hit(origin + far * d, -d, far);
   if (!p1 || p1->normal.dot(d) <= 0) return std::nullopt;
 
   // P2: walk the circle chord by chord, from just outside P1's tangent plane into the object (P1 − s·d), then
-  // from there back out towards P1 + s·d: on a convex patch the first chord across the tangent meets the surface.
+  // from there back out towards P1 + s·d: on a convex patch the first chord across the tangent meets the
+  // surface.
   const Vec3 e = a.cross(d).normalized();
-  const auto circle = [&](double phi) { return Vec3(p1->point + g.separation * (std::cos(phi) * e - std::sin(phi) * d)); };
+  const auto circle = [&](double phi) {
+    return Vec3(p1->point + g.separation * (std::cos(phi) * e - std::sin(phi) * d));
+  };
   constexpr double kChord = M_PI / 12;
   const double tangent = std::atan2(p1->normal.dot(e), p1->normal.dot(d));
   std::vector<std::pair<double, double>> chords;
-  for (double phi = tangent - kChord; phi < M_PI / 2; phi += kChord) chords.emplace_back(phi, std::min(phi + kChord, M_PI / 2));
-  for (double phi = tangent - kChord; phi > -M_PI / 2; phi -= kChord) chords.emplace_back(std::max(phi - kChord, -M_PI / 2), phi);
+  for (double phi = tangent - kChord; phi < M_PI / 2; phi += kChord)
+    chords.emplace_back(phi, std::min(phi + kChord, M_PI / 2));
+  for (double phi = tangent - kChord; phi > -M_PI / 2; phi -= kChord)
+    chords.emplace_back(std::max(phi - kChord, -M_PI / 2), phi);
   std::optional<Vec3> p2;
   Vec3 n2 = Vec3::Zero();
   for (const auto& [phi0, phi1] : chords) {
@@ -571,8 +603,9 @@ std::optional<Gripper3Placement> place_gripper3(const HandModel& hand, const geo
   const Vec3 z = x.cross(y);
   const Vec3 middle = 0.5 * (p1->point + *p2);
   if (p1->normal.dot(x) >= 0 || n2.dot(x) >= 0) return std::nullopt;
-  // P3, across from the middle of P1P2 where the single fingertip closing along −x touches: where the material
-  // under P1 ends (a handle, a wall thick enough), or else the far side within the gripper's reach (a cup's body).
+  // P3, across from the middle of P1P2 where the single fingertip closing along −x touches: where the
+  // material under P1 ends (a handle, a wall thick enough), or else the far side within the gripper's reach
+  // (a cup's body).
   const double reach = g.max_opening + g.tip_radius, lift = 1e-7 * (1 + reach);
   const auto fits = [&](const std::optional<geometry::RayHit>& hit) {
     if (!hit || hit->normal.dot(x) <= 0) return false;
@@ -580,7 +613,8 @@ std::optional<Gripper3Placement> place_gripper3(const HandModel& hand, const geo
     if (opening < g.min_opening || opening > g.max_opening) return false;
     // The closing motion: nothing between a fingertip's pre-grasp position and its contact.
     const double travel = std::min(0.5 * (g.max_opening - opening), g.pregrasp_margin) + g.tip_radius;
-    return !object.first_hit(p1->point - lift * x, -x, travel) && !object.first_hit(*p2 - lift * x, -x, travel) &&
+    return !object.first_hit(p1->point - lift * x, -x, travel) &&
+           !object.first_hit(*p2 - lift * x, -x, travel) &&
            !object.first_hit(hit->point + lift * x, x, travel);
   };
   auto p3 = object.first_hit(middle, x, reach);
@@ -596,7 +630,8 @@ std::optional<Gripper3Placement> place_gripper3(const HandModel& hand, const geo
   placement.values = hand.open_configuration(hand.postures.front());
   for (const Finger& f : hand.fingers) placement.values[f.joint] = half;
   hand.apply_mimics(hand.postures.front(), placement.values);
-  placement.contacts = {{{p1->point, p1->normal}, 0, -1}, {{*p2, n2}, 0, -1}, {{p3->point, p3->normal}, 1, -1}};
+  placement.contacts = {
+      {{p1->point, p1->normal}, 0, -1}, {{*p2, n2}, 0, -1}, {{p3->point, p3->normal}, 1, -1}};
   return placement;
 }
 

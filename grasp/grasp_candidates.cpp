@@ -11,9 +11,12 @@ namespace {
 
 constexpr int kSurfaceAims = 48;
 constexpr int kDrawsPerAim = 64;  // tries to draw a surface point inside a component's region
-constexpr int kExtraPhases = 3;  // the extra directions' turn combs, each shifted by a third of a step  // cosine: approaches from beyond a cut within 45° of its normal are not sampled
+constexpr int kExtraPhases =
+    3;  // the extra directions' turn combs, each shifted by a third of a step  // cosine: approaches from
+        // beyond a cut within 45° of its normal are not sampled
 
-void set_frame_and_extent(GraspTarget& t, const geometry::MassProperties& mass, const geometry::TriangleMesh& mesh) {
+void set_frame_and_extent(GraspTarget& t, const geometry::MassProperties& mass,
+                          const geometry::TriangleMesh& mesh) {
   t.center_of_mass = mass.center_of_mass;
   t.frame = geometry::principal_frame(mass.inertia);
   t.extent.setZero();
@@ -32,13 +35,15 @@ GraspTarget GraspTarget::of(const geometry::SurfaceQueries& surface) {
   GraspTarget t;
   t.surface = &surface;
   const geometry::MassProperties mass = geometry::mass_properties(surface.mesh());
-  if (!(mass.volume > 0)) throw Error("the object to grasp must be a closed, outward-oriented mesh with volume");
+  if (!(mass.volume > 0))
+    throw Error("the object to grasp must be a closed, outward-oriented mesh with volume");
   set_frame_and_extent(t, mass, surface.mesh());
   t.far = 2 * (t.extent.col(0) + t.extent.col(1)).norm() + 1.0;
   return t;
 }
 
-GraspTarget GraspTarget::of_component(const geometry::SurfaceQueries& object, const decomposition::Component& component) {
+GraspTarget GraspTarget::of_component(const geometry::SurfaceQueries& object,
+                                      const decomposition::Component& component) {
   if (!(component.mass.volume > 0)) throw Error("the component to grasp has no volume");
   GraspTarget t;
   t.surface = &object;
@@ -66,8 +71,9 @@ Pose GraspFrame::pose(const Vec3& at) const {
   return p;
 }
 
-CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target, std::uint64_t seed, int rotations,
-                               const std::vector<double>& displacements, const std::vector<Vec3>& extra_directions) {
+CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target, std::uint64_t seed,
+                               int rotations, const std::vector<double>& displacements,
+                               const std::vector<Vec3>& extra_directions) {
   const bool gripper = hand.contact_model == ContactModel::gripper3;
   rotations_ = rotations > 0 ? rotations : hand.rotations;
   postures_ = gripper ? 1 : int(hand.postures.size());
@@ -85,7 +91,9 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
     std::vector<double> area(mesh.triangles.size());
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
       const auto& tri = mesh.triangles[t];
-      area[t] = (mesh.vertices[tri[1]] - mesh.vertices[tri[0]]).cross(mesh.vertices[tri[2]] - mesh.vertices[tri[0]]).norm();
+      area[t] = (mesh.vertices[tri[1]] - mesh.vertices[tri[0]])
+                    .cross(mesh.vertices[tri[2]] - mesh.vertices[tri[0]])
+                    .norm();
     }
     std::discrete_distribution<std::size_t> pick(area.begin(), area.end());
     for (int i = 0, draws = 0; i < kSurfaceAims && draws < kSurfaceAims * kDrawsPerAim; ++draws) {
@@ -99,9 +107,9 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
       ++i;
     }
   }
-  // The six inertial axis directions, then those the caller adds (an arm's easiest approaches), each with the axis
-  // it runs along (the one its origins are not displaced on) and the reference its turns start from.
-  // The extra directions come kExtraPhases times, their turn combs shifted by a fraction of a step each: an arm
+  // The six inertial axis directions, then those the caller adds (an arm's easiest approaches), each with the
+  // axis it runs along (the one its origins are not displaced on) and the reference its turns start from. The
+  // extra directions come kExtraPhases times, their turn combs shifted by a fraction of a step each: an arm
   // reaches a narrow band of turns (a person's wrist), which a comb of a few turns may straddle.
   struct Direction {
     Vec3 approach;
@@ -122,7 +130,8 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
     const Vec3& approach = directions[index].approach;
     const int k = directions[index].axis;
     const Vec3 reference = axes.col((k + 1) % 3);
-    if (directions[index].leading) leading_directions_.push_back(int(frames_.size()) / (origins_ > 0 ? origins_ * rotations_ : 1));
+    if (directions[index].leading)
+      leading_directions_.push_back(int(frames_.size()) / (origins_ > 0 ? origins_ * rotations_ : 1));
     std::vector<Vec3> origins{target.center_of_mass};  // the first frame at the centre of mass
     for (int j = 0; j < 3; ++j) {
       // The palm of an articulated hand slides along the approach line: moving along it changes nothing.
@@ -147,7 +156,8 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
     }
     for (const Vec3& origin : origins)
       for (int r = 0; r < rotations_; ++r)
-        frames_.push_back({origin, approach, reference, 2 * M_PI * (r + phase + directions[index].shift) / rotations_});
+        frames_.push_back(
+            {origin, approach, reference, 2 * M_PI * (r + phase + directions[index].shift) / rotations_});
   }
 }
 
@@ -157,22 +167,27 @@ std::vector<int> CandidateSpace::leading(std::uint64_t seed) const {
   std::vector<int> out;
   for (int direction : leading_directions_)
     for (int r = 0; r < rotations_; ++r)
-      out.push_back(id({index(direction, 0, r), int(random() % std::uint64_t(postures_)), int(random() % std::uint64_t(standoffs_))}));
+      out.push_back(id({index(direction, 0, r), int(random() % std::uint64_t(postures_)),
+                        int(random() % std::uint64_t(standoffs_))}));
   return out;
 }
 
 std::vector<int> CandidateSpace::neighbours(int id) const {
   const Candidate c = (*this)[id];
   const int per_direction = origins_ * rotations_;
-  const int direction = c.frame / per_direction, origin = (c.frame / rotations_) % origins_, rotation = c.frame % rotations_;
+  const int direction = c.frame / per_direction, origin = (c.frame / rotations_) % origins_,
+            rotation = c.frame % rotations_;
   std::vector<int> around;
   for (int step : {-1, 1}) {
-    around.push_back(this->id({index(direction, origin, (rotation + step + rotations_) % rotations_), c.posture, c.standoff}));
-    if (c.posture + step >= 0 && c.posture + step < postures_) around.push_back(this->id({c.frame, c.posture + step, c.standoff}));
+    around.push_back(this->id(
+        {index(direction, origin, (rotation + step + rotations_) % rotations_), c.posture, c.standoff}));
+    if (c.posture + step >= 0 && c.posture + step < postures_)
+      around.push_back(this->id({c.frame, c.posture + step, c.standoff}));
     if (c.standoff + step >= 0 && c.standoff + step < standoffs_)
       around.push_back(this->id({c.frame, c.posture, c.standoff + step}));
   }
-  for (int o : near_origins_[direction * origins_ + origin]) around.push_back(this->id({index(direction, o, rotation), c.posture, c.standoff}));
+  for (int o : near_origins_[direction * origins_ + origin])
+    around.push_back(this->id({index(direction, o, rotation), c.posture, c.standoff}));
   return around;
 }
 

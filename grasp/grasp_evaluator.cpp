@@ -4,8 +4,9 @@
 
 namespace graspkit::grasp {
 
-GraspEvaluator::GraspEvaluator(const HandModel& hand, const GraspTarget& target, const CandidateSpace& candidates,
-                               const Obstacles& obstacles, const PlannerOptions& options)
+GraspEvaluator::GraspEvaluator(const HandModel& hand, const GraspTarget& target,
+                               const CandidateSpace& candidates, const Obstacles& obstacles,
+                               const PlannerOptions& options)
     : hand_(hand), target_(target), candidates_(candidates), options_(options) {
   world_.object = target.surface;
   world_.obstacles = obstacles;
@@ -16,13 +17,15 @@ GraspEvaluator::GraspEvaluator(const HandModel& hand, const GraspTarget& target,
   if (!gripper_)
     for (const Finger& f : hand.fingers)
       for (int l : f.links) moved_by_fingers_[l] = true;
-  approach_travel_.assign(std::size_t(candidates.frames()) * candidates.postures(), std::numeric_limits<double>::quiet_NaN());
+  approach_travel_.assign(std::size_t(candidates.frames()) * candidates.postures(),
+                          std::numeric_limits<double>::quiet_NaN());
 }
 
-// Every sphere of the links no finger moves (the palm, the Barrett knuckles) and, for gripper3, of all links: down
-// each link's sphere tree, a node that keeps clear clearing all below it.
+// Every sphere of the links no finger moves (the palm, the Barrett knuckles) and, for gripper3, of all links:
+// down each link's sphere tree, a node that keeps clear clearing all below it.
 bool GraspEvaluator::links_admitted(const std::vector<Pose>& poses) const {
-  for (std::size_t l = 0; l < hand_.links.size(); ++l)  // one point of the hand outside the obstacles (see admits)
+  for (std::size_t l = 0; l < hand_.links.size();
+       ++l)  // one point of the hand outside the obstacles (see admits)
     if (!hand_.links[l].spheres.empty()) {
       if (world_.inside_obstacle(poses[l] * hand_.links[l].spheres.front().center)) return false;
       break;
@@ -44,14 +47,17 @@ bool GraspEvaluator::links_admitted(const std::vector<Pose>& poses) const {
 }
 
 // Branch and bound: a candidate whose ε is bounded (along the weakest directions of the grasps seen so far)
-// below the threshold cannot enter the ranking and needs no hull; the steered hull of the others is given up as
-// soon as one of its facets bounds ε below it. A force-closure grasp that would enter it must then be reachable.
+// below the threshold cannot enter the ranking and needs no hull; the steered hull of the others is given up
+// as soon as one of its facets bounds ε below it. A force-closure grasp that would enter it must then be
+// reachable.
 Evaluation GraspEvaluator::judge(PlannedGrasp&& grasp, std::optional<double> threshold,
                                  const std::vector<Wrench>& directions, Workspace& workspace) const {
   Evaluation out;
   using Soft = PlannerOptions::SoftContacts;
   for (FingerContact& c : grasp.contacts)
-    c.contact.torsion = options_.soft_contacts == Soft::all || (options_.soft_contacts == Soft::pads && c.pad) ? options_.torsion : 0.0;
+    c.contact.torsion = options_.soft_contacts == Soft::all || (options_.soft_contacts == Soft::pads && c.pad)
+                            ? options_.torsion
+                            : 0.0;
   for (const FingerContact& c : grasp.contacts)
     if (!target_.admits_contact(c.contact.position)) {
       out.verdict = Verdict::off_target;
@@ -60,7 +66,8 @@ Evaluation GraspEvaluator::judge(PlannedGrasp&& grasp, std::optional<double> thr
   workspace.contacts.clear();
   for (const FingerContact& c : grasp.contacts) workspace.contacts.push_back(c.contact);
   const bool prune = options_.wrench.norm == WrenchNorm::l1;
-  if (prune && threshold && workspace.wrench.epsilon_at_most(workspace.contacts, options_.wrench, directions, *threshold)) {
+  if (prune && threshold &&
+      workspace.wrench.epsilon_at_most(workspace.contacts, options_.wrench, directions, *threshold)) {
     out.verdict = Verdict::pruned;
     return out;
   }
@@ -93,7 +100,8 @@ Evaluation GraspEvaluator::judge(PlannedGrasp&& grasp, std::optional<double> thr
 }
 
 Evaluation GraspEvaluator::gripper3_candidate(const GraspFrame& frame, std::optional<double> threshold,
-                                              const std::vector<Wrench>& directions, Workspace& workspace) const {
+                                              const std::vector<Wrench>& directions,
+                                              Workspace& workspace) const {
   Evaluation rejected;
   const Vec3 closing = frame.pose(Vec3::Zero()).linear().col(0);
   auto placement = place_gripper3(hand_, *target_.surface, frame.origin, frame.approach, closing);
@@ -106,19 +114,25 @@ Evaluation GraspEvaluator::gripper3_candidate(const GraspFrame& frame, std::opti
     rejected.verdict = Verdict::unreachable;
     return rejected;
   }
-  PlannedGrasp grasp{{}, placement->palm, placement->values, std::move(placement->contacts), hand_.postures.front().name,
-                     frame.approach, std::nullopt, closing};
+  PlannedGrasp grasp{{},
+                     placement->palm,
+                     placement->values,
+                     std::move(placement->contacts),
+                     hand_.postures.front().name,
+                     frame.approach,
+                     std::nullopt,
+                     closing};
   return judge(std::move(grasp), threshold, directions, workspace);
 }
 
-Evaluation GraspEvaluator::evaluate(int id, std::optional<double> threshold, const std::vector<Wrench>& directions,
-                                    Workspace& workspace) const {
+Evaluation GraspEvaluator::evaluate(int id, std::optional<double> threshold,
+                                    const std::vector<Wrench>& directions, Workspace& workspace) const {
   const Candidate candidate = candidates_[id];
   const GraspFrame& frame = candidates_.frame(candidate.frame);
   if (gripper_) return gripper3_candidate(frame, threshold, directions, workspace);
 
-  // Articulated hand: the open hand came from afar along the approach line until a link touched the object (or
-  // an obstacle: a pinch from above stops on the table); it backs off by the standoff.
+  // Articulated hand: the open hand came from afar along the approach line until a link touched the object
+  // (or an obstacle: a pinch from above stops on the table); it backs off by the standoff.
   Evaluation rejected;
   const Posture& posture = hand_.postures[candidate.posture];
   std::vector<double> values = hand_.open_configuration(posture);
@@ -144,14 +158,17 @@ Evaluation GraspEvaluator::evaluate(int id, std::optional<double> threshold, con
   }
   // Stopped short of the object (by an obstacle), farther than a finger reaches: no finger can touch it.
   int hint = -1;
-  if (world_.object->clearance_bound((palm * posture.approach).translation(), 0.0, 0.25, hint) > posture.reach) return rejected;
+  if (world_.object->clearance_bound((palm * posture.approach).translation(), 0.0, 0.25, hint) >
+      posture.reach)
+    return rejected;
   PlannedGrasp grasp;
   for (std::size_t f = 0; f < hand_.fingers.size(); ++f) {
     const ClosingResult closing = close_finger(hand_, posture, int(f), palm, values, world_);
-    // A passive finger may come to rest on an obstacle (the table); an active one must reach the object unless the
-    // hand lets a finger close past it (HandModel::fingers_must_touch).
+    // A passive finger may come to rest on an obstacle (the table); an active one must reach the object
+    // unless the hand lets a finger close past it (HandModel::fingers_must_touch).
     if (closing.outcome == FingerOutcome::blocked) return rejected;
-    if (hand_.fingers[f].active && closing.outcome != FingerOutcome::touched && hand_.fingers_must_touch) return rejected;
+    if (hand_.fingers[f].active && closing.outcome != FingerOutcome::touched && hand_.fingers_must_touch)
+      return rejected;
     if (!hand_.fingers[f].active) continue;
     for (const FingerContact& c : closing.contacts)
       if (!target_.admits_contact(c.contact.position)) {

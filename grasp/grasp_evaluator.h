@@ -1,8 +1,8 @@
-// One candidate of Algorithm 1, from its frame to its verdict: the open hand approaches until it touches and backs
-// off by the standoff (articulated hands) or the fingertips are placed by rays and a circle (gripper3); contacts;
-// the filters, cheapest first — kinematics, collision with the object beyond the contact tolerance and with the
-// obstacles, contacts within the target's region, a cheap bound and the steered hull for force closure and ε,
-// and the arm's reach when a robot carries the hand.
+// One candidate of Algorithm 1, from its frame to its verdict: the open hand approaches until it touches and
+// backs off by the standoff (articulated hands) or the fingertips are placed by rays and a circle (gripper3);
+// contacts; the filters, cheapest first — kinematics, collision with the object beyond the contact tolerance
+// and with the obstacles, contacts within the target's region, a cheap bound and the steered hull for force
+// closure and ε, and the arm's reach when a robot carries the hand.
 #pragma once
 
 #include "finger_contacts.h"
@@ -44,8 +44,8 @@ enum class Verdict {
 
 struct Evaluation {
   Verdict verdict = Verdict::kinematics;
-  PlannedGrasp grasp;                // complete for force_closure
-  Wrench weakest = Wrench::Zero();   // the outward normal of the wrench hull's facet nearest the origin
+  PlannedGrasp grasp;               // complete for force_closure
+  Wrench weakest = Wrench::Zero();  // the outward normal of the wrench hull's facet nearest the origin
   double travel = std::numeric_limits<double>::quiet_NaN();  // the approach, when this evaluation computed it
 };
 
@@ -61,23 +61,23 @@ class GraspEvaluator {
     std::vector<Contact> contacts;
   };
 
-  /// Evaluates candidate `id`. `threshold`: the ε a grasp must beat to enter the ranking (none while it is not
-  /// full); `directions`: unit wrenches along which a cheap bound of ε is sought first. Writes nothing shared:
-  /// threads evaluate the candidates of a batch at once, each with its own workspace.
+  /// Evaluates candidate `id`. `threshold`: the ε a grasp must beat to enter the ranking (none while it is
+  /// not full); `directions`: unit wrenches along which a cheap bound of ε is sought first. Writes nothing
+  /// shared: threads evaluate the candidates of a batch at once, each with its own workspace.
   Evaluation evaluate(int id, std::optional<double> threshold, const std::vector<Wrench>& directions,
                       Workspace& workspace) const;
   /// Whether the open hand's approach for this candidate's frame and posture is still to be computed (such
   /// candidates take longest).
   bool approach_pending(int id) const;
-  /// Keeps what an evaluation learnt that other candidates share (the approach of its frame and posture); call
-  /// between batches, in order.
+  /// Keeps what an evaluation learnt that other candidates share (the approach of its frame and posture);
+  /// call between batches, in order.
   void remember(int id, const Evaluation& evaluation);
 
   const CollisionWorld& world() const { return world_; }
 
  private:
-  Evaluation judge(PlannedGrasp&& grasp, std::optional<double> threshold, const std::vector<Wrench>& directions,
-                   Workspace& workspace) const;
+  Evaluation judge(PlannedGrasp&& grasp, std::optional<double> threshold,
+                   const std::vector<Wrench>& directions, Workspace& workspace) const;
   bool links_admitted(const std::vector<Pose>& poses) const;
   Evaluation gripper3_candidate(const GraspFrame& frame, std::optional<double> threshold,
                                 const std::vector<Wrench>& directions, Workspace& workspace) const;
@@ -88,7 +88,7 @@ class GraspEvaluator {
   const PlannerOptions& options_;
   CollisionWorld world_;
   bool gripper_ = false;
-  std::vector<bool> moved_by_fingers_;  // links whose collisions the finger closing checks
+  std::vector<bool> moved_by_fingers_;   // links whose collisions the finger closing checks
   std::vector<double> approach_travel_;  // per frame × posture; NaN: not yet known
 };
 

@@ -7,15 +7,16 @@
 namespace graspkit::grasp {
 
 double CollisionWorld::object_gap(const Sphere& s, int& hint) const {
-  // Within a quarter of the clearance: the advancement steps a little shorter, its queries stop after a few boxes.
+  // Within a quarter of the clearance: the advancement steps a little shorter, its queries stop after a few
+  // boxes.
   return object->clearance_bound(s.center, s.radius, 0.25, hint);
 }
 
 namespace {
 
-// Calls visit(sphere) for each obstacle sphere under the tree nodes whose spheres pass `near`, and for each sphere
-// the tree does not hold; stops when visit returns false. The nearer child goes first, so that a visit that
-// tightens `near` (the least gap so far) prunes more.
+// Calls visit(sphere) for each obstacle sphere under the tree nodes whose spheres pass `near`, and for each
+// sphere the tree does not hold; stops when visit returns false. The nearer child goes first, so that a visit
+// that tightens `near` (the least gap so far) prunes more.
 template <class Near, class Visit>
 bool each_sphere(const Obstacles& o, const Vec3& from, Near near, Visit visit) {
   int stack[64];
@@ -30,7 +31,8 @@ bool each_sphere(const Obstacles& o, const Vec3& from, Near near, Visit visit) {
     }
     const Sphere& a = o.tree[node.children[0]].sphere;
     const Sphere& b = o.tree[node.children[1]].sphere;
-    const bool a_first = (a.center - from).squaredNorm() - a.radius * a.radius <= (b.center - from).squaredNorm() - b.radius * b.radius;
+    const bool a_first = (a.center - from).squaredNorm() - a.radius * a.radius <=
+                         (b.center - from).squaredNorm() - b.radius * b.radius;
     stack[top++] = a_first ? node.children[1] : node.children[0];
     stack[top++] = a_first ? node.children[0] : node.children[1];
   }
@@ -48,7 +50,8 @@ void Obstacles::add_spheres(const std::vector<Sphere>& more) {
 }
 
 double CollisionWorld::obstacle_gap(const Sphere& s, double enough) const {
-  // Like the object's: within a quarter, so that far meshes and far runs of spheres cost a few box and sphere tests.
+  // Like the object's: within a quarter, so that far meshes and far runs of spheres cost a few box and sphere
+  // tests.
   constexpr double kSlack = 0.25;
   double least = std::numeric_limits<double>::infinity();
   for (const geometry::SurfaceQueries* mesh : obstacles.meshes) {
@@ -107,7 +110,9 @@ bool CollisionWorld::admits(const Sphere& s, bool meshes) const {
   if (meshes)
     for (const geometry::SurfaceQueries* mesh : obstacles.meshes)
       if (mesh->intersects_ball(s.center, s.radius - obstacle_tolerance)) return false;
-  const auto overlaps = [&](const Sphere& o) { return (s.center - o.center).norm() < s.radius + o.radius - obstacle_tolerance; };
+  const auto overlaps = [&](const Sphere& o) {
+    return (s.center - o.center).norm() < s.radius + o.radius - obstacle_tolerance;
+  };
   return each_sphere(obstacles, s.center, overlaps, [&](const Sphere& o) { return !overlaps(o); });
 }
 

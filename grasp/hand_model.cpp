@@ -24,10 +24,14 @@ namespace {
 namespace fs = std::filesystem;
 using detail::json;
 
-const detail::DescriptionDirectories kHandDirectories{
-    "hand", "GRASPKIT_HANDS", GRASPKIT_HANDS_SOURCE_DIR, GRASPKIT_HANDS_INSTALL_DIR, {"gripper3", "barrett", "human"}};
+const detail::DescriptionDirectories kHandDirectories{"hand",
+                                                      "GRASPKIT_HANDS",
+                                                      GRASPKIT_HANDS_SOURCE_DIR,
+                                                      GRASPKIT_HANDS_INSTALL_DIR,
+                                                      {"gripper3", "barrett", "human"}};
 
-std::vector<std::pair<int, double>> joint_values(const json& j, const HandModel& hand, const std::string& where) {
+std::vector<std::pair<int, double>> joint_values(const json& j, const HandModel& hand,
+                                                 const std::string& where) {
   if (!j.is_object()) throw Error(where + " must map joint names to numbers");
   std::vector<std::pair<int, double>> out;
   for (auto it = j.begin(); it != j.end(); ++it) {
@@ -38,10 +42,10 @@ std::vector<std::pair<int, double>> joint_values(const json& j, const HandModel&
   return out;
 }
 
-// The approach frame of a pre-shaped posture that comes fingertips first: at the centroid of the active fingers'
-// tips, its z normal to their plane (on the side of the hand's approach z), so that the tips stand level over the
-// object and the first of them to touch tells how far the hand came. A fingertip is the capsule end of the
-// finger's last link farthest from that link's joint.
+// The approach frame of a pre-shaped posture that comes fingertips first: at the centroid of the active
+// fingers' tips, its z normal to their plane (on the side of the hand's approach z), so that the tips stand
+// level over the object and the first of them to touch tells how far the hand came. A fingertip is the
+// capsule end of the finger's last link farthest from that link's joint.
 Pose fingertip_approach(const HandModel& hand, const Posture& posture, const std::string& file) {
   const std::vector<Pose> poses = hand.link_poses(Pose::Identity(), hand.open_configuration(posture));
   std::vector<Vec3> tips;
@@ -55,7 +59,8 @@ Pose fingertip_approach(const HandModel& hand, const Posture& posture, const std
         if (end.norm() > reach) reach = end.norm(), tip = end;
     tips.push_back(poses[link] * tip);
   }
-  if (tips.size() < 3) throw Error(file + ": posture " + posture.name + ": a fingertip approach needs three active fingers");
+  if (tips.size() < 3)
+    throw Error(file + ": posture " + posture.name + ": a fingertip approach needs three active fingers");
   Vec3 centroid = Vec3::Zero();
   for (const Vec3& t : tips) centroid += t;
   centroid /= double(tips.size());
@@ -81,7 +86,8 @@ Finger parse_finger(const json& f, const HandModel& hand, const std::string& fil
   if (finger.joint < 0) throw Error(what + " names an unknown joint " + joint);
   const Joint& drive = hand.joints[finger.joint];
   if (drive.type == JointType::fixed) throw Error(what + ": its joint " + joint + " is fixed");
-  // "closing": +1 closes towards the upper limit, -1 towards the lower; "open" and "closed" say where exactly.
+  // "closing": +1 closes towards the upper limit, -1 towards the lower; "open" and "closed" say where
+  // exactly.
   const double closing = detail::number(f, "closing", 1.0, what);
   if (closing != 1 && closing != -1) throw Error(what + ".closing must be 1 or -1");
   finger.open = detail::number(f, "open", closing > 0 ? drive.lower : drive.upper, what);
@@ -107,21 +113,24 @@ Finger parse_finger(const json& f, const HandModel& hand, const std::string& fil
       }
   for (auto& [k, links] : branches) finger.branches.push_back(links);
   if (finger.branches.size() > 2) {
-    // A linkage's jaw is several branches (a Robotiq's knuckles and fingers): they go together by the way their
-    // proxies move as the drive closes, with or against the fastest one.
+    // A linkage's jaw is several branches (a Robotiq's knuckles and fingers): they go together by the way
+    // their proxies move as the drive closes, with or against the fastest one.
     std::vector<double> values(hand.joints.size(), 0.0), moved;
-    for (std::size_t k = 0; k < values.size(); ++k) values[k] = std::clamp(0.0, hand.joints[k].lower, hand.joints[k].upper);
+    for (std::size_t k = 0; k < values.size(); ++k)
+      values[k] = std::clamp(0.0, hand.joints[k].lower, hand.joints[k].upper);
     values[finger.joint] = finger.open;
     hand.apply_mimics(values);
     moved = values;
     moved[finger.joint] += 1e-3 * (finger.closed - finger.open);
     hand.apply_mimics(moved);
-    const std::vector<Pose> before = hand.link_poses(Pose::Identity(), values), after = hand.link_poses(Pose::Identity(), moved);
+    const std::vector<Pose> before = hand.link_poses(Pose::Identity(), values),
+                            after = hand.link_poses(Pose::Identity(), moved);
     std::vector<Vec3> velocity;
     for (const std::vector<int>& branch : finger.branches) {
       Vec3 v = Vec3::Zero();
       for (int l : branch)
-        for (const Sphere& sphere : hand.links[l].spheres) v += after[l] * sphere.center - before[l] * sphere.center;
+        for (const Sphere& sphere : hand.links[l].spheres)
+          v += after[l] * sphere.center - before[l] * sphere.center;
       velocity.push_back(v);
     }
     std::size_t fastest = 0;
@@ -153,12 +162,13 @@ void parse_gripper3(const json& g, double scale, const std::string& file, Grippe
   geometry.max_opening = length("max_opening", geometry.max_opening);
   geometry.finger_length = length("finger_length", geometry.finger_length);
   geometry.pregrasp_margin = length("pregrasp_margin", geometry.pregrasp_margin);
-  if (!(geometry.min_opening < geometry.max_opening)) throw Error(what + ": min_opening must be below max_opening");
+  if (!(geometry.min_opening < geometry.max_opening))
+    throw Error(what + ": min_opening must be below max_opening");
 }
 
-// The reach of a posture's active fingers from its approach origin: for each point of a finger link, its distance
-// from the finger's first joint is at most the chain's lengths from that joint to it (the joints turn, the lengths
-// stay), so origin-to-joint plus those lengths bounds it in every configuration.
+// The reach of a posture's active fingers from its approach origin: for each point of a finger link, its
+// distance from the finger's first joint is at most the chain's lengths from that joint to it (the joints
+// turn, the lengths stay), so origin-to-joint plus those lengths bounds it in every configuration.
 double finger_reach(const HandModel& hand, const Posture& posture) {
   const std::vector<Pose> poses = hand.link_poses(Pose::Identity(), hand.open_configuration(posture));
   double reach = 0;
@@ -171,7 +181,8 @@ double finger_reach(const HandModel& hand, const Posture& posture) {
       double along = 0;  // the chain's lengths from the drive joint's child down to link l
       for (int k : hand.chain_to(l))
         if (k > f.joint) along += hand.joints[k].origin.translation().norm();
-      for (const Sphere& s : hand.links[l].spheres) reach = std::max(reach, to_base + along + s.center.norm() + s.radius);
+      for (const Sphere& s : hand.links[l].spheres)
+        reach = std::max(reach, to_base + along + s.center.norm() + s.radius);
     }
   }
   return reach;
@@ -179,15 +190,18 @@ double finger_reach(const HandModel& hand, const Posture& posture) {
 
 }  // namespace
 
-HandModel detail::hand_from_description(const json& j, KinematicTree tree, double scale, const std::string& file) {
+HandModel detail::hand_from_description(const json& j, KinematicTree tree, double scale,
+                                        const std::string& file) {
   if (!j.is_object()) throw Error(file + ": a hand description is a JSON object");
   HandModel hand;
   static_cast<KinematicTree&>(hand) = std::move(tree);
   hand.source = file;
   hand.name = detail::text(detail::member(j, "name", file), file + ": name");
   const std::string model = detail::text(j, "contact_model", "closing_fingers", file);
-  if (model == "gripper3") hand.contact_model = ContactModel::gripper3;
-  else if (model != "closing_fingers") throw Error(file + ": unknown contact_model \"" + model + "\"");
+  if (model == "gripper3")
+    hand.contact_model = ContactModel::gripper3;
+  else if (model != "closing_fingers")
+    throw Error(file + ": unknown contact_model \"" + model + "\"");
   if (j.contains("reference_hand_length"))
     hand.length = scale * detail::positive(j["reference_hand_length"], file + ": reference_hand_length");
 
@@ -201,7 +215,8 @@ HandModel detail::hand_from_description(const json& j, KinematicTree tree, doubl
   if (!postures.is_array()) throw Error(file + ": postures must be a list");
   for (const json& p : postures) {
     Posture posture;
-    posture.name = detail::text(p, "name", "posture " + std::to_string(hand.postures.size()), file + ": a posture");
+    posture.name =
+        detail::text(p, "name", "posture " + std::to_string(hand.postures.size()), file + ": a posture");
     const std::string what = file + ": posture " + posture.name;
     posture.values = joint_values(p.value("values", json::object()), hand, what + ".values");
     posture.multipliers = joint_values(p.value("multipliers", json::object()), hand, what + ".multipliers");
@@ -209,8 +224,10 @@ HandModel detail::hand_from_description(const json& j, KinematicTree tree, doubl
       if (hand.joints[k].mimic < 0) throw Error(what + " sets the ratio of a joint that mimics none");
     posture.approach = hand.approach;
     if (p.contains("approach")) {
-      if (p["approach"] == "fingertips") posture.approach = fingertip_approach(hand, posture, file);
-      else posture.approach = detail::pose(p["approach"], scale, what + " approach");
+      if (p["approach"] == "fingertips")
+        posture.approach = fingertip_approach(hand, posture, file);
+      else
+        posture.approach = detail::pose(p["approach"], scale, what + " approach");
     }
     hand.postures.push_back(posture);
   }
@@ -232,11 +249,14 @@ HandModel detail::hand_from_description(const json& j, KinematicTree tree, doubl
     hand.rotations = int(rotations);
     if (sampling.contains("displacements")) {
       hand.displacements.clear();
-      if (!sampling["displacements"].is_array()) throw Error(what + ".displacements must be a list of numbers");
-      for (const json& d : sampling["displacements"]) hand.displacements.push_back(detail::number(d, what + ".displacements"));
+      if (!sampling["displacements"].is_array())
+        throw Error(what + ".displacements must be a list of numbers");
+      for (const json& d : sampling["displacements"])
+        hand.displacements.push_back(detail::number(d, what + ".displacements"));
     }
     const double patience = detail::number(sampling, "patience", double(hand.patience), what);
-    if (patience < 0 || patience != std::floor(patience)) throw Error(what + ".patience must be a whole number");
+    if (patience < 0 || patience != std::floor(patience))
+      throw Error(what + ".patience must be a whole number");
     hand.patience = std::size_t(patience);
   }
   if (j.contains("gripper3")) parse_gripper3(j["gripper3"], scale, file, hand.gripper3);
@@ -261,7 +281,8 @@ const Posture& HandModel::posture(const std::string& wanted) const {
 
 std::vector<double> HandModel::open_configuration(const Posture& posture) const {
   std::vector<double> values(joints.size(), 0.0);
-  for (std::size_t k = 0; k < joints.size(); ++k) values[k] = std::clamp(0.0, joints[k].lower, joints[k].upper);
+  for (std::size_t k = 0; k < joints.size(); ++k)
+    values[k] = std::clamp(0.0, joints[k].lower, joints[k].upper);
   for (const Finger& f : fingers) values[f.joint] = f.open;
   for (const auto& [k, v] : posture.values) values[k] = v;
   apply_mimics(posture, values);
@@ -275,7 +296,8 @@ HandModel load_hand(const std::string& name_or_path, double scale) {
 }
 
 HandModel load_hand(const std::string& name_or_path, const HandOptions& options) {
-  if (!(options.scale > 0) || !std::isfinite(options.scale)) throw Error("hand scale must be a positive number");
+  if (!(options.scale > 0) || !std::isfinite(options.scale))
+    throw Error("hand scale must be a positive number");
   if (is_urdf(name_or_path)) return load_urdf_hand(name_or_path, options);
   if (!options.config.empty()) throw Error("--hand-config goes with a URDF hand, not " + name_or_path);
   const fs::path file = detail::find_description(name_or_path, kHandDirectories);
@@ -283,8 +305,9 @@ HandModel load_hand(const std::string& name_or_path, const HandOptions& options)
   const std::string where = file.string();
   try {
     if (!j.is_object()) throw Error(where + ": a hand description is a JSON object");
-    KinematicTree tree = detail::parse_tree(detail::member(j, "links", where), j.value("joints", json::array()),
-                                            file.parent_path(), options.scale, where);
+    KinematicTree tree =
+        detail::parse_tree(detail::member(j, "links", where), j.value("joints", json::array()),
+                           file.parent_path(), options.scale, where);
     return detail::hand_from_description(j, std::move(tree), options.scale, where);
   } catch (const json::exception& e) {
     throw Error(where + ": not a valid hand description (" + e.what() + ")");

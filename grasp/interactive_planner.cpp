@@ -8,9 +8,9 @@
 #include <chrono>
 #include <limits>
 #include <map>
+#include <memory>
 #include <set>
 #include <tuple>
-#include <memory>
 
 namespace graspkit::grasp {
 namespace {
@@ -26,7 +26,11 @@ class Handover {
  public:
   Handover(const RobotModel& first, const RobotModel& second, const geometry::SurfaceQueries& object,
            const Obstacles& environment, const HandoverOptions& options, HandoverResult& result)
-      : robots_{&first, &second}, object_(object), environment_(environment), options_(options), result_(result) {
+      : robots_{&first, &second},
+        object_(object),
+        environment_(environment),
+        options_(options),
+        result_(result) {
     for (int r = 0; r < 2; ++r) reach_[r] = std::make_unique<RobotReach>(*robots_[r], options.ik);
     const Clock::time_point start = Clock::now();
     add(decomposition::whole_object(object.mesh()));
@@ -42,7 +46,8 @@ class Handover {
     auto [below, above] = decomposition::cut_in_two(parts_[id], axis);
     std::pair<int, int> ids{-1, -1};
     const double least = 1e-3 * parts_.front().mass.volume;
-    if (below.mass.volume > least && above.mass.volume > least) ids = {add(std::move(below)), add(std::move(above))};
+    if (below.mass.volume > least && above.mass.volume > least)
+      ids = {add(std::move(below)), add(std::move(above))};
     result_.time_cut_ms += milliseconds_since(start);
     return cuts_[key] = ids;
   }
@@ -76,21 +81,25 @@ class Handover {
     return o;
   }
 
-  // Robot r's grasps, those whose hand reaches less deep into component `other` first (they leave the other robot
-  // room).
-  std::vector<const PlannedGrasp*> least_intruding(int r, const std::vector<PlannedGrasp>& grasps, int other) const {
+  // Robot r's grasps, those whose hand reaches less deep into component `other` first (they leave the other
+  // robot room).
+  std::vector<const PlannedGrasp*> least_intruding(int r, const std::vector<PlannedGrasp>& grasps,
+                                                   int other) const {
     const std::vector<geometry::Plane>& region = parts_[other].region;
     std::vector<std::pair<double, const PlannedGrasp*>> ranked;
     for (const PlannedGrasp& g : grasps) {
       double deepest = -std::numeric_limits<double>::infinity();
-      for (const Sphere& s : posed_spheres(robots_[r]->hand, robots_[r]->hand.link_poses(g.hand_pose, g.joints))) {
+      for (const Sphere& s :
+           posed_spheres(robots_[r]->hand, robots_[r]->hand.link_poses(g.hand_pose, g.joints))) {
         double depth = std::numeric_limits<double>::infinity();  // inside every half-space by this much
-        for (const geometry::Plane& p : region) depth = std::min(depth, -p.normal.normalized().dot(s.center - p.point));
+        for (const geometry::Plane& p : region)
+          depth = std::min(depth, -p.normal.normalized().dot(s.center - p.point));
         deepest = std::max(deepest, depth + s.radius);
       }
       ranked.emplace_back(deepest, &g);
     }
-    std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::stable_sort(ranked.begin(), ranked.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
     std::vector<const PlannedGrasp*> out;
     for (const auto& [depth, g] : ranked) out.push_back(g);
     return out;
@@ -155,9 +164,10 @@ class Handover {
   std::map<std::tuple<int, int, int>, PlanResult> alone_;
 };
 
-// One try of Algorithm 3 on a pairing (robot 0 on `first`, robot 1 on `second`): robot 0 plans alone and holds its
-// best grasp while robot 1 plans around it; failing that, robot 0's next best grasps (a plan for several: those
-// that reach least into the other component first), then the same the other way round (UPDATE_ROBOT_CONFIGURATIONS).
+// One try of Algorithm 3 on a pairing (robot 0 on `first`, robot 1 on `second`): robot 0 plans alone and
+// holds its best grasp while robot 1 plans around it; failing that, robot 0's next best grasps (a plan for
+// several: those that reach least into the other component first), then the same the other way round
+// (UPDATE_ROBOT_CONFIGURATIONS).
 bool try_pairing(Handover& h, int first, int second) {
   const HandoverOptions& o = h.options();
   const int component[2] = {first, second};
@@ -168,13 +178,16 @@ bool try_pairing(Handover& h, int first, int second) {
       const PlanResult& alone = h.plan_alone(held, component[held], count);
       if (alone.grasps.empty()) return false;  // a component one robot cannot hold at all
       for (const PlannedGrasp* g : h.least_intruding(held, alone.grasps, component[moving])) {
-        if (std::any_of(held_poses.begin(), held_poses.end(), [&](const Pose& p) { return p.isApprox(g->hand_pose, 1e-12); }))
+        if (std::any_of(held_poses.begin(), held_poses.end(),
+                        [&](const Pose& p) { return p.isApprox(g->hand_pose, 1e-12); }))
           continue;
         held_poses.push_back(g->hand_pose);
         const PlanResult other = h.plan(moving, component[moving], h.around(held, *g), 1);
         if (other.grasps.empty()) continue;
-        if (held == 0) h.accept(*g, first, other.grasps.front(), second);
-        else h.accept(other.grasps.front(), first, *g, second);
+        if (held == 0)
+          h.accept(*g, first, other.grasps.front(), second);
+        else
+          h.accept(other.grasps.front(), first, *g, second);
         return true;
       }
       if (count >= o.first_grasps) break;
@@ -183,14 +196,15 @@ bool try_pairing(Handover& h, int first, int second) {
   return false;
 }
 
-// Algorithm 3, stepwise: the object cut in two through its centre of mass normal to each inertial axis in turn,
-// the two parts paired with the robots (the pairing that needs less reach first); then, a level deeper, one part
-// of such a cut cut again by each of its own axes, and the new parts paired with each other and with the parts
-// left (of each such set, the pairings that need less reach first), until a pair is found or the tries run out.
+// Algorithm 3, stepwise: the object cut in two through its centre of mass normal to each inertial axis in
+// turn, the two parts paired with the robots (the pairing that needs less reach first); then, a level deeper,
+// one part of such a cut cut again by each of its own axes, and the new parts paired with each other and with
+// the parts left (of each such set, the pairings that need less reach first), until a pair is found or the
+// tries run out.
 void stepwise(Handover& h, HandoverResult& result) {
   const HandoverOptions& o = h.options();
-  // A way of cutting the object at some level: the parts kept from the level above and the one cut now, by which
-  // of its axes. Cuts are made as their ways are tried.
+  // A way of cutting the object at some level: the parts kept from the level above and the one cut now, by
+  // which of its axes. Cuts are made as their ways are tried.
   struct Way {
     std::vector<int> kept;
     int cut, axis;
@@ -219,7 +233,8 @@ void stepwise(Handover& h, HandoverResult& result) {
         ++result.tries;
         if (try_pairing(h, first, second)) return;
       }
-      for (int axis = 0; axis < 3; ++axis)  // each part cut by its main axis, then by the next: the parts alternate
+      for (int axis = 0; axis < 3;
+           ++axis)  // each part cut by its main axis, then by the next: the parts alternate
         for (std::size_t k = 0; k < parts.size(); ++k) {
           std::vector<int> kept = parts;
           kept.erase(kept.begin() + std::ptrdiff_t(k));
@@ -230,8 +245,8 @@ void stepwise(Handover& h, HandoverResult& result) {
   }
 }
 
-// Decompose to the full depth; each robot plans alone on every leaf; the pair of grasps on two different leaves
-// with the largest smaller ε whose robots keep the clearance.
+// Decompose to the full depth; each robot plans alone on every leaf; the pair of grasps on two different
+// leaves with the largest smaller ε whose robots keep the clearance.
 void complete(Handover& h, HandoverResult& result) {
   const HandoverOptions& o = h.options();
   const std::vector<int> leaves = h.leaves(0, o.depth, 0);
@@ -258,7 +273,8 @@ void complete(Handover& h, HandoverResult& result) {
       for (std::size_t j = 0; j < p1.grasps.size(); ++j)
         options.push_back({std::min(p0.grasps[i].quality.epsilon, p1.grasps[j].quality.epsilon), a, b, i, j});
   }
-  std::stable_sort(options.begin(), options.end(), [](const Option& x, const Option& y) { return x.score > y.score; });
+  std::stable_sort(options.begin(), options.end(),
+                   [](const Option& x, const Option& y) { return x.score > y.score; });
   for (const Option& c : options) {
     const PlannedGrasp& g0 = h.plan_alone(0, c.c0, o.planner.count).grasps[c.g0];
     const PlannedGrasp& g1 = h.plan_alone(1, c.c1, o.planner.count).grasps[c.g1];
@@ -282,14 +298,18 @@ std::string to_string(HandoverStrategy strategy) {
   return strategy == HandoverStrategy::stepwise ? "stepwise" : "complete";
 }
 
-HandoverResult plan_handover(const RobotModel& first, const RobotModel& second, const geometry::SurfaceQueries& object,
-                             const Obstacles& environment, const HandoverOptions& options) {
+HandoverResult plan_handover(const RobotModel& first, const RobotModel& second,
+                             const geometry::SurfaceQueries& object, const Obstacles& environment,
+                             const HandoverOptions& options) {
   if (options.max_tries < 1 || options.depth < 1 || options.first_grasps < 1 || !(options.clearance >= 0))
-    throw Error("plan_handover: max_tries, depth and first_grasps must be positive and the clearance not negative");
+    throw Error(
+        "plan_handover: max_tries, depth and first_grasps must be positive and the clearance not negative");
   HandoverResult result;
   Handover h(first, second, object, environment, options, result);
-  if (options.strategy == HandoverStrategy::stepwise) stepwise(h, result);
-  else complete(h, result);
+  if (options.strategy == HandoverStrategy::stepwise)
+    stepwise(h, result);
+  else
+    complete(h, result);
   return result;
 }
 

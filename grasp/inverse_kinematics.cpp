@@ -16,7 +16,8 @@
 namespace graspkit::grasp {
 namespace {
 
-constexpr double kLength = 0.1;  // metres per radian: how an orientation error weighs against a position error
+constexpr double kLength =
+    0.1;  // metres per radian: how an orientation error weighs against a position error
 constexpr int kNewtonIterations = 40;
 constexpr double kSameSolution = 1e-6;  // radians: solutions closer than this in every joint are one
 
@@ -39,8 +40,8 @@ struct Problem {
   const Pose& tip_pose() const { return poses[tip]; }
   // 6 × variables: the tip's linear and angular velocity per unit of each variable.
   Eigen::MatrixXd jacobian() const { return tree.jacobian(poses, chain, tip_pose().translation()) * rates; }
-  // What the tip must still move: [p* − p; the rotation vector of R* Rᵀ] (world frame), whose derivative is minus
-  // the Jacobian's at the target.
+  // What the tip must still move: [p* − p; the rotation vector of R* Rᵀ] (world frame), whose derivative is
+  // minus the Jacobian's at the target.
   Eigen::Matrix<double, 6, 1> error() const {
     Eigen::Matrix<double, 6, 1> e;
     e.head<3>() = target.translation() - tip_pose().translation();
@@ -58,8 +59,8 @@ double weighted_norm(const Eigen::Matrix<double, 6, 1>& e) {
   return std::sqrt(e.head<3>().squaredNorm() + kLength * kLength * e.tail<3>().squaredNorm());
 }
 
-// |Δp|² + L² ‖R − R*‖²: smooth everywhere, its gradient 2 Δp·v − 2 L² ω·Σ_k r_k × r*_k for a joint moving the tip
-// at v and turning it at ω.
+// |Δp|² + L² ‖R − R*‖²: smooth everywhere, its gradient 2 Δp·v − 2 L² ω·Σ_k r_k × r*_k for a joint moving the
+// tip at v and turning it at ω.
 double pose_objective(unsigned n, const double* x, double* gradient, void* data) {
   Problem& p = *static_cast<Problem*>(data);
   p.set(x);
@@ -76,10 +77,10 @@ double pose_objective(unsigned n, const double* x, double* gradient, void* data)
   return dp.squaredNorm() + kLength * kLength * (r - goal).squaredNorm();
 }
 
-// NLopt's SLSQP on the pose objective within the limits: slower than damped Newton steps, but it slides along the
-// limits that stop them.
-void slsqp(Problem& p, std::vector<double>& x, const std::vector<double>& lower, const std::vector<double>& upper,
-           int evaluations) {
+// NLopt's SLSQP on the pose objective within the limits: slower than damped Newton steps, but it slides along
+// the limits that stop them.
+void slsqp(Problem& p, std::vector<double>& x, const std::vector<double>& lower,
+           const std::vector<double>& upper, int evaluations) {
   nlopt_opt opt = nlopt_create(NLOPT_LD_SLSQP, unsigned(x.size()));
   nlopt_set_lower_bounds(opt, lower.data());
   nlopt_set_upper_bounds(opt, upper.data());
@@ -94,13 +95,15 @@ void slsqp(Problem& p, std::vector<double>& x, const std::vector<double>& lower,
   nlopt_destroy(opt);
 }
 
-// Levenberg–Marquardt on the weighted pose error (damped least squares, steps kept within the limits), then, for a
-// redundant chain, steps in the Jacobian's null space towards the rest posture that keep the pose. True when the
-// pose is within the tolerance.
-bool damped_newton(Problem& p, std::vector<double>& x, const std::vector<double>& lower, const std::vector<double>& upper,
-                   const std::vector<double>& rest, double tolerance, int iterations) {
+// Levenberg–Marquardt on the weighted pose error (damped least squares, steps kept within the limits), then,
+// for a redundant chain, steps in the Jacobian's null space towards the rest posture that keep the pose. True
+// when the pose is within the tolerance.
+bool damped_newton(Problem& p, std::vector<double>& x, const std::vector<double>& lower,
+                   const std::vector<double>& upper, const std::vector<double>& rest, double tolerance,
+                   int iterations) {
   const Eigen::Index n = Eigen::Index(x.size());
-  const Eigen::Matrix<double, 6, 1> weight = (Eigen::Matrix<double, 6, 1>() << 1, 1, 1, kLength, kLength, kLength).finished();
+  const Eigen::Matrix<double, 6, 1> weight =
+      (Eigen::Matrix<double, 6, 1>() << 1, 1, 1, kLength, kLength, kLength).finished();
   const bool redundant = n > 6;
   std::vector<double> trial(x.size());
   double damping = 1e-4;
@@ -108,7 +111,8 @@ bool damped_newton(Problem& p, std::vector<double>& x, const std::vector<double>
   Eigen::Matrix<double, 6, 1> e = p.error();
   double norm = weighted_norm(e);
   int sliding = 0;
-  const double aim = 1e-3 * tolerance;  // Newton's last step costs little and leaves the pose far inside the tolerance
+  const double aim =
+      1e-3 * tolerance;  // Newton's last step costs little and leaves the pose far inside the tolerance
   for (int it = 0; it < iterations; ++it) {
     const bool converged = e.head<3>().norm() <= aim && e.tail<3>().norm() <= aim;
     if (converged && (!redundant || sliding >= 8)) return true;
@@ -116,7 +120,8 @@ bool damped_newton(Problem& p, std::vector<double>& x, const std::vector<double>
     Eigen::VectorXd step;
     // A joint at a limit that the step would push beyond is held there and the step recomputed without it.
     for (int pass = 0; pass < 3; ++pass) {
-      const Eigen::Matrix<double, 6, 6> normal = j * j.transpose() + damping * damping * Eigen::Matrix<double, 6, 6>::Identity();
+      const Eigen::Matrix<double, 6, 6> normal =
+          j * j.transpose() + damping * damping * Eigen::Matrix<double, 6, 6>::Identity();
       step = j.transpose() * normal.ldlt().solve(weight.asDiagonal() * e);
       bool held = false;
       for (Eigen::Index v = 0; v < n; ++v)
@@ -161,7 +166,8 @@ InverseKinematics::InverseKinematics(const KinematicTree& tree, int tip, std::ve
   if (tip < 0 || tip >= int(tree.links.size())) throw Error("inverse kinematics: no such tip link");
   if (variables_.empty() || rest_.size() != variables_.size())
     throw Error("inverse kinematics: needs joints to move and one rest value for each");
-  if (options_.starts < 1 || options_.solutions < 1 || options_.max_evaluations < 1 || !(options_.tolerance > 0))
+  if (options_.starts < 1 || options_.solutions < 1 || options_.max_evaluations < 1 ||
+      !(options_.tolerance > 0))
     throw Error("inverse kinematics: starts, solutions and evaluations must be positive");
   chain_ = tree.chain_to(tip);
   // Rates of every chain joint per unit of each variable (the mimics are linear).
@@ -173,7 +179,8 @@ InverseKinematics::InverseKinematics(const KinematicTree& tree, int tip, std::ve
     one[variables_[v]] = 1;
     tree.apply_mimics(zero);
     tree.apply_mimics(one);
-    for (std::size_t c = 0; c < chain_.size(); ++c) rates_(Eigen::Index(c), Eigen::Index(v)) = one[chain_[c]] - zero[chain_[c]];
+    for (std::size_t c = 0; c < chain_.size(); ++c)
+      rates_(Eigen::Index(c), Eigen::Index(v)) = one[chain_[c]] - zero[chain_[c]];
   }
   for (int k : variables_) {
     lower_.push_back(tree.joints[k].lower);
@@ -198,7 +205,9 @@ InverseKinematics::InverseKinematics(const RobotModel& robot, const IkOptions& o
 }
 
 std::vector<std::vector<double>> InverseKinematics::solve_all(const Pose& root, const Pose& target) const {
-  Problem p{tree_, chain_, variables_, rates_, tip_, root, target, std::vector<double>(tree_.joints.size(), 0.0), {}};
+  Problem p{tree_, chain_, variables_, rates_,
+            tip_,  root,   target,     std::vector<double>(tree_.joints.size(), 0.0),
+            {}};
   p.poses.assign(tree_.links.size(), root);
   std::vector<std::pair<double, std::vector<double>>> found;  // squared distance to rest, values
   const auto keep = [&](const std::vector<double>& x) {
@@ -212,16 +221,18 @@ std::vector<std::vector<double>> InverseKinematics::solve_all(const Pose& root, 
     found.emplace_back(distance, x);
   };
   const auto sorted = [&] {
-    std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::stable_sort(found.begin(), found.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
     std::vector<std::vector<double>> out;
     for (auto& [d, x] : found) out.push_back(std::move(x));
     if (int(out.size()) > options_.solutions) out.resize(options_.solutions);
     return out;
   };
   if (!ur_lengths_.empty()) {
-    // Closed form: each of the eight solutions, every angle moved by whole turns into its limits nearest the rest
-    // value, checked (and polished, if rounding left it short of the tolerance) on the tree itself.
-    const detail::UrGeometry ur{ur_lengths_[0], ur_lengths_[1], ur_lengths_[2], ur_lengths_[3], ur_lengths_[4], ur_lengths_[5]};
+    // Closed form: each of the eight solutions, every angle moved by whole turns into its limits nearest the
+    // rest value, checked (and polished, if rounding left it short of the tolerance) on the tree itself.
+    const detail::UrGeometry ur{ur_lengths_[0], ur_lengths_[1], ur_lengths_[2],
+                                ur_lengths_[3], ur_lengths_[4], ur_lengths_[5]};
     for (const std::array<double, 6>& solution : detail::ur_inverse(ur, root.inverse() * target, rest_[5])) {
       std::vector<double> x(solution.begin(), solution.end());
       bool within = true;
@@ -239,20 +250,23 @@ std::vector<std::vector<double>> InverseKinematics::solve_all(const Pose& root, 
       }
       if (!within) continue;
       p.set(x.data());
-      if (!p.within(1e-3 * options_.tolerance) && !damped_newton(p, x, lower_, upper_, rest_, options_.tolerance, 4)) continue;
+      if (!p.within(1e-3 * options_.tolerance) &&
+          !damped_newton(p, x, lower_, upper_, rest_, options_.tolerance, 4))
+        continue;
       keep(x);
     }
     return sorted();
   }
-  // Damped Newton steps from each start, a redundant arm sliding towards the rest posture from the first start
-  // and towards the start itself from the others (solutions along its self-motion, for an arm that must avoid
-  // something); where none converges (the limits stopped them, or a local minimum), NLopt's SLSQP from the end
-  // point that came closest, then Newton steps to the tolerance.
+  // Damped Newton steps from each start, a redundant arm sliding towards the rest posture from the first
+  // start and towards the start itself from the others (solutions along its self-motion, for an arm that must
+  // avoid something); where none converges (the limits stopped them, or a local minimum), NLopt's SLSQP from
+  // the end point that came closest, then Newton steps to the tolerance.
   std::vector<double> closest;
   double closest_error = std::numeric_limits<double>::infinity();
   for (std::size_t s = 0; s < starts_.size() && int(found.size()) < options_.solutions; ++s) {
     std::vector<double> x = starts_[s];
-    if (damped_newton(p, x, lower_, upper_, s == 0 ? rest_ : starts_[s], options_.tolerance, kNewtonIterations)) {
+    if (damped_newton(p, x, lower_, upper_, s == 0 ? rest_ : starts_[s], options_.tolerance,
+                      kNewtonIterations)) {
       keep(x);
     } else if (found.empty()) {
       p.set(x.data());
@@ -262,7 +276,8 @@ std::vector<std::vector<double>> InverseKinematics::solve_all(const Pose& root, 
   }
   if (found.empty() && !closest.empty() && options_.fallback) {
     slsqp(p, closest, lower_, upper_, options_.max_evaluations);
-    if (damped_newton(p, closest, lower_, upper_, rest_, options_.tolerance, kNewtonIterations)) keep(closest);
+    if (damped_newton(p, closest, lower_, upper_, rest_, options_.tolerance, kNewtonIterations))
+      keep(closest);
   }
   return sorted();
 }

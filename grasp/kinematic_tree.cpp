@@ -16,7 +16,8 @@ int build_sphere_tree(std::vector<Sphere>& spheres, int begin, int end, std::vec
   const int node = int(tree.size());
   tree.emplace_back();
   Sphere bound{end - begin == 1 ? spheres[begin].center : box.center(), 0.0};
-  for (int i = begin; i < end; ++i) bound.radius = std::max(bound.radius, (spheres[i].center - bound.center).norm() + spheres[i].radius);
+  for (int i = begin; i < end; ++i)
+    bound.radius = std::max(bound.radius, (spheres[i].center - bound.center).norm() + spheres[i].radius);
   tree[node].sphere = bound;
   if (end - begin == 1) return node;
   int axis = 0;
@@ -34,8 +35,10 @@ int build_sphere_tree(std::vector<Sphere>& spheres, int begin, int end, std::vec
 // A joint's child link, from its parent's pose and the joint's value.
 void place_child(const Joint& joint, double value, std::vector<Pose>& poses) {
   Pose motion = Pose::Identity();
-  if (joint.type == JointType::revolute) motion.linear() = Eigen::AngleAxisd(value, joint.axis).toRotationMatrix();
-  else if (joint.type == JointType::prismatic) motion.translation() = value * joint.axis;
+  if (joint.type == JointType::revolute)
+    motion.linear() = Eigen::AngleAxisd(value, joint.axis).toRotationMatrix();
+  else if (joint.type == JointType::prismatic)
+    motion.translation() = value * joint.axis;
   poses[joint.child] = poses[joint.parent] * joint.origin * motion;
 }
 
@@ -60,8 +63,9 @@ void cover_with_spheres(Link& link) {
     const double longest = 2 * std::sqrt(grown * grown - c.radius * c.radius);
     const double needed = length > 0 ? std::ceil(length / longest) : 0;
     if (!(needed <= kMaxSpheresPerCapsule))
-      throw Error("a capsule of length " + std::to_string(length) + " m and radius " + std::to_string(c.radius) +
-                  " m needs more than " + std::to_string(kMaxSpheresPerCapsule) + " collision spheres");
+      throw Error("a capsule of length " + std::to_string(length) + " m and radius " +
+                  std::to_string(c.radius) + " m needs more than " + std::to_string(kMaxSpheresPerCapsule) +
+                  " collision spheres");
     const int steps = int(needed);
     for (int k = 0; k <= steps; ++k)
       link.spheres.push_back({steps ? Vec3(c.a + (double(k) / steps) * (c.b - c.a)) : c.a, grown});
@@ -88,8 +92,8 @@ int KinematicTree::joint_index(const std::string& name) const {
 }
 
 void KinematicTree::apply_mimics(std::vector<double>& values, const MimicRatios& ratios) const {
-  // A joint may follow one that follows another (URDF allows it, in any order): each is computed after the joint
-  // it follows, at most once; loaders refuse cycles.
+  // A joint may follow one that follows another (URDF allows it, in any order): each is computed after the
+  // joint it follows, at most once; loaders refuse cycles.
   std::vector<char> done(joints.size(), 0);
   const auto compute = [&](auto&& self, std::size_t k, std::size_t depth) -> double {
     const Joint& joint = joints[k];
@@ -110,13 +114,14 @@ std::vector<Pose> KinematicTree::link_poses(const Pose& root, const std::vector<
   return poses;
 }
 
-void KinematicTree::link_poses(const Pose& root, const std::vector<double>& values, std::vector<Pose>& poses) const {
+void KinematicTree::link_poses(const Pose& root, const std::vector<double>& values,
+                               std::vector<Pose>& poses) const {
   poses.assign(links.size(), root);
   for (std::size_t k = 0; k < joints.size(); ++k) place_child(joints[k], values[k], poses);
 }
 
-void KinematicTree::chain_poses(const Pose& root, const std::vector<double>& values, const std::vector<int>& chain,
-                                std::vector<Pose>& poses) const {
+void KinematicTree::chain_poses(const Pose& root, const std::vector<double>& values,
+                                const std::vector<int>& chain, std::vector<Pose>& poses) const {
   poses.resize(links.size(), root);
   poses[0] = root;
   for (int k : chain) place_child(joints[k], values[k], poses);
@@ -143,7 +148,8 @@ bool KinematicTree::follows(int k, int joint) const {
 std::vector<int> KinematicTree::moved_links(int joint) const {
   std::vector<int> moved;
   for (std::size_t k = joint; k < joints.size(); ++k)  // parents come before children
-    if (int(k) == joint || follows(int(k), joint) || std::find(moved.begin(), moved.end(), joints[k].parent) != moved.end())
+    if (int(k) == joint || follows(int(k), joint) ||
+        std::find(moved.begin(), moved.end(), joints[k].parent) != moved.end())
       moved.push_back(joints[k].child);
   return moved;
 }
@@ -158,12 +164,15 @@ int KinematicTree::mimic_cycle() const {
 }
 
 Eigen::Matrix<double, 6, Eigen::Dynamic> KinematicTree::jacobian(const std::vector<Pose>& poses,
-                                                                 const std::vector<int>& chain, const Vec3& point) const {
-  Eigen::Matrix<double, 6, Eigen::Dynamic> j = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, Eigen::Index(chain.size()));
+                                                                 const std::vector<int>& chain,
+                                                                 const Vec3& point) const {
+  Eigen::Matrix<double, 6, Eigen::Dynamic> j =
+      Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, Eigen::Index(chain.size()));
   for (std::size_t c = 0; c < chain.size(); ++c) {
     const Joint& joint = joints[chain[c]];
     if (joint.type == JointType::fixed) continue;
-    // The joint's axis in the world: the child's frame at the joint has the axis's direction whatever the value.
+    // The joint's axis in the world: the child's frame at the joint has the axis's direction whatever the
+    // value.
     const Pose& child = poses[joint.child];
     const Vec3 axis = child.linear() * joint.axis;
     if (joint.type == JointType::revolute) {
@@ -194,8 +203,9 @@ geometry::TriangleMesh posed_link_mesh(const Link& link, const Pose& pose) {
         const Vec3 centre = ring <= kRings ? c.a : c.b;
         for (int s = 0; s < kSegments; ++s) {
           const double azimuth = 2 * M_PI * s / kSegments;
-          mesh.vertices.push_back(centre + c.radius * (-std::cos(polar) * axis +
-                                                       std::sin(polar) * (std::cos(azimuth) * u + std::sin(azimuth) * v)));
+          mesh.vertices.push_back(
+              centre + c.radius * (-std::cos(polar) * axis +
+                                   std::sin(polar) * (std::cos(azimuth) * u + std::sin(azimuth) * v)));
         }
       }
       mesh.vertices.push_back(c.b + c.radius * axis);

@@ -43,7 +43,8 @@ double link_clearance(const PosedLink& a, const PosedLink& b, double least) {
   return least;
 }
 
-void append_spheres(const KinematicTree& tree, const std::vector<Pose>& poses, double margin, std::vector<Sphere>& out) {
+void append_spheres(const KinematicTree& tree, const std::vector<Pose>& poses, double margin,
+                    std::vector<Sphere>& out) {
   for (std::size_t l = 0; l < tree.links.size(); ++l)
     for (const Sphere& s : tree.links[l].spheres) out.push_back({poses[l] * s.center, s.radius + margin});
 }
@@ -58,7 +59,10 @@ IkOptions quick(IkOptions o) {
 }  // namespace
 
 RobotReach::RobotReach(const RobotModel& robot, const IkOptions& options)
-    : robot_(robot), ik_(robot, options), probe_(robot, quick(options)), mount_inverse_(robot.mount.inverse()),
+    : robot_(robot),
+      ik_(robot, options),
+      probe_(robot, quick(options)),
+      mount_inverse_(robot.mount.inverse()),
       standing_(robot.arm.links.size(), false) {
   standing_[0] = true;
   for (const Joint& j : robot.arm.joints)  // parents first
@@ -66,7 +70,8 @@ RobotReach::RobotReach(const RobotModel& robot, const IkOptions& options)
 }
 
 bool RobotReach::may_reach(const Pose& palm) const {
-  return ((palm * mount_inverse_).translation() - robot_.base.translation()).norm() <= robot_.reach * (1 + 1e-12);
+  return ((palm * mount_inverse_).translation() - robot_.base.translation()).norm() <=
+         robot_.reach * (1 + 1e-12);
 }
 
 bool RobotReach::arm_clear(const std::vector<Pose>& poses, const CollisionWorld& world) const {
@@ -105,8 +110,11 @@ std::vector<Vec3> RobotReach::approach_directions(const Vec3& point) const {
   return {forward, down, (forward + down).normalized()};
 }
 
-PosedRobot::PosedRobot(const RobotModel& r, const ArmConfiguration& configuration, const std::vector<double>& hand_joints)
-    : robot(&r), arm(r.link_poses(configuration.joints)), hand(r.hand.link_poses(arm[r.flange] * r.mount, hand_joints)) {}
+PosedRobot::PosedRobot(const RobotModel& r, const ArmConfiguration& configuration,
+                       const std::vector<double>& hand_joints)
+    : robot(&r),
+      arm(r.link_poses(configuration.joints)),
+      hand(r.hand.link_poses(arm[r.flange] * r.mount, hand_joints)) {}
 
 std::vector<Sphere> PosedRobot::spheres(double margin) const {
   std::vector<Sphere> out;
@@ -118,7 +126,8 @@ std::vector<Sphere> PosedRobot::spheres(double margin) const {
 double clearance(const PosedRobot& a, const PosedRobot& b) {
   const auto links = [](const PosedRobot& r) {
     std::vector<PosedLink> out;
-    const std::pair<const KinematicTree*, const std::vector<Pose>*> trees[] = {{&r.robot->arm, &r.arm}, {&r.robot->hand, &r.hand}};
+    const std::pair<const KinematicTree*, const std::vector<Pose>*> trees[] = {{&r.robot->arm, &r.arm},
+                                                                               {&r.robot->hand, &r.hand}};
     for (const auto& [tree, poses] : trees)
       for (std::size_t l = 0; l < tree->links.size(); ++l)
         if (!tree->links[l].tree.empty()) out.push_back({&tree->links[l], &(*poses)[l]});
@@ -128,7 +137,8 @@ double clearance(const PosedRobot& a, const PosedRobot& b) {
   // The link pairs nearest by their bounding spheres first: the least found soon leaves most of the others.
   std::vector<std::tuple<double, int, int>> pairs;
   for (std::size_t i = 0; i < first.size(); ++i)
-    for (std::size_t j = 0; j < second.size(); ++j) pairs.emplace_back(gap(first[i].node(0), second[j].node(0)), int(i), int(j));
+    for (std::size_t j = 0; j < second.size(); ++j)
+      pairs.emplace_back(gap(first[i].node(0), second[j].node(0)), int(i), int(j));
   std::sort(pairs.begin(), pairs.end());
   double least = std::numeric_limits<double>::infinity();
   for (const auto& [bound, i, j] : pairs) {

@@ -1,6 +1,6 @@
-// Reachability by a robot (SPEC §10): inverse kinematics of the flange pose that puts the palm where the planner
-// wants it, then the arm's links tested against the object, the environment and the other robot. The base link
-// may stand on the environment (an arm on a table).
+// Reachability by a robot (SPEC §10): inverse kinematics of the flange pose that puts the palm where the
+// planner wants it, then the arm's links tested against the object, the environment and the other robot. The
+// base link may stand on the environment (an arm on a table).
 #pragma once
 
 #include "inverse_kinematics.h"
@@ -47,8 +47,9 @@ struct PosedRobot {
   std::vector<Sphere> spheres(double margin = 0) const;
 };
 
-/// The least distance between a link of one robot and a link of the other, by their collision spheres (those the
-/// planner keeps apart: within half a millimetre outside the capsules they cover, or a URDF link's proxies).
+/// The least distance between a link of one robot and a link of the other, by their collision spheres (those
+/// the planner keeps apart: within half a millimetre outside the capsules they cover, or a URDF link's
+/// proxies).
 double clearance(const PosedRobot& a, const PosedRobot& b);
 
 }  // namespace graspkit::grasp

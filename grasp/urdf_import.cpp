@@ -53,16 +53,17 @@ class CapturedLog : public console_bridge::OutputHandler {
   std::string first_;
 };
 
-// urdfdom keeps a link alive through its own child list when a joint makes it its own ancestor (it then leaks the
-// model, and refuses it or not depending on the loop), so the joint tree is checked before urdfdom sees the file.
-// Elements urdfdom would refuse anyway (a joint without its links) are left to its own message.
+// urdfdom keeps a link alive through its own child list when a joint makes it its own ancestor (it then leaks
+// the model, and refuses it or not depending on the loop), so the joint tree is checked before urdfdom sees
+// the file. Elements urdfdom would refuse anyway (a joint without its links) are left to its own message.
 void check_joint_tree(const std::string& xml, const fs::path& file) {
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   const TiXmlElement* robot = doc.Error() ? nullptr : doc.FirstChildElement("robot");
   if (!robot) return;
   std::map<std::string, std::string> parent_of;  // child link -> parent link
-  for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint; joint = joint->NextSiblingElement("joint")) {
+  for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint;
+       joint = joint->NextSiblingElement("joint")) {
     const TiXmlElement* parent = joint->FirstChildElement("parent");
     const TiXmlElement* child = joint->FirstChildElement("child");
     const char* parent_link = parent ? parent->Attribute("link") : nullptr;
@@ -70,7 +71,8 @@ void check_joint_tree(const std::string& xml, const fs::path& file) {
     if (!parent_link || !child_link) continue;
     const char* name = joint->Attribute("name");
     const std::string what = file.string() + ": not a valid URDF (joint '" + (name ? name : "") + "' ";
-    if (std::string(parent_link) == child_link) throw Error(what + "makes link '" + child_link + "' its own parent)");
+    if (std::string(parent_link) == child_link)
+      throw Error(what + "makes link '" + child_link + "' its own parent)");
     if (!parent_of.emplace(child_link, parent_link).second)
       throw Error(what + "gives link '" + child_link + "' a second parent)");
   }
@@ -78,7 +80,8 @@ void check_joint_tree(const std::string& xml, const fs::path& file) {
     std::set<std::string> seen{link};
     for (auto up = parent_of.find(parent); up != parent_of.end(); up = parent_of.find(up->second))
       if (!seen.insert(up->first).second)
-        throw Error(file.string() + ": not a valid URDF (its joints make a loop through link '" + link + "')");
+        throw Error(file.string() + ": not a valid URDF (its joints make a loop through link '" + link +
+                    "')");
   }
 }
 
@@ -87,7 +90,8 @@ urdf::ModelInterfaceSharedPtr parse_file(const fs::path& file) {
   if (!in) throw Error(file.string() + ": cannot open for reading");
   std::ostringstream bytes;
   bytes << in.rdbuf();
-  if (bytes.str().size() > kMaxUrdfBytes) throw Error(file.string() + ": larger than 64 MB, not a robot description");
+  if (bytes.str().size() > kMaxUrdfBytes)
+    throw Error(file.string() + ": larger than 64 MB, not a robot description");
   check_joint_tree(bytes.str(), file);
   static std::mutex log_mutex;  // console_bridge's handler is global
   const std::lock_guard<std::mutex> lock(log_mutex);
@@ -101,7 +105,9 @@ urdf::ModelInterfaceSharedPtr parse_file(const fs::path& file) {
     throw Error(file.string() + ": not a valid URDF (" + e.what() + ")");
   }
   console_bridge::restorePreviousOutputHandler();
-  if (!model) throw Error(file.string() + ": not a valid URDF (" + (log.first().empty() ? "urdfdom refused it" : log.first()) + ")");
+  if (!model)
+    throw Error(file.string() + ": not a valid URDF (" +
+                (log.first().empty() ? "urdfdom refused it" : log.first()) + ")");
   return model;
 }
 
@@ -110,7 +116,8 @@ Vec3 vec(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
 Pose pose_of(const urdf::Pose& p, const std::string& what) {
   const Vec3 t = vec(p.position);
   const Eigen::Quaterniond q(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z);
-  if (!t.allFinite() || !q.coeffs().allFinite() || !(q.norm() > 0.5)) throw Error(what + ": its origin is not finite");
+  if (!t.allFinite() || !q.coeffs().allFinite() || !(q.norm() > 0.5))
+    throw Error(what + ": its origin is not finite");
   Pose out = Pose::Identity();
   out.linear() = q.normalized().toRotationMatrix();
   out.translation() = t;
@@ -122,7 +129,8 @@ Pose pose_of(const urdf::Pose& p, const std::string& what) {
 TriangleMesh box_mesh(const Vec3& size) {
   TriangleMesh m;
   for (int k = 0; k < 8; ++k)
-    m.vertices.push_back(0.5 * Vec3((k & 1 ? 1 : -1) * size.x(), (k & 2 ? 1 : -1) * size.y(), (k & 4 ? 1 : -1) * size.z()));
+    m.vertices.push_back(
+        0.5 * Vec3((k & 1 ? 1 : -1) * size.x(), (k & 2 ? 1 : -1) * size.y(), (k & 4 ? 1 : -1) * size.z()));
   m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                  {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
   return m;
@@ -134,7 +142,8 @@ TriangleMesh cylinder_mesh(double radius, double length, int sides = 24) {
   const double r = radius / std::cos(M_PI / sides);
   for (int s = 0; s < sides; ++s) {
     const double a = 2 * M_PI * s / sides;
-    for (const double z : {-0.5 * length, 0.5 * length}) m.vertices.push_back({r * std::cos(a), r * std::sin(a), z});
+    for (const double z : {-0.5 * length, 0.5 * length})
+      m.vertices.push_back({r * std::cos(a), r * std::sin(a), z});
   }
   m.vertices.push_back({0, 0, -0.5 * length});
   m.vertices.push_back({0, 0, 0.5 * length});
@@ -158,7 +167,8 @@ TriangleMesh sphere_mesh(double radius, int rings = 8, int sectors = 16) {
     const double polar = M_PI * i / rings;
     for (int j = 0; j < sectors; ++j) {
       const double a = 2 * M_PI * j / sectors;
-      m.vertices.push_back({r * std::sin(polar) * std::cos(a), r * std::sin(polar) * std::sin(a), -r * std::cos(polar)});
+      m.vertices.push_back(
+          {r * std::sin(polar) * std::cos(a), r * std::sin(polar) * std::sin(a), -r * std::cos(polar)});
     }
   }
   m.vertices.push_back({0, 0, r});
@@ -208,7 +218,8 @@ class GeometryReader {
       case urdf::Geometry::MESH: {
         const auto m = std::static_pointer_cast<urdf::Mesh>(g);
         const Vec3 scale = vec(m->scale);
-        if (!scale.allFinite() || (scale.array() == 0).any()) throw Error(what + ": its mesh scale must be finite and non-zero");
+        if (!scale.allFinite() || (scale.array() == 0).any())
+          throw Error(what + ": its mesh scale must be finite and non-zero");
         TriangleMesh mesh = load(resolve(m->filename, what), what);
         for (Vec3& v : mesh.vertices) v = v.cwiseProduct(scale);
         if (scale.prod() < 0)
@@ -225,11 +236,13 @@ class GeometryReader {
     if (name.rfind("package://", 0) == 0) {
       const std::string rest = name.substr(10);
       const std::size_t slash = rest.find('/');
-      const std::string package = rest.substr(0, slash), inside = slash == std::string::npos ? "" : rest.substr(slash + 1);
+      const std::string package = rest.substr(0, slash),
+                        inside = slash == std::string::npos ? "" : rest.substr(slash + 1);
       for (const std::string& d : package_paths_)
         for (const fs::path& candidate : {fs::path(d) / package / inside, fs::path(d) / inside})
           if (fs::exists(candidate)) return candidate;
-      throw Error(what + ": " + name + " is in no --package-path" + (package_paths_.empty() ? " (none given)" : ""));
+      throw Error(what + ": " + name + " is in no --package-path" +
+                  (package_paths_.empty() ? " (none given)" : ""));
     }
     return dir_ / name;
   }
@@ -262,15 +275,19 @@ LinkShapes link_shapes(const urdf::Link& link, GeometryReader& reader, const std
   LinkShapes out;
   const std::string what = file + ": link " + link.name;
   for (const auto& v : link.visual_array)
-    if (v) append(out.visual, reader.shape(v->geometry, what + " (visual)"), pose_of(v->origin, what + " (visual)"));
+    if (v)
+      append(out.visual, reader.shape(v->geometry, what + " (visual)"),
+             pose_of(v->origin, what + " (visual)"));
   for (const auto& c : link.collision_array)
-    if (c) append(out.collision, reader.shape(c->geometry, what + " (collision)"), pose_of(c->origin, what + " (collision)"));
+    if (c)
+      append(out.collision, reader.shape(c->geometry, what + " (collision)"),
+             pose_of(c->origin, what + " (collision)"));
   if (out.visual.empty()) out.visual = out.collision;
   return out;
 }
 
-// Rows of one triangle's samples (see surface_samples): each parallel to its longest edge p0p1, `rows` + 1 of them
-// from p0p1 to the apex p2, and the points along each.
+// Rows of one triangle's samples (see surface_samples): each parallel to its longest edge p0p1, `rows` + 1 of
+// them from p0p1 to the apex p2, and the points along each.
 struct SampleRows {
   Vec3 p0, p1, p2;
   double rows = 0;  // a double: a huge or degenerate triangle's count is only ever compared
@@ -281,25 +298,29 @@ struct SampleRows {
 
 SampleRows sample_rows(const Vec3& a, const Vec3& b, const Vec3& c, double spacing) {
   const double ab = (b - a).norm(), bc = (c - b).norm(), ca = (a - c).norm();
-  SampleRows r = ab >= bc && ab >= ca ? SampleRows{a, b, c} : bc >= ca ? SampleRows{b, c, a} : SampleRows{c, a, b};
+  SampleRows r = ab >= bc && ab >= ca ? SampleRows{a, b, c}
+                 : bc >= ca           ? SampleRows{b, c, a}
+                                      : SampleRows{c, a, b};
   const double base = (r.p1 - r.p0).norm();
   const double height = base > 0 ? (r.p1 - r.p0).cross(r.p2 - r.p0).norm() / base : 0;
   r.rows = std::max(1.0, std::ceil(2 * height / spacing));
   return r;
 }
 
-// The most surface samples of one link's shape (a real hand's take a few million in all; a 10 m box, billions):
-// the time of an import, now that they are visited rather than kept; fewer under a fuzzing build (CMakeLists.txt).
+// The most surface samples of one link's shape (a real hand's take a few million in all; a 10 m box,
+// billions): the time of an import, now that they are visited rather than kept; fewer under a fuzzing build
+// (CMakeLists.txt).
 #ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
 constexpr double kMaxSamples = 2e5;
 #else
 constexpr double kMaxSamples = 2e7;
 #endif
 
-// Points on a mesh's faces such that every point of a face is within spacing/√2 of one: on rows parallel to each
-// triangle's longest edge at most spacing/2 apart, spacing apart along them. The angles at the longest edge are
-// acute, so a point's foot on the row below it lies on that row, within spacing/2 across and spacing/2 along of a
-// sample. The count goes with the area (4·area/spacing² and the rows' ends), also for slivers.
+// Points on a mesh's faces such that every point of a face is within spacing/√2 of one: on rows parallel to
+// each triangle's longest edge at most spacing/2 apart, spacing apart along them. The angles at the longest
+// edge are acute, so a point's foot on the row below it lies on that row, within spacing/2 across and
+// spacing/2 along of a sample. The count goes with the area (4·area/spacing² and the rows' ends), also for
+// slivers.
 template <class Visit>
 void surface_samples(const TriangleMesh& mesh, double spacing, const std::string& what, Visit visit) {
   std::vector<SampleRows> triangles;
@@ -311,8 +332,8 @@ void surface_samples(const TriangleMesh& mesh, double spacing, const std::string
   }
   if (!std::isfinite(total)) throw Error(what + ": its geometry has a non-finite coordinate");
   if (total > kMaxSamples)
-    throw Error(what + ": its geometry needs more than " + std::to_string(long(kMaxSamples)) + " surface samples " +
-                std::to_string(spacing * 1e3) + " mm apart (is it a hand, in metres?)");
+    throw Error(what + ": its geometry needs more than " + std::to_string(long(kMaxSamples)) +
+                " surface samples " + std::to_string(spacing * 1e3) + " mm apart (is it a hand, in metres?)");
   for (const SampleRows& r : triangles) {
     for (int row = 0; row <= int(r.rows); ++row) {
       const double f = row / r.rows;
@@ -323,9 +344,10 @@ void surface_samples(const TriangleMesh& mesh, double spacing, const std::string
   }
 }
 
-// A hand link's collision proxies: one sphere around each cell of a grid of side `cell` that the surface of its
-// geometry passes through. Each sphere holds its whole cell, and a sample's cell holds every surface point within
-// a quarter cell of it, so the spheres cover the surface and stand out of it by less than 0.6 cells.
+// A hand link's collision proxies: one sphere around each cell of a grid of side `cell` that the surface of
+// its geometry passes through. Each sphere holds its whole cell, and a sample's cell holds every surface
+// point within a quarter cell of it, so the spheres cover the surface and stand out of it by less than 0.6
+// cells.
 void cover_with_cells(Link& link, const std::vector<const TriangleMesh*>& shapes, double cell) {
   // The cells of the samples, sorted and made unique (a set's insertions took half the import); a row's next
   // sample is mostly in the cell of the one before.
@@ -334,7 +356,8 @@ void cover_with_cells(Link& link, const std::vector<const TriangleMesh*>& shapes
     surface_samples(*shape, cell / 4, "link '" + link.name + "'", [&](const Vec3& p) {
       const Vec3 q = p / cell;
       if (!q.allFinite() || q.cwiseAbs().maxCoeff() > 1e9) return;
-      const std::array<long, 3> key{long(std::floor(q.x())), long(std::floor(q.y())), long(std::floor(q.z()))};
+      const std::array<long, 3> key{long(std::floor(q.x())), long(std::floor(q.y())),
+                                    long(std::floor(q.z()))};
       if (cells.empty() || cells.back() != key) cells.push_back(key);
     });
   std::sort(cells.begin(), cells.end());
@@ -368,7 +391,8 @@ Capsule enclosing_capsule(const std::vector<Vec3>& points) {
   double low = std::numeric_limits<double>::infinity(), high = -low;
   for (const Vec3& p : points) {
     const Vec3 d = p - mean;
-    const double t = d.dot(axis), r = (d - t * axis).norm(), cap = std::sqrt(std::max(0.0, radius * radius - r * r));
+    const double t = d.dot(axis), r = (d - t * axis).norm(),
+                 cap = std::sqrt(std::max(0.0, radius * radius - r * r));
     low = std::min(low, t + cap);
     high = std::max(high, t - cap);
   }
@@ -385,12 +409,13 @@ Capsule enclosing_capsule(const std::vector<Vec3>& points) {
 
 struct ImportedTree {
   KinematicTree tree;
-  std::vector<LinkShapes> shapes;  // per link
+  std::vector<LinkShapes> shapes;     // per link
   std::vector<std::string> mimic_of;  // per joint: the URDF's mimic master, resolved after all joints exist
 };
 
-void add_subtree(const urdf::Link& link, int parent_joint_parent, const urdf::Joint* via, GeometryReader& reader,
-                 const std::set<std::string>* keep, ImportedTree& out, const std::string& file) {
+void add_subtree(const urdf::Link& link, int parent_joint_parent, const urdf::Joint* via,
+                 GeometryReader& reader, const std::set<std::string>* keep, ImportedTree& out,
+                 const std::string& file) {
   Link l;
   l.name = link.name;
   out.tree.links.push_back(std::move(l));
@@ -404,11 +429,20 @@ void add_subtree(const urdf::Link& link, int parent_joint_parent, const urdf::Jo
     j.child = index;
     j.origin = pose_of(via->parent_to_joint_origin_transform, what);
     switch (via->type) {
-      case urdf::Joint::REVOLUTE: j.type = JointType::revolute; break;
-      case urdf::Joint::CONTINUOUS: j.type = JointType::revolute, j.continuous = true; break;
-      case urdf::Joint::PRISMATIC: j.type = JointType::prismatic; break;
-      case urdf::Joint::FIXED: j.type = JointType::fixed; break;
-      default: throw Error(what + ": floating and planar joints are not supported in a hand or an arm");
+      case urdf::Joint::REVOLUTE:
+        j.type = JointType::revolute;
+        break;
+      case urdf::Joint::CONTINUOUS:
+        j.type = JointType::revolute, j.continuous = true;
+        break;
+      case urdf::Joint::PRISMATIC:
+        j.type = JointType::prismatic;
+        break;
+      case urdf::Joint::FIXED:
+        j.type = JointType::fixed;
+        break;
+      default:
+        throw Error(what + ": floating and planar joints are not supported in a hand or an arm");
     }
     if (j.type != JointType::fixed) {
       j.axis = vec(via->axis);
@@ -428,7 +462,8 @@ void add_subtree(const urdf::Link& link, int parent_joint_parent, const urdf::Jo
     if (via->mimic && j.type != JointType::fixed) {
       master = via->mimic->joint_name;
       j.multiplier = via->mimic->multiplier, j.offset = via->mimic->offset;
-      if (!std::isfinite(j.multiplier) || !std::isfinite(j.offset)) throw Error(what + ": its mimic is not finite");
+      if (!std::isfinite(j.multiplier) || !std::isfinite(j.offset))
+        throw Error(what + ": its mimic is not finite");
     }
     out.tree.joints.push_back(j);
     out.mimic_of.push_back(master);
@@ -438,9 +473,11 @@ void add_subtree(const urdf::Link& link, int parent_joint_parent, const urdf::Jo
     const auto& joint = link.child_joints[k];
     if (!joint || (keep && !keep->count(joint->child_link_name))) continue;
     const urdf::Link* target = nullptr;  // urdfdom keeps child_links parallel to child_joints
-    if (k < link.child_links.size() && link.child_links[k] && link.child_links[k]->name == joint->child_link_name)
+    if (k < link.child_links.size() && link.child_links[k] &&
+        link.child_links[k]->name == joint->child_link_name)
       target = link.child_links[k].get();
-    if (!target) throw Error(file + ": joint " + joint->name + " names a missing child link " + joint->child_link_name);
+    if (!target)
+      throw Error(file + ": joint " + joint->name + " names a missing child link " + joint->child_link_name);
     add_subtree(*target, index, joint.get(), reader, keep, out, file);
   }
 }
@@ -451,9 +488,13 @@ void resolve_mimics(ImportedTree& t, const std::string& file) {
     if (t.mimic_of[k].empty()) continue;
     Joint& j = t.tree.joints[k];
     j.mimic = t.tree.joint_index(t.mimic_of[k]);
-    if (j.mimic < 0) throw Error(file + ": joint " + j.name + " mimics " + t.mimic_of[k] + ", which is not a moving joint of this (sub)tree");
-    if (t.tree.joints[j.mimic].type == JointType::fixed) throw Error(file + ": joint " + j.name + " mimics a fixed joint");
-    if (t.tree.joints[j.mimic].type != j.type) throw Error(file + ": joint " + j.name + " mimics a joint of another type");
+    if (j.mimic < 0)
+      throw Error(file + ": joint " + j.name + " mimics " + t.mimic_of[k] +
+                  ", which is not a moving joint of this (sub)tree");
+    if (t.tree.joints[j.mimic].type == JointType::fixed)
+      throw Error(file + ": joint " + j.name + " mimics a fixed joint");
+    if (t.tree.joints[j.mimic].type != j.type)
+      throw Error(file + ": joint " + j.name + " mimics a joint of another type");
   }
   if (const int k = t.tree.mimic_cycle(); k >= 0)
     throw Error(file + ": the mimic joints of " + t.tree.joints[k].name + " form a cycle");
@@ -506,7 +547,8 @@ Vec3 fingertip(const KinematicTree& tree, const std::vector<int>& links, const s
 
 std::vector<double> zero_values(const KinematicTree& tree) {
   std::vector<double> v(tree.joints.size(), 0.0);
-  for (std::size_t k = 0; k < v.size(); ++k) v[k] = std::clamp(0.0, tree.joints[k].lower, tree.joints[k].upper);
+  for (std::size_t k = 0; k < v.size(); ++k)
+    v[k] = std::clamp(0.0, tree.joints[k].lower, tree.joints[k].upper);
   tree.apply_mimics(v);
   return v;
 }
@@ -514,7 +556,9 @@ std::vector<double> zero_values(const KinematicTree& tree) {
 json infer_hand(const KinematicTree& tree, const std::string& name) {
   const std::size_t n = tree.joints.size();
   const std::vector<double> zero = zero_values(tree);
-  const auto independent = [&](int k) { return tree.joints[k].type != JointType::fixed && tree.joints[k].mimic < 0; };
+  const auto independent = [&](int k) {
+    return tree.joints[k].type != JointType::fixed && tree.joints[k].mimic < 0;
+  };
 
   // Chains from the palm to leaves that some joint moves.
   std::vector<bool> parent_of(tree.links.size(), false);
@@ -529,7 +573,8 @@ json infer_hand(const KinematicTree& tree, const std::string& name) {
     for (int k : c.joints) has_geometry = has_geometry || !tree.links[tree.joints[k].child].spheres.empty();
     if (moves && has_geometry) chains.push_back(c);
   }
-  if (chains.empty()) throw Error("no finger: no chain from the palm to a leaf has a moving joint and collision geometry");
+  if (chains.empty())
+    throw Error("no finger: no chain from the palm to a leaf has a moving joint and collision geometry");
 
   // The approach: from the palm towards the fingertips.
   std::vector<Vec3> tips;
@@ -543,9 +588,9 @@ json infer_hand(const KinematicTree& tree, const std::string& name) {
   centroid /= double(tips.size());
   Vec3 z = centroid.norm() > 1e-9 ? Vec3(centroid.normalized()) : Vec3::UnitZ();
 
-  // Each independent moving joint: a spread (a revolute joint about the approach axis) or a bending joint; the
-  // first bending joint of a chain drives its finger. A joint that drives several chains (a parallel gripper's
-  // jaw with its mimic twin) is one finger.
+  // Each independent moving joint: a spread (a revolute joint about the approach axis) or a bending joint;
+  // the first bending joint of a chain drives its finger. A joint that drives several chains (a parallel
+  // gripper's jaw with its mimic twin) is one finger.
   const std::vector<Pose> poses = tree.link_poses(Pose::Identity(), zero);
   const auto spreads = [&](int k) {
     const Joint& j = tree.joints[k];
@@ -577,7 +622,8 @@ json infer_hand(const KinematicTree& tree, const std::string& name) {
     for (int k : c.joints) {
       if (!independent(k)) continue;
       if (spreads(k)) {
-        if (std::find(spread_joints.begin(), spread_joints.end(), k) == spread_joints.end()) spread_joints.push_back(k);
+        if (std::find(spread_joints.begin(), spread_joints.end(), k) == spread_joints.end())
+          spread_joints.push_back(k);
       } else if (const double rate = axis_rate(c, k); rate > 1.5 * fastest) {
         drive = k, fastest = rate;
       }
@@ -600,8 +646,9 @@ json infer_hand(const KinematicTree& tree, const std::string& name) {
   if (drives.empty()) throw Error("no finger: no chain from the palm has a joint that bends it");
   std::sort(drives.begin(), drives.end());
 
-  // Closing senses: the finger's tip towards the approach axis, the line from the palm through the fingertips'
-  // centroid (a jaw's branches: towards each other), at the start of the motion from the zero posture.
+  // Closing senses: the finger's tip towards the approach axis, the line from the palm through the
+  // fingertips' centroid (a jaw's branches: towards each other), at the start of the motion from the zero
+  // posture.
   json fingers = json::array();
   std::vector<std::vector<int>> finger_links;
   for (int d : drives) finger_links.push_back(tree.moved_links(d));
@@ -616,7 +663,10 @@ json infer_hand(const KinematicTree& tree, const std::string& name) {
       const std::vector<int> chain = tree.chain_to(l);
       int first = -1;
       for (int k : chain)
-        if (k == drives[f] || tree.follows(k, drives[f])) { first = k; break; }
+        if (k == drives[f] || tree.follows(k, drives[f])) {
+          first = k;
+          break;
+        }
       branches[first].push_back(l);
     }
     const auto tip_of = [&](const std::vector<int>& links) { return tip_point(tree, links, p); };
@@ -631,7 +681,10 @@ json infer_hand(const KinematicTree& tree, const std::string& name) {
   const auto closing_sense = [&](std::size_t f, int joint) {
     const Joint& j = tree.joints[joint];
     const double start = std::clamp(0.0, j.lower, j.upper), step = 0.05 * (j.upper - j.lower);
-    return tip_distance(f, joint, std::min(start + step, j.upper)) < tip_distance(f, joint, std::max(start - step, j.lower)) ? 1 : -1;
+    return tip_distance(f, joint, std::min(start + step, j.upper)) <
+                   tip_distance(f, joint, std::max(start - step, j.lower))
+               ? 1
+               : -1;
   };
   for (std::size_t f = 0; f < drives.size(); ++f) {
     const Joint& d = tree.joints[drives[f]];
@@ -660,8 +713,8 @@ json infer_hand(const KinematicTree& tree, const std::string& name) {
     half_centroid += fingertip(tree, links, half) / double(chains.size());
   }
   if (half_centroid.norm() > 1e-9) z = half_centroid.normalized();
-  // The approach frame: on the palm's face (the farthest reach of the links no joint moves, along z), x across
-  // the first finger (a jaw's branches: between them).
+  // The approach frame: on the palm's face (the farthest reach of the links no joint moves, along z), x
+  // across the first finger (a jaw's branches: between them).
   std::vector<bool> moving(tree.links.size(), false);
   for (std::size_t k = 0; k < n; ++k)
     if (tree.joints[k].type != JointType::fixed)
@@ -670,8 +723,10 @@ json infer_hand(const KinematicTree& tree, const std::string& name) {
   for (std::size_t l = 0; l < tree.links.size(); ++l)
     for (const Sphere& s : tree.links[l].spheres) {
       const double along = (poses[l] * s.center).dot(z) + s.radius;
-      if (!moving[l]) face = std::max(face, along);
-      else reach = std::max(reach, along);
+      if (!moving[l])
+        face = std::max(face, along);
+      else
+        reach = std::max(reach, along);
     }
   Vec3 x = tips.front() - tips.front().dot(z) * z;
   if (tips.size() >= 2 && drives.size() == 1) x = tips[0] - tips[1], x -= x.dot(z) * z;
@@ -686,7 +741,8 @@ json infer_hand(const KinematicTree& tree, const std::string& name) {
 
   // Postures: the spread joints together at fractions of their ranges from the end nearest zero.
   json postures = json::array();
-  const std::vector<double> fractions = spread_joints.empty() ? std::vector<double>{0.0} : std::vector<double>{0.0, 0.5, 1.0};
+  const std::vector<double> fractions =
+      spread_joints.empty() ? std::vector<double>{0.0} : std::vector<double>{0.0, 0.5, 1.0};
   for (double t : fractions) {
     json values = json::object();
     for (int k : spread_joints) {
@@ -695,8 +751,10 @@ json infer_hand(const KinematicTree& tree, const std::string& name) {
       const double far = std::abs(j.upper - near) >= std::abs(j.lower - near) ? j.upper : j.lower;
       values[j.name] = near + t * (far - near);
     }
-    postures.push_back({{"name", spread_joints.empty() ? std::string("open") : "spread " + std::to_string(int(std::lround(100 * t))) + "%"},
-                        {"values", values}});
+    postures.push_back(
+        {{"name", spread_joints.empty() ? std::string("open")
+                                        : "spread " + std::to_string(int(std::lround(100 * t))) + "%"},
+         {"values", values}});
   }
   return {{"name", name},
           {"fingers", fingers},
@@ -709,7 +767,8 @@ json infer_hand(const KinematicTree& tree, const std::string& name) {
 
 // A sidecar's "couplings": {"joint": {"joint": master, "multiplier": m, "offset": o}} added as mimics.
 void apply_couplings(const json& couplings, KinematicTree& tree, const std::string& where) {
-  if (!couplings.is_object()) throw Error(where + ": couplings must map joint names to {joint, multiplier, offset}");
+  if (!couplings.is_object())
+    throw Error(where + ": couplings must map joint names to {joint, multiplier, offset}");
   for (auto it = couplings.begin(); it != couplings.end(); ++it) {
     const int k = tree.joint_index(it.key());
     const std::string what = where + ": couplings." + it.key();
@@ -766,7 +825,8 @@ HandModel load_urdf_hand(const std::string& spec, const HandOptions& options) {
   const std::string where = sidecar_file.empty() ? file : sidecar_file;
   return naming_the_file(file, sidecar_file, [&] {
     GeometryReader reader(s.file.parent_path(), options.package_paths, file);
-    const std::string palm = sidecar.contains("palm") ? detail::text(sidecar["palm"], where + ": palm") : s.link;
+    const std::string palm =
+        sidecar.contains("palm") ? detail::text(sidecar["palm"], where + ": palm") : s.link;
     ImportedTree t = import_tree(*model, palm, reader, nullptr, file);
     if (sidecar.contains("couplings")) apply_couplings(sidecar["couplings"], t.tree, where);
 
@@ -781,12 +841,15 @@ HandModel load_urdf_hand(const std::string& spec, const HandOptions& options) {
     for (std::size_t l = 0; l < t.tree.links.size(); ++l) {
       Link& link = t.tree.links[l];
       link.mesh = t.shapes[l].visual;
-      // Visual and collision geometry both: a scene shows the visual one, and nothing shown may enter the object.
+      // Visual and collision geometry both: a scene shows the visual one, and nothing shown may enter the
+      // object.
       if (!t.shapes[l].collision.empty())
-        cover_with_cells(link, {&t.shapes[l].collision, &t.shapes[l].visual}, moving[l] ? finger_cell : palm_cell);
+        cover_with_cells(link, {&t.shapes[l].collision, &t.shapes[l].visual},
+                         moving[l] ? finger_cell : palm_cell);
     }
 
-    json description = infer_hand(t.tree, model->getName().empty() ? s.file.stem().string() : model->getName());
+    json description =
+        infer_hand(t.tree, model->getName().empty() ? s.file.stem().string() : model->getName());
     for (auto it = sidecar.begin(); it != sidecar.end(); ++it)
       if (it.key() != "palm" && it.key() != "couplings") description[it.key()] = it.value();
     HandModel hand = detail::hand_from_description(description, std::move(t.tree), 1.0, where);
@@ -807,19 +870,23 @@ RobotModel load_urdf_robot(const std::string& spec, const RobotOptions& options)
   return naming_the_file(file, sidecar_file, [&] {
     const urdf::LinkConstSharedPtr root = s.link.empty() ? model->getRoot() : model->getLink(s.link);
     if (!root) throw Error(file + ": no link named " + s.link);
-    // The flange: the sidecar's, or the last link of the longest chain (joints counted; fewer moving ones win).
+    // The flange: the sidecar's, or the last link of the longest chain (joints counted; fewer moving ones
+    // win).
     std::string flange;
     if (sidecar.contains("flange")) {
       flange = detail::text(sidecar["flange"], where + ": flange");
     } else {
       std::size_t best_joints = 0, best_moving = 0;
-      std::vector<std::pair<urdf::LinkConstSharedPtr, std::pair<std::size_t, std::size_t>>> stack{{root, {0, 0}}};
+      std::vector<std::pair<urdf::LinkConstSharedPtr, std::pair<std::size_t, std::size_t>>> stack{
+          {root, {0, 0}}};
       while (!stack.empty()) {
         const auto [link, counts] = stack.back();
         stack.pop_back();
         if (link->child_links.empty()) {
-          const bool better = counts.first > best_joints || (counts.first == best_joints && counts.second < best_moving) ||
-                              (counts.first == best_joints && counts.second == best_moving && (flange.empty() || link->name < flange));
+          const bool better = counts.first > best_joints ||
+                              (counts.first == best_joints && counts.second < best_moving) ||
+                              (counts.first == best_joints && counts.second == best_moving &&
+                               (flange.empty() || link->name < flange));
           if (better) flange = link->name, best_joints = counts.first, best_moving = counts.second;
         }
         for (const auto& child : link->child_links) {
@@ -841,7 +908,8 @@ RobotModel load_urdf_robot(const std::string& spec, const RobotOptions& options)
       Link& link = t.tree.links[l];
       link.mesh = t.shapes[l].visual;
       // One capsule holding the link's collision geometry: an arm link is one elongated body.
-      if (!t.shapes[l].collision.empty()) link.capsules.push_back(enclosing_capsule(t.shapes[l].collision.vertices));
+      if (!t.shapes[l].collision.empty())
+        link.capsules.push_back(enclosing_capsule(t.shapes[l].collision.vertices));
       cover_with_spheres(link);
     }
     RobotModel robot;

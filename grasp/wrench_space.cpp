@@ -40,7 +40,8 @@ std::string to_string(GraspStatus status) {
   }
 }
 
-std::vector<Wrench> contact_wrenches(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options) {
+std::vector<Wrench> contact_wrenches(const std::vector<Contact>& contacts,
+                                     const WrenchSpaceOptions& options) {
   std::vector<Wrench> w;
   contact_wrenches(contacts, options, w);
   return w;
@@ -48,16 +49,19 @@ std::vector<Wrench> contact_wrenches(const std::vector<Contact>& contacts, const
 
 std::size_t edge_wrench_count(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options) {
   std::size_t count = 0;
-  for (const Contact& c : contacts) count += std::size_t(std::max(0, options.cone_edges)) + (c.soft() ? 2 : 0);
+  for (const Contact& c : contacts)
+    count += std::size_t(std::max(0, options.cone_edges)) + (c.soft() ? 2 : 0);
   return count;
 }
 
-void contact_wrenches(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options, std::vector<Wrench>& w) {
+void contact_wrenches(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options,
+                      std::vector<Wrench>& w) {
   check(options);
   const std::size_t count = edge_wrench_count(contacts, options);
   if (count > kMaxWrenches)
-    throw Error(std::to_string(contacts.size()) + " contacts of " + std::to_string(options.cone_edges) + " cone edges make " +
-                std::to_string(count) + " wrenches: a grasp has at most " + std::to_string(kMaxWrenches));
+    throw Error(std::to_string(contacts.size()) + " contacts of " + std::to_string(options.cone_edges) +
+                " cone edges make " + std::to_string(count) + " wrenches: a grasp has at most " +
+                std::to_string(kMaxWrenches));
   w.clear();
   w.reserve(count);
   for (std::size_t i = 0; i < contacts.size(); ++i) {
@@ -86,13 +90,14 @@ void contact_wrenches(const std::vector<Contact>& contacts, const WrenchSpaceOpt
   }
 }
 
-GraspQuality WrenchSpaceEvaluator::evaluate(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options,
-                                            bool volume) {
+GraspQuality WrenchSpaceEvaluator::evaluate(const std::vector<Contact>& contacts,
+                                            const WrenchSpaceOptions& options, bool volume) {
   return *evaluate(contacts, options, volume, -std::numeric_limits<double>::infinity());
 }
 
 std::optional<GraspQuality> WrenchSpaceEvaluator::evaluate_above(const std::vector<Contact>& contacts,
-                                                                 const WrenchSpaceOptions& options, double threshold) {
+                                                                 const WrenchSpaceOptions& options,
+                                                                 double threshold) {
   return evaluate(contacts, options, false, threshold);
 }
 
@@ -132,13 +137,15 @@ std::optional<GraspQuality> WrenchSpaceEvaluator::evaluate(const std::vector<Con
   return q;
 }
 
-bool WrenchSpaceEvaluator::epsilon_at_most(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options,
+bool WrenchSpaceEvaluator::epsilon_at_most(const std::vector<Contact>& contacts,
+                                           const WrenchSpaceOptions& options,
                                            const std::vector<Wrench>& directions, double threshold) {
   if (contacts.empty()) return threshold >= 0;
   contact_wrenches(contacts, options, wrenches_);
   // A direction is given up at the first wrench beyond the threshold: most are, after a few.
   for (const Wrench& u : directions)
-    if (std::none_of(wrenches_.begin(), wrenches_.end(), [&](const Wrench& w) { return u.dot(w) > threshold; }))
+    if (std::none_of(wrenches_.begin(), wrenches_.end(),
+                     [&](const Wrench& w) { return u.dot(w) > threshold; }))
       return true;
   return false;
 }
@@ -147,7 +154,8 @@ WrenchSpaceOptions default_wrench_options(const geometry::TriangleMesh& object, 
   WrenchSpaceOptions o;
   o.center = center_of_mass;
   o.torque_scale = 0;
-  for (const Vec3& v : object.vertices) o.torque_scale = std::max(o.torque_scale, (v - center_of_mass).norm());
+  for (const Vec3& v : object.vertices)
+    o.torque_scale = std::max(o.torque_scale, (v - center_of_mass).norm());
   return o;
 }
 

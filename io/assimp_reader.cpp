@@ -5,9 +5,9 @@
 
 #include "../common/error.h"
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include <fcntl.h>
 #include <poll.h>
@@ -48,8 +48,8 @@ RawMesh import(const std::string& path) {
   Assimp::Importer importer;
   // Points and lines are not surfaces: let assimp drop them rather than hand back two-index faces.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  // COLLADA's <up_axis> is not turned into assimp's y-up: graspkit's world is z-up, and a URDF's meshes mean their
-  // coordinates as written (with their node transforms and <unit>, which are applied).
+  // COLLADA's <up_axis> is not turned into assimp's y-up: graspkit's world is z-up, and a URDF's meshes mean
+  // their coordinates as written (with their node transforms and <unit>, which are applied).
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   // Node transforms are applied so that multi-part scenes (glTF, DAE) come out assembled; no vertex joining
   // here, graspkit welds by exact position itself.
@@ -74,15 +74,16 @@ RawMesh import(const std::string& path) {
           throw Error("mesh " + std::to_string(m) + ", face " + std::to_string(f) + " refers to vertex " +
                       std::to_string(face.mIndices[k]) + " of " + std::to_string(part->mNumVertices));
       for (unsigned k = 1; k + 1 < face.mNumIndices; ++k)
-        mesh.triangles.push_back({base + face.mIndices[0], base + face.mIndices[k], base + face.mIndices[k + 1]});
+        mesh.triangles.push_back(
+            {base + face.mIndices[0], base + face.mIndices[k], base + face.mIndices[k + 1]});
     }
   }
   return mesh;
 }
 
 [[noreturn]] void child(const std::string& path, int fd) {
-  // What assimp or the C library print while they fail (glibc's "free(): invalid pointer" on a bad 3MF) is not
-  // the user's to read: the parent says what went wrong, in one line naming the file.
+  // What assimp or the C library print while they fail (glibc's "free(): invalid pointer" on a bad 3MF) is
+  // not the user's to read: the parent says what went wrong, in one line naming the file.
   const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
   if (null >= 0) ::dup2(null, STDOUT_FILENO), ::dup2(null, STDERR_FILENO);
   Header header;
@@ -98,8 +99,7 @@ RawMesh import(const std::string& path) {
   header.triangles = mesh.triangles.size();
   header.message_bytes = message.size();
   header.single_precision = mesh.single_precision;
-  const bool ok = write_all(fd, &header, sizeof header) &&
-                  write_all(fd, message.data(), message.size()) &&
+  const bool ok = write_all(fd, &header, sizeof header) && write_all(fd, message.data(), message.size()) &&
                   write_all(fd, mesh.vertices.data(), mesh.vertices.size() * sizeof(geometry::Vec3)) &&
                   write_all(fd, mesh.triangles.data(), mesh.triangles.size() * sizeof(mesh.triangles[0]));
   ::_exit(ok ? 0 : 1);  // no destructors, no atexit handlers, no flushing of the parent's buffers
@@ -132,7 +132,8 @@ RawMesh read_with_assimp(const std::string& path) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(import_seconds());
   bool timed_out = false;
   for (char buffer[1 << 16];;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     pollfd p{fds[0], POLLIN, 0};
     const int ready = left.count() > 0 ? ::poll(&p, 1, int(left.count())) : 0;
     if (ready < 0 && errno == EINTR) continue;
@@ -150,14 +151,16 @@ RawMesh read_with_assimp(const std::string& path) {
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  if (timed_out) throw Error("assimp's importer did not finish within " + std::to_string(import_seconds()) + " s");
+  if (timed_out)
+    throw Error("assimp's importer did not finish within " + std::to_string(import_seconds()) + " s");
   if (WIFSIGNALED(status))
     throw Error(std::string("assimp's importer crashed on it (") + ::strsignal(WTERMSIG(status)) + ")");
   Header header;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || bytes.size() < sizeof header)
     throw Error("assimp's importer failed on it");
   std::memcpy(&header, bytes.data(), sizeof header);
-  const std::size_t expected = sizeof header + header.message_bytes + header.vertices * sizeof(geometry::Vec3) +
+  const std::size_t expected = sizeof header + header.message_bytes +
+                               header.vertices * sizeof(geometry::Vec3) +
                                header.triangles * sizeof(std::array<long long, 3>);
   if (bytes.size() != expected) throw Error("assimp's importer sent an incomplete mesh");
   const char* p = bytes.data() + sizeof header;

@@ -18,10 +18,10 @@ bool is_native(const std::string& format) {
   return format == "obj" || format == "off" || format == "ply" || format == "stl";
 }
 
-// The native format the bytes announce, or "" (OBJ has no signature; nor have the formats left to assimp here):
-// a PLY or OFF header, a binary STL whose size matches its triangle count, an ASCII STL's "solid ... facet".
-// Files are read by what they hold, whatever their name says (SPEC §13: a PLY without its extension went to
-// assimp, which crashed on it).
+// The native format the bytes announce, or "" (OBJ has no signature; nor have the formats left to assimp
+// here): a PLY or OFF header, a binary STL whose size matches its triangle count, an ASCII STL's "solid ...
+// facet". Files are read by what they hold, whatever their name says (SPEC §13: a PLY without its extension
+// went to assimp, which crashed on it).
 std::string sniff_native_format(std::string_view bytes) {
   if (bytes.substr(0, 4) == "ply\n" || bytes.substr(0, 5) == "ply\r\n") return "ply";
   if (bytes.size() >= 84) {
@@ -55,7 +55,8 @@ LoadedMesh finish(detail::RawMesh raw, const std::string& format, const ReadOpti
     throw Error("no faces (" + std::to_string(raw.vertices.size()) + " vertices without faces)");
   if (raw.vertices.size() > std::size_t(INT32_MAX)) throw Error("more vertices than graspkit indexes");
   for (std::size_t i = 0; i < raw.vertices.size(); ++i)
-    if (!raw.vertices[i].allFinite()) throw Error("vertex " + std::to_string(i + 1) + " has a non-finite coordinate");
+    if (!raw.vertices[i].allFinite())
+      throw Error("vertex " + std::to_string(i + 1) + " has a non-finite coordinate");
   LoadedMesh out;
   out.format = format;
   out.single_precision = raw.single_precision;
@@ -68,8 +69,8 @@ LoadedMesh finish(detail::RawMesh raw, const std::string& format, const ReadOpti
     for (int k = 0; k < 3; ++k) {
       const long long i = raw.triangles[f][k];
       if (i < 0 || i >= n)
-        throw Error("face " + std::to_string(f + 1) + " refers to vertex " + std::to_string(i + 1) +
-                    " of " + std::to_string(n));
+        throw Error("face " + std::to_string(f + 1) + " refers to vertex " + std::to_string(i + 1) + " of " +
+                    std::to_string(n));
       t[k] = std::int32_t(i);
     }
     mesh.triangles.push_back(t);

@@ -62,7 +62,8 @@ std::string format_mesh(const geometry::TriangleMesh& mesh, const std::string& f
     for (const Triangle& t : mesh.triangles) out << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
   } else if (format == "obj") {
     for (const Vec3& v : mesh.vertices) out << "v " << v << "\n";
-    for (const Triangle& t : mesh.triangles) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+    for (const Triangle& t : mesh.triangles)
+      out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
   } else if (format == "ply") {
     out << "ply\nformat ascii 1.0\ncomment written by graspkit\nelement vertex " << mesh.vertices.size()
         << "\nproperty double x\nproperty double y\nproperty double z\nelement face " << mesh.triangles.size()

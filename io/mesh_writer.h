@@ -9,7 +9,8 @@
 
 namespace graspkit::io {
 
-/// Throws graspkit::Error naming the file when the extension is not one of off, obj, ply, stl or the write fails.
+/// Throws graspkit::Error naming the file when the extension is not one of off, obj, ply, stl or the write
+/// fails.
 void write_mesh(const std::string& path, const geometry::TriangleMesh& mesh);
 
 /// The file's text, for the same formats ("off", "obj", "ply", "stl").

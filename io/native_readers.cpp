@@ -18,7 +18,8 @@ using geometry::Vec3;
 }
 
 void add_fan(RawMesh& mesh, const std::vector<long long>& polygon) {
-  for (std::size_t k = 1; k + 1 < polygon.size(); ++k) mesh.triangles.push_back({polygon[0], polygon[k], polygon[k + 1]});
+  for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
+    mesh.triangles.push_back({polygon[0], polygon[k], polygon[k + 1]});
 }
 
 bool read_vec3(Tokens& tokens, Vec3& v) {
@@ -26,7 +27,8 @@ bool read_vec3(Tokens& tokens, Vec3& v) {
          parse_number(tokens.next(), v.z());
 }
 
-// ---------------------------------------------------------------------------------------------------- OBJ ----
+// ---------------------------------------------------------------------------------------------------- OBJ
+// ----
 
 // "7", "7/1", "7//3", "-2/1/1": the position index, resolved against the vertices read so far (1-based,
 // negative counting back from the last).
@@ -68,7 +70,8 @@ RawMesh read_obj(std::string_view text) {
   return mesh;
 }
 
-// ---------------------------------------------------------------------------------------------------- OFF ----
+// ---------------------------------------------------------------------------------------------------- OFF
+// ----
 
 RawMesh read_off(std::string_view text) {
   RawMesh mesh;
@@ -103,8 +106,10 @@ RawMesh read_off(std::string_view text) {
   for (long long i = 0; i < nf; ++i) {
     Tokens tokens(content());
     long long n = 0;
-    if (!parse_number(tokens.next(), n) || n < 3) fail_at_line(lines.number(), "a face needs at least three vertices");
-    if (n > (long long)line.size()) fail_at_line(lines.number(), "a face of more vertices than its line holds");
+    if (!parse_number(tokens.next(), n) || n < 3)
+      fail_at_line(lines.number(), "a face needs at least three vertices");
+    if (n > (long long)line.size())
+      fail_at_line(lines.number(), "a face of more vertices than its line holds");
     polygon.resize(n);
     for (long long& index : polygon)
       if (!parse_number(tokens.next(), index)) fail_at_line(lines.number(), "bad face index");
@@ -113,7 +118,8 @@ RawMesh read_off(std::string_view text) {
   return mesh;
 }
 
-// ---------------------------------------------------------------------------------------------------- PLY ----
+// ---------------------------------------------------------------------------------------------------- PLY
+// ----
 namespace {
 
 enum class PlyType { int8, uint8, int16, uint16, int32, uint32, float32, float64 };
@@ -132,10 +138,18 @@ PlyType ply_type(std::string_view name, std::size_t line) {
 
 std::size_t ply_size(PlyType t) {
   switch (t) {
-    case PlyType::int8: case PlyType::uint8: return 1;
-    case PlyType::int16: case PlyType::uint16: return 2;
-    case PlyType::int32: case PlyType::uint32: case PlyType::float32: return 4;
-    default: return 8;
+    case PlyType::int8:
+    case PlyType::uint8:
+      return 1;
+    case PlyType::int16:
+    case PlyType::uint16:
+      return 2;
+    case PlyType::int32:
+    case PlyType::uint32:
+    case PlyType::float32:
+      return 4;
+    default:
+      return 8;
   }
 }
 
@@ -171,14 +185,43 @@ class PlyBody {
     if (format_ == 2)  // big endian
       for (std::size_t i = 0; i < n / 2; ++i) std::swap(b[i], b[n - 1 - i]);
     switch (type) {
-      case PlyType::int8: { std::int8_t v; std::memcpy(&v, b, 1); return v; }
-      case PlyType::uint8: return b[0];
-      case PlyType::int16: { std::int16_t v; std::memcpy(&v, b, 2); return v; }
-      case PlyType::uint16: { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
-      case PlyType::int32: { std::int32_t v; std::memcpy(&v, b, 4); return v; }
-      case PlyType::uint32: { std::uint32_t v; std::memcpy(&v, b, 4); return v; }
-      case PlyType::float32: { float v; std::memcpy(&v, b, 4); return v; }
-      default: { double v; std::memcpy(&v, b, 8); return v; }
+      case PlyType::int8: {
+        std::int8_t v;
+        std::memcpy(&v, b, 1);
+        return v;
+      }
+      case PlyType::uint8:
+        return b[0];
+      case PlyType::int16: {
+        std::int16_t v;
+        std::memcpy(&v, b, 2);
+        return v;
+      }
+      case PlyType::uint16: {
+        std::uint16_t v;
+        std::memcpy(&v, b, 2);
+        return v;
+      }
+      case PlyType::int32: {
+        std::int32_t v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case PlyType::uint32: {
+        std::uint32_t v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case PlyType::float32: {
+        float v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      default: {
+        double v;
+        std::memcpy(&v, b, 8);
+        return v;
+      }
     }
   }
 
@@ -213,7 +256,8 @@ RawMesh read_ply(std::string_view bytes) {
     } else if (keyword == "element") {
       PlyElement e;
       e.name = std::string(tokens.next());
-      if (!parse_number(tokens.next(), e.count) || e.count < 0) fail_at_line(lines.number(), "bad element count");
+      if (!parse_number(tokens.next(), e.count) || e.count < 0)
+        fail_at_line(lines.number(), "bad element count");
       elements.push_back(e);
     } else if (keyword == "property") {
       if (elements.empty()) fail_at_line(lines.number(), "property before any element");
@@ -233,7 +277,8 @@ RawMesh read_ply(std::string_view bytes) {
 
   RawMesh mesh;
   PlyBody body(bytes.substr(body_start), format);
-  const long long max_count = (long long)(bytes.size() - body_start) + 1;  // every element takes a byte at least
+  const long long max_count =
+      (long long)(bytes.size() - body_start) + 1;  // every element takes a byte at least
   for (const PlyElement& e : elements) {
     if (e.count > max_count) throw Error("PLY element '" + e.name + "' count larger than the file can hold");
     const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
@@ -245,7 +290,8 @@ RawMesh read_ply(std::string_view bytes) {
         if (e.properties[k].type == PlyType::float32) mesh.single_precision = true;
       }
     }
-    if (is_vertex && (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0)) throw Error("PLY vertex element lacks x, y or z");
+    if (is_vertex && (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0))
+      throw Error("PLY vertex element lacks x, y or z");
     std::vector<long long> polygon;
     for (long long i = 0; i < e.count; ++i) {
       Vec3 v = Vec3::Zero();
@@ -260,13 +306,15 @@ RawMesh read_ply(std::string_view bytes) {
         }
         const double n = body.read(p.count_type);
         if (!is_whole_count(n)) throw Error("PLY list with a bad length in element '" + e.name + "'");
-        const bool indices = is_face && !face_read && (p.name == "vertex_indices" || p.name == "vertex_index");
+        const bool indices =
+            is_face && !face_read && (p.name == "vertex_indices" || p.name == "vertex_index");
         polygon.clear();
         for (long long j = 0; j < (long long)n; ++j) {
           const double value = body.read(p.type);
           if (indices) {
             // The range test first: casting a NaN or a number beyond long long is undefined.
-            if (!(std::abs(value) < 9e15) || value != std::floor(value)) throw Error("PLY face index is not an integer");
+            if (!(std::abs(value) < 9e15) || value != std::floor(value))
+              throw Error("PLY face index is not an integer");
             polygon.push_back((long long)value);
           }
         }
@@ -282,7 +330,8 @@ RawMesh read_ply(std::string_view bytes) {
   return mesh;
 }
 
-// ---------------------------------------------------------------------------------------------------- STL ----
+// ---------------------------------------------------------------------------------------------------- STL
+// ----
 namespace {
 
 // A binary STL stores the three corners of every triangle apart: they are welded here, on the floats as read
@@ -384,8 +433,8 @@ RawMesh read_stl(std::string_view bytes) {
   Tokens first(bytes.substr(0, 256), true);
   if (first.next() == "solid") return read_ascii_stl(bytes);
   if (bytes.size() < 84) throw Error("too short for a binary STL and not an ascii one");
-  throw Error("truncated or corrupt binary STL: the header announces " + std::to_string(count) + " triangles (" +
-              std::to_string(84 + 50 * std::uint64_t(count)) + " bytes), the file has " +
+  throw Error("truncated or corrupt binary STL: the header announces " + std::to_string(count) +
+              " triangles (" + std::to_string(84 + 50 * std::uint64_t(count)) + " bytes), the file has " +
               std::to_string(bytes.size()) + " bytes");
 }
 

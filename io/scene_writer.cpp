@@ -25,7 +25,8 @@ geometry::TriangleMesh merged(const std::vector<SceneGroup>& groups, std::vector
   for (const SceneGroup& g : groups) {
     const auto base = std::int32_t(all.vertices.size());
     all.vertices.insert(all.vertices.end(), g.mesh.vertices.begin(), g.mesh.vertices.end());
-    for (geometry::Triangle t : g.mesh.triangles) all.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+    for (geometry::Triangle t : g.mesh.triangles)
+      all.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
     ends.push_back(all.triangles.size());
   }
   return all;
@@ -40,7 +41,8 @@ std::string obj_scene(const std::vector<SceneGroup>& groups) {
   std::string out = "# graspkit scene\n" + format_mesh(part, "obj");
   part.vertices.clear();
   for (std::size_t g = 0, first = 0; g < groups.size(); first = ends[g++]) {
-    part.triangles.assign(all.triangles.begin() + std::ptrdiff_t(first), all.triangles.begin() + std::ptrdiff_t(ends[g]));
+    part.triangles.assign(all.triangles.begin() + std::ptrdiff_t(first),
+                          all.triangles.begin() + std::ptrdiff_t(ends[g]));
     out += "o " + groups[g].name + "\n" + format_mesh(part, "obj");
   }
   return out;
@@ -73,18 +75,30 @@ std::string glb_scene(const std::vector<SceneGroup>& groups) {
     const std::size_t index_offset = bin.size();
     append(indices.data(), indices.size() * sizeof(std::uint32_t));
     const std::size_t view = views.size(), accessor = accessors.size();
-    views.push_back({{"buffer", 0}, {"byteOffset", position_offset}, {"byteLength", positions.size() * 4}, {"target", 34962}});
-    views.push_back({{"buffer", 0}, {"byteOffset", index_offset}, {"byteLength", indices.size() * 4}, {"target", 34963}});
-    accessors.push_back({{"bufferView", view}, {"componentType", 5126}, {"count", g.mesh.vertices.size()},
-                         {"type", "VEC3"}, {"min", {lo[0], lo[1], lo[2]}}, {"max", {hi[0], hi[1], hi[2]}}});
-    accessors.push_back({{"bufferView", view + 1}, {"componentType", 5125}, {"count", indices.size()}, {"type", "SCALAR"}});
-    materials.push_back({{"name", g.name},
-                         {"pbrMetallicRoughness", {{"baseColorFactor", {g.color[0], g.color[1], g.color[2], 1.0}},
-                                                   {"metallicFactor", 0.0}}},
-                         {"doubleSided", true}});
+    views.push_back({{"buffer", 0},
+                     {"byteOffset", position_offset},
+                     {"byteLength", positions.size() * 4},
+                     {"target", 34962}});
+    views.push_back(
+        {{"buffer", 0}, {"byteOffset", index_offset}, {"byteLength", indices.size() * 4}, {"target", 34963}});
+    accessors.push_back({{"bufferView", view},
+                         {"componentType", 5126},
+                         {"count", g.mesh.vertices.size()},
+                         {"type", "VEC3"},
+                         {"min", {lo[0], lo[1], lo[2]}},
+                         {"max", {hi[0], hi[1], hi[2]}}});
+    accessors.push_back(
+        {{"bufferView", view + 1}, {"componentType", 5125}, {"count", indices.size()}, {"type", "SCALAR"}});
+    materials.push_back(
+        {{"name", g.name},
+         {"pbrMetallicRoughness",
+          {{"baseColorFactor", {g.color[0], g.color[1], g.color[2], 1.0}}, {"metallicFactor", 0.0}}},
+         {"doubleSided", true}});
     meshes.push_back({{"name", g.name},
-                      {"primitives", {{{"attributes", {{"POSITION", accessor}}}, {"indices", accessor + 1},
-                                       {"material", materials.size() - 1}}}}});
+                      {"primitives",
+                       {{{"attributes", {{"POSITION", accessor}}},
+                         {"indices", accessor + 1},
+                         {"material", materials.size() - 1}}}}});
     nodes.push_back({{"name", g.name}, {"mesh", meshes.size() - 1}});
   }
   json scene_nodes = json::array();

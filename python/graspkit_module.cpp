@@ -1,12 +1,12 @@
-// The Python package's native part (`graspkit._graspkit`): meshes as numpy arrays, and every command as a function
-// that runs the CLI's own code (cli/jobs.h, cli/batch.h) and answers with the CLI's JSON as Python objects, poses
-// as (4, 4) arrays. Planning releases the GIL.
+// The Python package's native part (`graspkit._graspkit`): meshes as numpy arrays, and every command as a
+// function that runs the CLI's own code (cli/jobs.h, cli/batch.h) and answers with the CLI's JSON as Python
+// objects, poses as (4, 4) arrays. Planning releases the GIL.
 #include "batch.h"
 #include "jobs.h"
 #include "mesh_report.h"
 
-#include <graspkit/decomposition/convex_decomposition.h>
 #include <graspkit/common/error.h>
+#include <graspkit/decomposition/convex_decomposition.h>
 #include <graspkit/geometry/plane_split.h>
 #include <graspkit/grasp/contact_sets.h>
 
@@ -27,12 +27,18 @@ using geometry::TriangleMesh;
 
 py::object to_python(const json& j, const std::string& key = "") {
   switch (j.type()) {
-    case json::value_t::null: return py::none();
-    case json::value_t::boolean: return py::bool_(j.get<bool>());
-    case json::value_t::number_integer: return py::int_(j.get<long long>());
-    case json::value_t::number_unsigned: return py::int_(j.get<unsigned long long>());
-    case json::value_t::number_float: return py::float_(j.get<double>());
-    case json::value_t::string: return py::str(j.get<std::string>());
+    case json::value_t::null:
+      return py::none();
+    case json::value_t::boolean:
+      return py::bool_(j.get<bool>());
+    case json::value_t::number_integer:
+      return py::int_(j.get<long long>());
+    case json::value_t::number_unsigned:
+      return py::int_(j.get<unsigned long long>());
+    case json::value_t::number_float:
+      return py::float_(j.get<double>());
+    case json::value_t::string:
+      return py::str(j.get<std::string>());
     case json::value_t::object: {
       py::dict d;
       for (auto it = j.begin(); it != j.end(); ++it) d[py::str(it.key())] = to_python(it.value(), it.key());
@@ -51,7 +57,8 @@ py::object to_python(const json& j, const std::string& key = "") {
       for (const json& v : j) l.append(to_python(v));
       return std::move(l);
     }
-    default: return py::none();
+    default:
+      return py::none();
   }
 }
 
@@ -71,8 +78,9 @@ py::array_t<std::int64_t> triangles_of(const TriangleMesh& mesh) {
   return a;
 }
 
-TriangleMesh make_mesh(const py::array_t<double, py::array::c_style | py::array::forcecast>& vertices,
-                       const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& triangles) {
+TriangleMesh make_mesh(
+    const py::array_t<double, py::array::c_style | py::array::forcecast>& vertices,
+    const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& triangles) {
   if (vertices.ndim() != 2 || vertices.shape(1) != 3) throw Error("vertices must be an (n, 3) array");
   if (triangles.ndim() != 2 || triangles.shape(1) != 3) throw Error("triangles must be an (m, 3) array");
   TriangleMesh mesh;
@@ -104,13 +112,15 @@ geometry::Vec3 vec3(const py::object& o, const char* what) {
 // The environment: file paths (read as the CLI reads --env) or meshes (in metres).
 void add_environment(const py::object& env, cli::EnvironmentInput& paths, std::vector<TriangleMesh>& meshes) {
   for (const py::handle item : env) {
-    if (py::isinstance<py::str>(item)) paths.paths.push_back(item.cast<std::string>());
-    else meshes.push_back(item.cast<TriangleMesh>());
+    if (py::isinstance<py::str>(item))
+      paths.paths.push_back(item.cast<std::string>());
+    else
+      meshes.push_back(item.cast<TriangleMesh>());
   }
 }
 
-cli::SearchInput search(std::uint64_t seed, int count, int threads, double mu, int cone_edges, const std::string& contact,
-                        std::optional<std::size_t> patience) {
+cli::SearchInput search(std::uint64_t seed, int count, int threads, double mu, int cone_edges,
+                        const std::string& contact, std::optional<std::size_t> patience) {
   cli::SearchInput s;
   s.seed = seed;
   s.count = count;
@@ -138,10 +148,13 @@ std::string base_text(const py::object& base) {
 PYBIND11_MODULE(_graspkit, m) {
   using namespace graspkit;
   using namespace graspkit::python;
-  m.doc() = "graspkit: grasp planning on triangle meshes (the CLI's commands as functions; metres, SPEC conventions)";
+  m.doc() =
+      "graspkit: grasp planning on triangle meshes (the CLI's commands as functions; metres, SPEC "
+      "conventions)";
   py::register_exception<Error>(m, "Error");
 
-  py::class_<TriangleMesh>(m, "Mesh", "A triangle mesh: vertices (n, 3) float64 in metres, triangles (m, 3) int64.")
+  py::class_<TriangleMesh>(m, "Mesh",
+                           "A triangle mesh: vertices (n, 3) float64 in metres, triangles (m, 3) int64.")
       .def(py::init(&make_mesh), "vertices"_a, "triangles"_a)
       .def_property_readonly("vertices", &vertices_of, "(n, 3) float64 array (a copy)")
       .def_property_readonly("triangles", &triangles_of, "(m, 3) int64 array (a copy)")
@@ -179,11 +192,12 @@ PYBIND11_MODULE(_graspkit, m) {
 
   m.def(
       "quality",
-      [](const py::object& positions, const py::object& normals, double mu, int cone_edges, const py::object& center,
-         const py::object& torque_scale) {
+      [](const py::object& positions, const py::object& normals, double mu, int cone_edges,
+         const py::object& center, const py::object& torque_scale) {
         const auto p = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(positions);
         const auto n = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(normals);
-        if (!p || !n || p.ndim() != 2 || n.ndim() != 2 || p.shape(1) != 3 || n.shape(1) != 3 || p.shape(0) != n.shape(0))
+        if (!p || !n || p.ndim() != 2 || n.ndim() != 2 || p.shape(1) != 3 || n.shape(1) != 3 ||
+            p.shape(0) != n.shape(0))
           throw Error("positions and normals must be (k, 3) arrays of the same length");
         nlohmann::json set = {{"contacts", nlohmann::json::array()}, {"mu", mu}, {"cone_edges", cone_edges}};
         for (py::ssize_t i = 0; i < p.shape(0); ++i)
@@ -198,7 +212,8 @@ PYBIND11_MODULE(_graspkit, m) {
         grasp::WrenchSpaceEvaluator evaluator;
         const auto start = std::chrono::steady_clock::now();
         const grasp::GraspQuality q = evaluator.evaluate(parsed.contacts, parsed.options);
-        const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+        const double us =
+            std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
         py::dict out;
         out["status"] = grasp::to_string(q.status);
         out["force_closure"] = q.force_closure;
@@ -207,15 +222,17 @@ PYBIND11_MODULE(_graspkit, m) {
         out["time_us"] = us;
         return out;
       },
-      "positions"_a, "normals"_a, "mu"_a = 0.5, "cone_edges"_a = 8, "center"_a = py::none(), "torque_scale"_a = py::none(),
+      "positions"_a, "normals"_a, "mu"_a = 0.5, "cone_edges"_a = 8, "center"_a = py::none(),
+      "torque_scale"_a = py::none(),
       "Force closure and Ferrari-Canny epsilon of point contacts (outward normals), as `graspkit quality`.");
 
   m.def(
       "plan",
-      [](const TriangleMesh& mesh, const std::string& hand, const py::object& env, std::uint64_t seed, int count,
-         const py::object& robot, const py::object& base, int threads, double mu, int cone_edges, const std::string& contact,
-         std::optional<std::size_t> patience, double hand_scale, double height, const std::vector<std::string>& package_paths,
-         const std::string& hand_config, const std::string& physics, double density, const std::string& mjcf) {
+      [](const TriangleMesh& mesh, const std::string& hand, const py::object& env, std::uint64_t seed,
+         int count, const py::object& robot, const py::object& base, int threads, double mu, int cone_edges,
+         const std::string& contact, std::optional<std::size_t> patience, double hand_scale, double height,
+         const std::vector<std::string>& package_paths, const std::string& hand_config,
+         const std::string& physics, double density, const std::string& mjcf) {
         cli::PlanJob job;
         if (!physics.empty() && physics != "report" && physics != "filter")
           throw Error("physics must be \"\", \"report\" or \"filter\"");
@@ -237,11 +254,13 @@ PYBIND11_MODULE(_graspkit, m) {
         }
         return to_python(out);
       },
-      "mesh"_a, "hand"_a = "barrett", "env"_a = py::tuple(), "seed"_a = 1, "count"_a = 10, "robot"_a = py::none(),
-      "base"_a = py::none(), "threads"_a = 0, "mu"_a = 0.5, "cone_edges"_a = 8, "contact"_a = "auto",
-      "patience"_a = py::none(), "hand_scale"_a = 1.0, "height"_a = 0.0, "package_paths"_a = std::vector<std::string>(),
-      "hand_config"_a = "", "physics"_a = "", "density"_a = 500.0, "mjcf"_a = "",
-      "Plans grasps (Algorithm 1): the dict of `graspkit plan --json`, poses as (4, 4) arrays; physics=\"report\" or "
+      "mesh"_a, "hand"_a = "barrett", "env"_a = py::tuple(), "seed"_a = 1, "count"_a = 10,
+      "robot"_a = py::none(), "base"_a = py::none(), "threads"_a = 0, "mu"_a = 0.5, "cone_edges"_a = 8,
+      "contact"_a = "auto", "patience"_a = py::none(), "hand_scale"_a = 1.0, "height"_a = 0.0,
+      "package_paths"_a = std::vector<std::string>(), "hand_config"_a = "", "physics"_a = "",
+      "density"_a = 500.0, "mjcf"_a = "",
+      "Plans grasps (Algorithm 1): the dict of `graspkit plan --json`, poses as (4, 4) arrays; "
+      "physics=\"report\" or "
       "\"filter\" tests them in MuJoCo (SPEC 15). The GIL is released.");
 
   m.def(
@@ -265,14 +284,15 @@ PYBIND11_MODULE(_graspkit, m) {
         return out;
       },
       "mesh"_a, "max_concavity"_a = 0.0, "max_parts"_a = 64,
-      "Convex parts holding the mesh's surface, as `graspkit decompose --convex`: {parts: [Mesh], max_concavity, "
+      "Convex parts holding the mesh's surface, as `graspkit decompose --convex`: {parts: [Mesh], "
+      "max_concavity, "
       "concavity_bound} (metres; the bound 1% of the diagonal unless given).");
 
   m.def(
       "handover",
-      [](const TriangleMesh& mesh, const std::vector<std::string>& robots, const py::object& bases, const py::object& env,
-         std::uint64_t seed, int count, int threads, const std::string& strategy, int max_tries, int depth,
-         double clearance, double height) {
+      [](const TriangleMesh& mesh, const std::vector<std::string>& robots, const py::object& bases,
+         const py::object& env, std::uint64_t seed, int count, int threads, const std::string& strategy,
+         int max_tries, int depth, double clearance, double height) {
         if (robots.size() != 2) throw Error("robots: give two, e.g. (\"ur5e\", \"human\")");
         cli::HandoverJob job;
         job.mesh = mesh;
@@ -296,9 +316,9 @@ PYBIND11_MODULE(_graspkit, m) {
         }
         return to_python(out);
       },
-      "mesh"_a, "robots"_a = std::vector<std::string>{"ur5e", "ur5e"}, "bases"_a = py::none(), "env"_a = py::tuple(),
-      "seed"_a = 1, "count"_a = 3, "threads"_a = 0, "strategy"_a = "stepwise", "max_tries"_a = 24, "depth"_a = 2,
-      "clearance"_a = 0.01, "height"_a = 0.0,
+      "mesh"_a, "robots"_a = std::vector<std::string>{"ur5e", "ur5e"}, "bases"_a = py::none(),
+      "env"_a = py::tuple(), "seed"_a = 1, "count"_a = 3, "threads"_a = 0, "strategy"_a = "stepwise",
+      "max_tries"_a = 24, "depth"_a = 2, "clearance"_a = 0.01, "height"_a = 0.0,
       "Plans a hand-over (Algorithm 3): the dict of `graspkit handover --json`. The GIL is released.");
 
   m.def(
@@ -313,8 +333,10 @@ PYBIND11_MODULE(_graspkit, m) {
 
   m.def(
       "batch_item",
-      [](const std::string& manifest, std::size_t index, const std::string& output, const std::vector<std::string>& args) {
-        // The per-mesh work of `graspkit batch MANIFEST -o OUTPUT ARGS...`, parsed by the batch command itself.
+      [](const std::string& manifest, std::size_t index, const std::string& output,
+         const std::vector<std::string>& args) {
+        // The per-mesh work of `graspkit batch MANIFEST -o OUTPUT ARGS...`, parsed by the batch command
+        // itself.
         const std::vector<cli::ManifestEntry> entries = cli::read_manifest(manifest);
         if (index >= entries.size()) throw Error(manifest + ": no line " + std::to_string(index));
         cli::BatchJob job = cli::parse_batch_job(args);
@@ -327,9 +349,11 @@ PYBIND11_MODULE(_graspkit, m) {
         return to_python(line);
       },
       "manifest"_a, "index"_a, "output"_a, "args"_a = std::vector<std::string>(),
-      "Plans one manifest line as `graspkit batch` does (output file, skipping one that exists); its status line.");
+      "Plans one manifest line as `graspkit batch` does (output file, skipping one that exists); its status "
+      "line.");
   m.def("append_status", [](const std::string& file, const py::dict& line) {
-    cli::append_status(file, json::parse(py::module_::import("json").attr("dumps")(line).cast<std::string>()));
+    cli::append_status(file,
+                       json::parse(py::module_::import("json").attr("dumps")(line).cast<std::string>()));
   });
   m.def("status_file", &cli::status_file, "output"_a, "shard"_a, "shards"_a);
 }

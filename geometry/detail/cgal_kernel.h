@@ -1,6 +1,7 @@
 // The one kernel policy of graspkit, stated once: filtered exact predicates on double coordinates (Epick).
 // Every side, orientation and inside/outside decision goes through it; constructions are rounded doubles and,
-// where two results must agree (the two sides of a cut), computed once and shared. Include from .cpp files only.
+// where two results must agree (the two sides of a cut), computed once and shared. Include from .cpp files
+// only.
 #pragma once
 
 #include "../triangle_mesh.h"

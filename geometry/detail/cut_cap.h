@@ -1,6 +1,6 @@
-// The cap of a cut: the region of the plane inside the solid, bounded by the border edges that the split leaves
-// on one side, each point covered as often as the solid winds around it (SPEC §13: where two shells overlap,
-// twice).
+// The cap of a cut: the region of the plane inside the solid, bounded by the border edges that the split
+// leaves on one side, each point covered as often as the solid winds around it (SPEC §13: where two shells
+// overlap, twice).
 #pragma once
 
 #include "../plane_split.h"
@@ -19,8 +19,8 @@ struct Cap {
   /// Vertices the cap needs where border edges cross: vertex ids vertices.size(), vertices.size() + 1, ...
   std::vector<Vec3> new_vertices;
   /// Border edges the cap passes through vertices inside of (crossings, or cut vertices lying on the edge):
-  /// the edge (a, b) and those vertices in order from a to b. The side's triangles on these edges must be split
-  /// there (either direction of the edge), or the cap would meet them in T-junctions.
+  /// the edge (a, b) and those vertices in order from a to b. The side's triangles on these edges must be
+  /// split there (either direction of the edge), or the cap would meet them in T-junctions.
   std::vector<std::pair<DirectedEdge, std::vector<std::int32_t>>> subdivided;
   /// Cut vertices at the same point of the plane as another: (vertex, the one the cap uses for both).
   std::vector<std::pair<std::int32_t, std::int32_t>> merged;
@@ -30,7 +30,7 @@ struct Cap {
 /// the side, all in the plane (whose normal's dominant axis is `axis`); the side's faces run a→b, so the cap
 /// runs b→a. Loops may nest, touch, cross and overlap: a clean section is triangulated with its own vertices
 /// only; otherwise the crossings are constructed exactly and rounded once (Cap::new_vertices).
-Cap triangulate_cap(const std::vector<Vec3>& vertices, const std::vector<DirectedEdge>& border, const Plane& plane,
-                    int axis);
+Cap triangulate_cap(const std::vector<Vec3>& vertices, const std::vector<DirectedEdge>& border,
+                    const Plane& plane, int axis);
 
 }  // namespace graspkit::geometry::detail

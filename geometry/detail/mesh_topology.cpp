@@ -83,7 +83,8 @@ VertexStars vertex_stars(const std::vector<Triangle>& triangles, std::size_t ver
     DisjointSets fans(count);
     std::size_t fan_count = count;
     for (std::size_t i = 1; i < spokes.size(); ++i)
-      if (spokes[i].first == spokes[i - 1].first && fans.unite(spokes[i].second, spokes[i - 1].second)) --fan_count;
+      if (spokes[i].first == spokes[i - 1].first && fans.unite(spokes[i].second, spokes[i - 1].second))
+        --fan_count;
     if (fan_count > 1) ++out.non_manifold_vertices;
   }
   for (std::size_t v = 0; v < vertex_count; ++v)

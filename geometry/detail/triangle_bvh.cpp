@@ -47,9 +47,10 @@ double ray_cylinder(const Vec3& c, const Vec3& u, const Vec3& p, const Vec3& q, 
   return s >= 0 && s <= dd ? t : std::numeric_limits<double>::infinity();
 }
 
-// The first t in [0, limit] at which the ball of radius r at c + t·u touches triangle abc: the ray against the
-// triangle grown by r (its two offset faces, the cylinders around its edges, the balls at its corners).
-double sweep_ball(const Vec3& c, const Vec3& u, double r, const Vec3& a, const Vec3& b, const Vec3& v, double limit) {
+// The first t in [0, limit] at which the ball of radius r at c + t·u touches triangle abc: the ray against
+// the triangle grown by r (its two offset faces, the cylinders around its edges, the balls at its corners).
+double sweep_ball(const Vec3& c, const Vec3& u, double r, const Vec3& a, const Vec3& b, const Vec3& v,
+                  double limit) {
   constexpr double kNever = std::numeric_limits<double>::infinity();
   Vec3 n = (b - a).cross(v - a);
   const double length = n.norm();
@@ -167,7 +168,8 @@ ClosestPoint TriangleBvh::closest(const Vec3& p, int hint) const {
     }
     const int near = int(&node - nodes_.data()) + 1, far = node.right;
     // Push the farther child first so the nearer one is searched first and shrinks the radius.
-    if (box_distance2(p, nodes_[near].lo, nodes_[near].hi) <= box_distance2(p, nodes_[far].lo, nodes_[far].hi)) {
+    if (box_distance2(p, nodes_[near].lo, nodes_[near].hi) <=
+        box_distance2(p, nodes_[far].lo, nodes_[far].hi)) {
       stack[top++] = far;
       stack[top++] = near;
     } else {
@@ -182,9 +184,9 @@ ClosestPoint TriangleBvh::closest(const Vec3& p, int hint) const {
 std::pair<double, int> TriangleBvh::clearance_bound(const Vec3& p, double radius, double slack, int hint,
                                                     double enough) const {
   // Best first by box distance: every triangle not yet seen lies in a queued box, so the nearest queued box's
-  // distance bounds the distance to them from below; stop once that bound is within the slack of the best seen.
-  // From each box taken, the search walks down to a leaf by the nearer child and queues only the farther ones
-  // (squared distances: the heap's order is the same).
+  // distance bounds the distance to them from below; stop once that bound is within the slack of the best
+  // seen. From each box taken, the search walks down to a leaf by the nearer child and queues only the
+  // farther ones (squared distances: the heap's order is the same).
   double best = std::numeric_limits<double>::infinity(), best2 = best;
   int best_triangle = -1;
   const auto visit = [&](int k) {
@@ -213,7 +215,8 @@ std::pair<double, int> TriangleBvh::clearance_bound(const Vec3& p, double radius
     int index = e.node;
     while (index >= 0 && !nodes_[index].count) {
       const int near = index + 1, far = nodes_[index].right;
-      double near2 = box_distance2(p, nodes_[near].lo, nodes_[near].hi), far2 = box_distance2(p, nodes_[far].lo, nodes_[far].hi);
+      double near2 = box_distance2(p, nodes_[near].lo, nodes_[near].hi),
+             far2 = box_distance2(p, nodes_[far].lo, nodes_[far].hi);
       int a = near, b = far;
       if (far2 < near2) std::swap(a, b), std::swap(near2, far2);
       if (far2 < best2) {
@@ -253,10 +256,11 @@ bool TriangleBvh::any_within(const Vec3& p, double radius) const {
   return false;
 }
 
-std::pair<int, double> TriangleBvh::first_hit(const Vec3& origin, const Vec3& unit, double max_t, double radius) const {
+std::pair<int, double> TriangleBvh::first_hit(const Vec3& origin, const Vec3& unit, double max_t,
+                                              double radius) const {
   const Vec3 inverse = unit.cwiseInverse();
-  // Slab test of a box (grown by the radius) against the ray; returns the entry distance (infinity when missed
-  // or beyond `limit`).
+  // Slab test of a box (grown by the radius) against the ray; returns the entry distance (infinity when
+  // missed or beyond `limit`).
   const auto enter = [&](const Node& node, double limit) {
     double t0 = 0, t1 = limit;
     for (int k = 0; k < 3; ++k) {

@@ -1,7 +1,7 @@
-// A bounding-volume hierarchy over a mesh's triangles for nearest-point and "anything within r" queries in plain
-// double arithmetic. CGAL's AABB tree answers these too, but through a k-d tree hint and generic traits: about
-// 10k instructions a query on an 80-triangle mesh, 60% of a Barrett plan. Distances are constructions, not
-// predicates, so rounding is all they can suffer.
+// A bounding-volume hierarchy over a mesh's triangles for nearest-point and "anything within r" queries in
+// plain double arithmetic. CGAL's AABB tree answers these too, but through a k-d tree hint and generic
+// traits: about 10k instructions a query on an 80-triangle mesh, 60% of a Barrett plan. Distances are
+// constructions, not predicates, so rounding is all they can suffer.
 #pragma once
 
 #include "../surface_queries.h"
@@ -17,16 +17,19 @@ class TriangleBvh {
   void build(const TriangleMesh& mesh);
   /// The nearest surface point; `hint` (a triangle, or -1) seeds the search radius.
   ClosestPoint closest(const Vec3& p, int hint = -1) const;
-  /// A lower bound of the clearance (distance − radius) of the ball at p, and the nearest triangle seen: exact when
-  /// the ball touches or overlaps the surface, else at least (1 − slack) times the clearance or at least `enough`.
+  /// A lower bound of the clearance (distance − radius) of the ball at p, and the nearest triangle seen:
+  /// exact when the ball touches or overlaps the surface, else at least (1 − slack) times the clearance or at
+  /// least `enough`.
   std::pair<double, int> clearance_bound(const Vec3& p, double radius, double slack, int hint = -1,
                                          double enough = std::numeric_limits<double>::infinity()) const;
   /// Whether some triangle comes strictly closer than `radius` to p.
   bool any_within(const Vec3& p, double radius) const;
-  /// The first triangle the ray origin + t·unit meets with 0 < t ≤ max_t (Möller–Trumbore, edges inclusive so that
-  /// no ray slips between two triangles): its triangle (-1 if none) and t. With a radius, the first triangle the
-  /// ball of that radius moving along the ray touches, 0 ≤ t ≤ max_t (0: it touches one at the start).
-  std::pair<int, double> first_hit(const Vec3& origin, const Vec3& unit, double max_t, double radius = 0) const;
+  /// The first triangle the ray origin + t·unit meets with 0 < t ≤ max_t (Möller–Trumbore, edges inclusive so
+  /// that no ray slips between two triangles): its triangle (-1 if none) and t. With a radius, the first
+  /// triangle the ball of that radius moving along the ray touches, 0 ≤ t ≤ max_t (0: it touches one at the
+  /// start).
+  std::pair<int, double> first_hit(const Vec3& origin, const Vec3& unit, double max_t,
+                                   double radius = 0) const;
 
  private:
   struct Node {
@@ -40,9 +43,9 @@ class TriangleBvh {
   template <typename T>
   using Array = std::vector<T, HugePageAllocator<T>>;
   Array<Node> nodes_;
-  Array<Corners> triangles_;  // in leaf order
-  std::vector<int> order_;          // leaf order -> mesh triangle
-  std::vector<int> position_;       // mesh triangle -> leaf order
+  Array<Corners> triangles_;   // in leaf order
+  std::vector<int> order_;     // leaf order -> mesh triangle
+  std::vector<int> position_;  // mesh triangle -> leaf order
 
   int build_node(int first, int count, const Array<Vec3>& centroids);
 };

@@ -26,8 +26,8 @@ fs::path find_description(const std::string& name_or_path, const DescriptionDire
   }
   std::string known;
   for (const std::string& name : directories.shipped) known += (known.empty() ? "" : ", ") + name;
-  throw Error(std::string(directories.kind) + " \"" + name_or_path + "\": no such file or shipped " + directories.kind +
-              " (shipped: " + known + ")");
+  throw Error(std::string(directories.kind) + " \"" + name_or_path + "\": no such file or shipped " +
+              directories.kind + " (shipped: " + known + ")");
 }
 
 json read_description(const fs::path& file) {
@@ -131,16 +131,20 @@ Joint parse_joint(const json& j, const KinematicTree& tree, double scale, const 
   if (!(joint.axis.norm() > 0)) throw Error(what + " has a zero axis");
   joint.axis.normalize();
   const std::string type = text(j, "type", "revolute", what);
-  if (type == "prismatic") joint.type = JointType::prismatic;
-  else if (type == "fixed") joint.type = JointType::fixed;
-  else if (type != "revolute") throw Error(what + ": unknown type " + type);
+  if (type == "prismatic")
+    joint.type = JointType::prismatic;
+  else if (type == "fixed")
+    joint.type = JointType::fixed;
+  else if (type != "revolute")
+    throw Error(what + ": unknown type " + type);
   if (joint.type == JointType::fixed) return joint;
   const double length_scale = joint.type == JointType::prismatic ? scale : 1.0;
   joint.lower = length_scale * number(member(j, "lower", what), what + ".lower");
   joint.upper = length_scale * number(member(j, "upper", what), what + ".upper");
   if (!(joint.lower <= joint.upper)) throw Error(what + " has lower > upper");
   joint.effort = number(j, "effort", 0.0, what);
-  if (!(joint.effort >= 0) || !std::isfinite(joint.effort)) throw Error(what + ".effort must be a force or torque >= 0");
+  if (!(joint.effort >= 0) || !std::isfinite(joint.effort))
+    throw Error(what + ".effort must be a force or torque >= 0");
   if (j.contains("mimic")) {
     const json& m = j["mimic"];
     const std::string followed = text(member(m, "joint", what + ".mimic"), what + ".mimic.joint");
@@ -154,13 +158,15 @@ Joint parse_joint(const json& j, const KinematicTree& tree, double scale, const 
 
 KinematicTree parse_tree(const json& links, const json& joints, const fs::path& dir, double scale,
                          const std::string& where) {
-  if (!links.is_array() || links.empty()) throw Error(where + ": \"links\" must be a list of links (the first is the root)");
+  if (!links.is_array() || links.empty())
+    throw Error(where + ": \"links\" must be a list of links (the first is the root)");
   if (!joints.is_array()) throw Error(where + ": \"joints\" must be a list");
   KinematicTree tree;
   std::set<std::string> names;
   for (const json& l : links) {
     tree.links.push_back(parse_link(l, dir, scale, where));
-    if (!names.insert(tree.links.back().name).second) throw Error(where + ": two links named " + tree.links.back().name);
+    if (!names.insert(tree.links.back().name).second)
+      throw Error(where + ": two links named " + tree.links.back().name);
   }
   std::vector<bool> placed(tree.links.size(), false);
   placed[0] = true;
@@ -168,7 +174,8 @@ KinematicTree parse_tree(const json& links, const json& joints, const fs::path& 
     Joint joint = parse_joint(j, tree, scale, where);
     if (tree.joint_index(joint.name) >= 0) throw Error(where + ": two joints named " + joint.name);
     if (!placed[joint.parent] || placed[joint.child])
-      throw Error(where + ": joint " + joint.name + " must come after its parent's joint and give its child one parent");
+      throw Error(where + ": joint " + joint.name +
+                  " must come after its parent's joint and give its child one parent");
     placed[joint.child] = true;
     tree.joints.push_back(joint);
   }

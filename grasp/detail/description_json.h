@@ -1,5 +1,5 @@
-// Reading hand and robot description files (JSON): what both kinds share — finding a shipped file, numbers checked
-// for type and range, poses, links and joints. Every error names the file and the entry.
+// Reading hand and robot description files (JSON): what both kinds share — finding a shipped file, numbers
+// checked for type and range, poses, links and joints. Every error names the file and the entry.
 #pragma once
 
 #include "../kinematic_tree.h"
@@ -26,7 +26,8 @@ struct DescriptionDirectories {
 
 /// `name_or_path` itself when it names a file (it has an extension or a directory), else `<name>.json` in the
 /// directories, in that order. Throws graspkit::Error listing the shipped names.
-std::filesystem::path find_description(const std::string& name_or_path, const DescriptionDirectories& directories);
+std::filesystem::path find_description(const std::string& name_or_path,
+                                       const DescriptionDirectories& directories);
 
 /// The parsed file; throws graspkit::Error naming it when it cannot be read or is not JSON.
 json read_description(const std::filesystem::path& file);
@@ -48,12 +49,12 @@ Vec3 vec3(const json& j, const std::string& what);
 /// {"xyz": [...], "rpy": [...]} (URDF's convention: R = Rz(yaw) Ry(pitch) Rx(roll)), lengths times `scale`.
 Pose pose(const json& j, double scale, const std::string& what);
 
-/// Links ([{"name", "capsules": [[ax, ay, az, bx, by, bz, r], ...], "mesh": file}]) and joints ([{"name", "parent",
-/// "child", "type": revolute|prismatic|fixed, "xyz", "rpy", "axis", "lower", "upper", "mimic": {"joint",
-/// "multiplier", "offset"}}], parents first) as a tree; meshes relative to `dir`, lengths times `scale`.
-/// `where` names the file in errors.
-KinematicTree parse_tree(const json& links, const json& joints, const std::filesystem::path& dir, double scale,
-                         const std::string& where);
+/// Links ([{"name", "capsules": [[ax, ay, az, bx, by, bz, r], ...], "mesh": file}]) and joints ([{"name",
+/// "parent", "child", "type": revolute|prismatic|fixed, "xyz", "rpy", "axis", "lower", "upper", "mimic":
+/// {"joint", "multiplier", "offset"}}], parents first) as a tree; meshes relative to `dir`, lengths times
+/// `scale`. `where` names the file in errors.
+KinematicTree parse_tree(const json& links, const json& joints, const std::filesystem::path& dir,
+                         double scale, const std::string& where);
 /// One link (its spheres made); appended to `tree.links` by parse_tree.
 Link parse_link(const json& j, const std::filesystem::path& dir, double scale, const std::string& where);
 /// One joint of `tree`, whose links exist; appended by the caller after its checks.
@@ -61,7 +62,9 @@ Joint parse_joint(const json& j, const KinematicTree& tree, double scale, const 
 
 /// The rest of a robot once its arm and flange are set: the chain, its variables and reach, the rest posture
 /// (j["rest"]; the arm's zero posture clamped to the limits when absent and j["rest_optional"]), the hand
-/// (options.hand, else j["default_hand"]) mounted by j["mounts"], the placement. `scale` is the body height's.
-void complete_robot(RobotModel& robot, const json& j, const RobotOptions& options, double scale, const std::string& file);
+/// (options.hand, else j["default_hand"]) mounted by j["mounts"], the placement. `scale` is the body
+/// height's.
+void complete_robot(RobotModel& robot, const json& j, const RobotOptions& options, double scale,
+                    const std::string& file);
 
 }  // namespace graspkit::grasp::detail

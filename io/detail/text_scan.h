@@ -61,7 +61,7 @@ class Lines {
     return true;
   }
   std::size_t number() const { return number_; }  // of the line last returned, from 1
-  std::size_t offset() const { return pos_; }      // of the line after it
+  std::size_t offset() const { return pos_; }     // of the line after it
 
  private:
   std::string_view text_;

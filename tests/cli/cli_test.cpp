@@ -7,13 +7,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <sys/wait.h>
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
 
 namespace graspkit::testing {
 namespace {
@@ -43,7 +43,8 @@ CliRun run_cli(const std::string& args) {
 
 TEST(Cli, VersionAndHelp) {
   EXPECT_EQ(run_cli("--version").status, 0);
-  for (const char* command : {"", "inspect ", "repair ", "split ", "decompose ", "quality ", "plan ", "handover ", "hand ", "batch ", "export "}) {
+  for (const char* command : {"", "inspect ", "repair ", "split ", "decompose ", "quality ", "plan ",
+                              "handover ", "hand ", "batch ", "export "}) {
     const CliRun r = run_cli(std::string(command) + "--help");
     EXPECT_EQ(r.status, 0) << command;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << command;
@@ -54,8 +55,9 @@ TEST(Cli, InspectJsonHasTheSpecKeys) {
   const CliRun r = run_cli("inspect " + data_path("tri_evo_bowl.obj") + " --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* key : {"triangles", "vertices", "closed", "manifold", "outward", "volume", "area", "center_of_mass",
-                          "inertia", "principal_moments", "principal_axes", "bbox", "components", "genus"})
+  for (const char* key :
+       {"triangles", "vertices", "closed", "manifold", "outward", "volume", "area", "center_of_mass",
+        "inertia", "principal_moments", "principal_axes", "bbox", "components", "genus"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["triangles"], 7910);
   EXPECT_TRUE(j["closed"].get<bool>());
@@ -88,8 +90,11 @@ TEST(Cli, RepairWritesAClosedOutwardMeshAndReportsChanges) {
 TEST(Cli, OverlappingSolidsSplitAndResolveIntoTheirUnion) {
   // A cube and a bar through its side, never united (SPEC §13).
   const std::string dir = temp_dir("cli-overlap");
-  io::write_mesh(dir + "/two.off", testing::merged(testing::unit_cube(), testing::translated(testing::box(1, 1, 0.5), Vec3(0.5, 0.25, 0.25))));
-  const CliRun cut = run_cli("split " + dir + "/two.off --plane 0.75,0.5,0.5,1,0.2,0.1 -o " + dir + "/cut --json");
+  io::write_mesh(dir + "/two.off",
+                 testing::merged(testing::unit_cube(),
+                                 testing::translated(testing::box(1, 1, 0.5), Vec3(0.5, 0.25, 0.25))));
+  const CliRun cut =
+      run_cli("split " + dir + "/two.off --plane 0.75,0.5,0.5,1,0.2,0.1 -o " + dir + "/cut --json");
   ASSERT_EQ(cut.status, 0) << cut.err;
   const auto parts = nlohmann::json::parse(cut.out);
   double sum = 0;
@@ -98,7 +103,8 @@ TEST(Cli, OverlappingSolidsSplitAndResolveIntoTheirUnion) {
     sum += part["volume"].get<double>();
   }
   EXPECT_NEAR(sum, 1.5, 1e-14);
-  const CliRun r = run_cli("repair " + dir + "/two.off --resolve-self-intersections -o " + dir + "/union.off --json");
+  const CliRun r =
+      run_cli("repair " + dir + "/two.off --resolve-self-intersections -o " + dir + "/union.off --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_GT(j["changed"]["self_intersecting_pairs_resolved"].get<int>(), 0);
@@ -126,12 +132,15 @@ TEST(Cli, SplitWritesClosedPartsWhoseVolumesAddUp) {
   const CliRun axis = run_cli("split " + dir + "/glass.off --axis 0 -o " + dir + "/axis --json");
   ASSERT_EQ(axis.status, 0) << axis.err;
   EXPECT_EQ(nlohmann::json::parse(axis.out)["parts"].size(), 2u);
-  EXPECT_NE(run_cli("split " + dir + "/glass.off -o " + dir + "/none").status, 0);  // neither --axis nor --plane
-  EXPECT_NE(run_cli("split " + dir + "/glass.off --axis 0 --plane 0,0,0,0,0,1 -o " + dir + "/both").status, 0);
+  EXPECT_NE(run_cli("split " + dir + "/glass.off -o " + dir + "/none").status,
+            0);  // neither --axis nor --plane
+  EXPECT_NE(run_cli("split " + dir + "/glass.off --axis 0 --plane 0,0,0,0,0,1 -o " + dir + "/both").status,
+            0);
 }
 
 TEST(Cli, SplitOfAFlawedScanRepairsItFirst) {
-  // The mug's coincident vertices leave collapsed triangles and zero-volume fins: repaired, the parts are manifold.
+  // The mug's coincident vertices leave collapsed triangles and zero-volume fins: repaired, the parts are
+  // manifold.
   const std::string dir = temp_dir("cli-split-scan");
   const CliRun r = run_cli("split " + data_path("ycb_025_mug.obj") + " --axis 1 -o " + dir + "/mug --json");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -181,10 +190,11 @@ TEST(Cli, QualityOfOneGraspAndOfABatch) {
   EXPECT_GT(batch[1]["epsilon"].get<double>(), 0.0);
   // Shapes and values alike: exit 2 and one line naming the file and the grasp.
   const std::string contacts = R"("contacts": [{"position": [1, 0, 0], "normal": [1, 0, 0]}])";
-  for (const std::string& bad : {std::string(R"({"contacts": [{"position": [0, 0]}]})"),
-                                 "{" + contacts + R"(, "cone_edges": 8.5})", "{" + contacts + R"(, "mu": -1})",
-                                 "{" + contacts + R"(, "torque_scale": 0})", "{" + contacts + R"(, "mu": "high"})",
-                                 std::string(R"({"contacts": [{"position": [1, 0, 0], "normal": [0, 0, 0]}]})")}) {
+  for (const std::string& bad :
+       {std::string(R"({"contacts": [{"position": [0, 0]}]})"), "{" + contacts + R"(, "cone_edges": 8.5})",
+        "{" + contacts + R"(, "mu": -1})", "{" + contacts + R"(, "torque_scale": 0})",
+        "{" + contacts + R"(, "mu": "high"})",
+        std::string(R"({"contacts": [{"position": [1, 0, 0], "normal": [0, 0, 0]}]})")}) {
     std::ofstream(dir + "/bad.json") << bad;
     const CliRun r = run_cli("quality " + dir + "/bad.json");
     EXPECT_EQ(r.status, 2) << bad;
@@ -196,8 +206,8 @@ TEST(Cli, QualityOfOneGraspAndOfABatch) {
 TEST(Cli, PlanReportsRankedForceClosureGraspsAndWritesTheScene) {
   // The raw mustard scan (a fin and two collapsed triangles: repaired first) with the gripper.
   const std::string dir = temp_dir("cli-plan");
-  const CliRun r = run_cli("plan " + data_path("ycb_006_mustard_bottle.obj") + " --hand gripper3 --count 3 --seed 2 --scene " +
-                           dir + "/scene.obj --json");
+  const CliRun r = run_cli("plan " + data_path("ycb_006_mustard_bottle.obj") +
+                           " --hand gripper3 --count 3 --seed 2 --scene " + dir + "/scene.obj --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["grasps"].size(), 3u);
@@ -233,13 +243,15 @@ TEST(Cli, HandDescribesAUrdfHandAndPlanReportsItsSoftPadContacts) {
   EXPECT_EQ(h["fingers"][0]["closing"], -1);
   bool mimic = false;
   for (const auto& j : h["joints"])
-    if (j["name"] == "right_slide") mimic = j["mimic"]["joint"] == "left_slide" && j["mimic"]["multiplier"] == 1.0;
+    if (j["name"] == "right_slide")
+      mimic = j["mimic"]["joint"] == "left_slide" && j["mimic"]["multiplier"] == 1.0;
   EXPECT_TRUE(mimic);
 
   const std::string dir = temp_dir("cli-urdf");
-  io::write_mesh(dir + "/box.off", testing::translated(testing::box(0.04, 0.05, 0.12), Vec3(-0.02, -0.025, 0)));
-  const CliRun plan = run_cli("plan " + dir + "/box.off --hand " + urdf + " --count 2 --threads 1 --scene " + dir +
-                              "/scene.obj --json");
+  io::write_mesh(dir + "/box.off",
+                 testing::translated(testing::box(0.04, 0.05, 0.12), Vec3(-0.02, -0.025, 0)));
+  const CliRun plan = run_cli("plan " + dir + "/box.off --hand " + urdf + " --count 2 --threads 1 --scene " +
+                              dir + "/scene.obj --json");
   ASSERT_EQ(plan.status, 0) << plan.err;
   const auto j = nlohmann::json::parse(plan.out);
   ASSERT_FALSE(j["grasps"].empty());
@@ -256,10 +268,12 @@ TEST(Cli, HandDescribesAUrdfHandAndPlanReportsItsSoftPadContacts) {
   EXPECT_NE(text.find("o grasp0_right_jaw"), std::string::npos);
   const CliRun hard = run_cli("plan " + dir + "/box.off --hand " + urdf + " --count 1 --contact hard --json");
   ASSERT_EQ(hard.status, 0) << hard.err;
-  const auto hard_plan = nlohmann::json::parse(hard.out);  // kept: a loop over a temporary's member would dangle
+  const auto hard_plan =
+      nlohmann::json::parse(hard.out);  // kept: a loop over a temporary's member would dangle
   for (const auto& g : hard_plan["grasps"])
     for (const auto& c : g["contacts"]) EXPECT_EQ(c["model"], "hard");
-  std::ofstream(dir + "/broken.urdf") << "<robot name='x'><link name='a'/><joint name='j' type='fixed'><parent link='a'/></joint></robot>";
+  std::ofstream(dir + "/broken.urdf")
+      << "<robot name='x'><link name='a'/><joint name='j' type='fixed'><parent link='a'/></joint></robot>";
   const CliRun bad = run_cli("hand " + dir + "/broken.urdf");
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("broken.urdf"), std::string::npos) << bad.err;
@@ -267,8 +281,8 @@ TEST(Cli, HandDescribesAUrdfHandAndPlanReportsItsSoftPadContacts) {
 
 TEST(Cli, PlanWritesASelfContainedPageAndBatchAndExportRun) {
   const std::string dir = temp_dir("cli-page");
-  const CliRun r = run_cli("plan " + data_path("ycb_006_mustard_bottle.obj") + " --hand barrett --count 2 --scene " + dir +
-                           "/plan.html --json");
+  const CliRun r = run_cli("plan " + data_path("ycb_006_mustard_bottle.obj") +
+                           " --hand barrett --count 2 --scene " + dir + "/plan.html --json");
   ASSERT_EQ(r.status, 0) << r.err;
   std::ifstream page(dir + "/plan.html");
   const std::string html((std::istreambuf_iterator<char>(page)), {});
@@ -305,7 +319,8 @@ TEST(Cli, PlanInMillimetresOnATableInMetres) {
   const std::string dir = temp_dir("cli-plan-mm");
   geometry::TriangleMesh bottle = testing::cylinder(30, 160, 32);  // mm, standing on z = 0
   io::write_mesh(dir + "/bottle_mm.off", bottle);
-  io::write_mesh(dir + "/table.off", testing::translated(testing::box(0.8, 0.8, 0.02), Vec3(-0.4, -0.4, -0.02)));
+  io::write_mesh(dir + "/table.off",
+                 testing::translated(testing::box(0.8, 0.8, 0.02), Vec3(-0.4, -0.4, -0.02)));
   const CliRun r = run_cli("plan " + dir + "/bottle_mm.off --units mm --hand barrett --env " + dir +
                            "/table.off --count 2 --scene " + dir + "/scene.obj --json");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -338,8 +353,8 @@ TEST(Cli, PlanInMillimetresOnATableInMetres) {
   EXPECT_LT(lowest_hand, 0.16);
 }
 
-// A mesh inside out (every triangle wound the wrong way, as some exporters write them) is turned outward first
-// and said so, not refused and not planned on the inside.
+// A mesh inside out (every triangle wound the wrong way, as some exporters write them) is turned outward
+// first and said so, not refused and not planned on the inside.
 TEST(Cli, PlanTurnsAnInsideOutMeshOutwardFirst) {
   const std::string dir = temp_dir("cli-plan-inside-out");
   io::write_mesh(dir + "/inside_out.off", testing::inverted(testing::cylinder(0.03, 0.16, 32)));
@@ -351,13 +366,13 @@ TEST(Cli, PlanTurnsAnInsideOutMeshOutwardFirst) {
   EXPECT_TRUE(j["grasps"][0]["force_closure"].get<bool>());
 }
 
-// A robot carries the hand: each grasp has its arm's joints in chain order from the base, within the limits, the
-// base where it was asked to stand, and the hand rigidly on the flange (the same mount in every grasp).
+// A robot carries the hand: each grasp has its arm's joints in chain order from the base, within the limits,
+// the base where it was asked to stand, and the hand rigidly on the flange (the same mount in every grasp).
 TEST(Cli, PlanWithARobotReportsItsArm) {
   const std::string dir = temp_dir("cli-plan-robot");
   io::write_mesh(dir + "/bottle.off", testing::cylinder(0.03, 0.16, 32));
-  const CliRun r = run_cli("plan " + dir + "/bottle.off --robot ur5e --base -0.45,0,0,0 --count 3 --scene " + dir +
-                           "/scene.obj --json");
+  const CliRun r = run_cli("plan " + dir + "/bottle.off --robot ur5e --base -0.45,0,0,0 --count 3 --scene " +
+                           dir + "/scene.obj --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::ordered_json j = nlohmann::ordered_json::parse(r.out);  // keys as the CLI wrote them
   ASSERT_FALSE(j["grasps"].empty());
@@ -392,7 +407,8 @@ TEST(Cli, PlanWithARobotReportsItsArm) {
 TEST(Cli, HandoverAnswersWithTwoGraspsOnTwoComponents) {
   const std::string dir = temp_dir("cli-handover");
   io::write_mesh(dir + "/bar.off", testing::translated(testing::cylinder(0.03, 0.4, 48), Vec3(0, 0, 0.1)));
-  const CliRun r = run_cli("handover " + dir + "/bar.off --robots ur5e,panda:barrett --scene " + dir + "/scene.obj --json");
+  const CliRun r = run_cli("handover " + dir + "/bar.off --robots ur5e,panda:barrett --scene " + dir +
+                           "/scene.obj --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["status"], "ok");
@@ -408,7 +424,8 @@ TEST(Cli, HandoverAnswersWithTwoGraspsOnTwoComponents) {
       for (const auto& plane : planes) {
         double side = 0;
         for (int k = 0; k < 3; ++k)
-          side += (c["position"][k].get<double>() - plane["point"][k].get<double>()) * plane["normal"][k].get<double>();
+          side += (c["position"][k].get<double>() - plane["point"][k].get<double>()) *
+                  plane["normal"][k].get<double>();
         EXPECT_LE(side, 1e-12);
       }
   }
@@ -417,9 +434,11 @@ TEST(Cli, HandoverAnswersWithTwoGraspsOnTwoComponents) {
   EXPECT_GE(j["time_ms"].get<double>(), j["time_cut_ms"].get<double>() + j["time_grasp_ms"].get<double>());
   std::ifstream scene(dir + "/scene.obj");
   const std::string text((std::istreambuf_iterator<char>(scene)), {});
-  for (const char* group : {"o object", "o robot0_palm", "o robot1_palm", "o robot0_forearm_link", "o robot1_panda_link4"})
+  for (const char* group :
+       {"o object", "o robot0_palm", "o robot1_palm", "o robot0_forearm_link", "o robot1_panda_link4"})
     EXPECT_NE(text.find(group), std::string::npos) << group;
-  const CliRun unreachable = run_cli("handover " + dir + "/bar.off --robots ur5e,ur5e --bases \"0,0,5,0;5,5,5,0\" --json");
+  const CliRun unreachable =
+      run_cli("handover " + dir + "/bar.off --robots ur5e,ur5e --bases \"0,0,5,0;5,5,5,0\" --json");
   ASSERT_EQ(unreachable.status, 0) << unreachable.err;
   EXPECT_EQ(nlohmann::json::parse(unreachable.out)["status"], "no_pair");
 }
@@ -427,12 +446,13 @@ TEST(Cli, HandoverAnswersWithTwoGraspsOnTwoComponents) {
 TEST(Cli, BadRobotsAreOneLineAndStatusTwo) {
   const std::string dir = temp_dir("cli-bad-robot");
   io::write_mesh(dir + "/bar.off", testing::cylinder(0.03, 0.4, 16));
-  std::ofstream(dir + "/robot.json") << R"({"name": "r", "links": [{"name": "base"}], "joints": [], "flange": {"name": "tip"},
+  std::ofstream(dir + "/robot.json")
+      << R"({"name": "r", "links": [{"name": "base"}], "joints": [], "flange": {"name": "tip"},
     "default_hand": "barrett", "rest": []})";
-  for (const std::string& args : {"plan " + dir + "/bar.off --robot " + dir + "/robot.json",
-                                  "plan " + dir + "/bar.off --robot no_such_robot",
-                                  "handover " + dir + "/bar.off --robots ur5e",
-                                  "handover " + dir + "/bar.off --robots ur5e,ur5e --bases 1,2,3"}) {
+  for (const std::string& args :
+       {"plan " + dir + "/bar.off --robot " + dir + "/robot.json",
+        "plan " + dir + "/bar.off --robot no_such_robot", "handover " + dir + "/bar.off --robots ur5e",
+        "handover " + dir + "/bar.off --robots ur5e,ur5e --bases 1,2,3"}) {
     const CliRun r = run_cli(args);
     EXPECT_EQ(r.status, 2) << args << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;

@@ -1,5 +1,5 @@
-// The planner's thread pool: every index runs exactly once, thread ids stay in range, a job's exception reaches
-// the caller and the pool stays usable.
+// The planner's thread pool: every index runs exactly once, thread ids stay in range, a job's exception
+// reaches the caller and the pool stays usable.
 #include <graspkit/common/error.h>
 #include <graspkit/common/parallel_for.h>
 

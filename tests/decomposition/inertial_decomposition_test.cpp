@@ -36,7 +36,8 @@ TEST(Decomposition, BoxCutNormalToItsLongAxisInEqualHalves) {
 
 TEST(Decomposition, ThreeLevelsOnAScanGiveEightClosedPartsThatAddUp) {
   geometry::RepairReport report;
-  const TriangleMesh mug = geometry::repair_mesh(io::read_mesh(data_path("ycb_025_mug.obj")).mesh, {}, report);
+  const TriangleMesh mug =
+      geometry::repair_mesh(io::read_mesh(data_path("ycb_025_mug.obj")).mesh, {}, report);
   decomposition::DecompositionOptions options;
   options.depth = 3;
   const auto tree = decompose(mug, options);

@@ -10,7 +10,9 @@
 #include <cstdint>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const char* name = GRASPKIT_FUZZ_ROBOT == 2 ? "hand.urdf" : GRASPKIT_FUZZ_ROBOT ? "robot.json" : "hand.json";
+  const char* name = GRASPKIT_FUZZ_ROBOT == 2 ? "hand.urdf"
+                     : GRASPKIT_FUZZ_ROBOT    ? "robot.json"
+                                              : "hand.json";
   const std::string path = graspkit::fuzz::write_input(name, data, size);
   try {
     if (GRASPKIT_FUZZ_ROBOT == 1)

@@ -19,7 +19,8 @@ inline std::string write_input(const std::string& name, const std::uint8_t* data
     return d;
   }();
   const std::string path = dir + "/" + name;
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), std::streamsize(size));
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      .write(reinterpret_cast<const char*>(data), std::streamsize(size));
   return path;
 }
 

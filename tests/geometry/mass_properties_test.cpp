@@ -12,9 +12,9 @@
 namespace graspkit::testing {
 namespace {
 
+using Eigen::Matrix3d;
 using geometry::mass_properties;
 using geometry::principal_frame;
-using Eigen::Matrix3d;
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -64,7 +64,8 @@ TEST(MassProperties, BoxClosedForm) {
   const auto mp = mass_properties(box(a, b, c));
   EXPECT_NEAR(mp.volume, v, 1e-15 * v);
   EXPECT_NEAR((mp.center_of_mass - Vec3(a, b, c) / 2).norm(), 0.0, 1e-15);
-  const Matrix3d expected = Eigen::Vector3d(b * b + c * c, a * a + c * c, a * a + b * b).asDiagonal() * (v / 12);
+  const Matrix3d expected =
+      Eigen::Vector3d(b * b + c * c, a * a + c * c, a * a + b * b).asDiagonal() * (v / 12);
   EXPECT_LT(relative_error(mp.inertia, expected), 1e-14);
 }
 
@@ -93,7 +94,8 @@ TEST(MassProperties, TessellatedSphereVolumeClosedFormAndInertiaIndependent) {
   double volume = 0;
   for (int i = 0; i < rings; ++i) {
     const double z0 = -r * std::cos(kPi * i / rings), z1 = -r * std::cos(kPi * (i + 1) / rings);
-    const double a0 = polygon_area(r * std::sin(kPi * i / rings)), a1 = polygon_area(r * std::sin(kPi * (i + 1) / rings));
+    const double a0 = polygon_area(r * std::sin(kPi * i / rings)),
+                 a1 = polygon_area(r * std::sin(kPi * (i + 1) / rings));
     volume += (z1 - z0) / 3 * (a0 + a1 + std::sqrt(a0 * a1));
   }
   const auto mp = mass_properties(sphere);
@@ -137,7 +139,8 @@ TEST(MassProperties, EmptyMeshIsZero) {
   EXPECT_EQ(mp.volume, 0.0);
 }
 
-// ------------------------------------------------------------------------------------------ principal frame ----
+// ------------------------------------------------------------------------------------------ principal frame
+// ----
 
 void expect_right_handed_orthonormal(const Matrix3d& axes) {
   EXPECT_LT((axes.transpose() * axes - Matrix3d::Identity()).norm(), 1e-12);
@@ -146,7 +149,8 @@ void expect_right_handed_orthonormal(const Matrix3d& axes) {
 
 TEST(PrincipalFrame, RotatedBoxAxesFollowTheRotationInAscendingOrder) {
   const Eigen::Matrix3d rotation =
-      (Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()) * Eigen::AngleAxisd(0.3, Vec3::UnitX())).toRotationMatrix();
+      (Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()) * Eigen::AngleAxisd(0.3, Vec3::UnitX()))
+          .toRotationMatrix();
   TriangleMesh b = translated(box(1, 2, 3), Vec3(-0.5, -1, -1.5));
   for (Vec3& v : b.vertices) v = rotation * v;
   const auto frame = principal_frame(mass_properties(b).inertia);

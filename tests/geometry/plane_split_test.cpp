@@ -146,7 +146,8 @@ TEST(Split, RandomPlanesThroughSolidsAndVertices) {
   std::normal_distribution<double> gauss;
   const TriangleMesh bowl = io::read_mesh(data_path("tri_evo_bowl.obj")).mesh;
   geometry::RepairReport report;
-  const TriangleMesh mug = geometry::repair_mesh(io::read_mesh(data_path("ycb_025_mug.obj")).mesh, {}, report);
+  const TriangleMesh mug =
+      geometry::repair_mesh(io::read_mesh(data_path("ycb_025_mug.obj")).mesh, {}, report);
   for (const TriangleMesh* m : {&bowl, &mug}) {
     const Vec3 com = geometry::mass_properties(*m).center_of_mass;
     for (int i = 0; i < 6; ++i) {
@@ -161,14 +162,17 @@ TEST(Split, RandomPlanesThroughSolidsAndVertices) {
 }
 
 TEST(Split, PlaneWithinRoundingOfAWholeMeridian) {
-  // Regression: the paper's bottle cut by its inertial plane y ≈ 0, which passes within 1e-18 of every vertex of
-  // two meridians and of both poles. Crossings that close to a vertex used to coincide in the cap's projection.
+  // Regression: the paper's bottle cut by its inertial plane y ≈ 0, which passes within 1e-18 of every vertex
+  // of two meridians and of both poles. Crossings that close to a vertex used to coincide in the cap's
+  // projection.
   const TriangleMesh bottle = paper_bottle();
   const auto mass = geometry::mass_properties(bottle);
   const auto axes = geometry::principal_frame(mass.inertia).axes;
   for (int k = 0; k < 3; ++k) expect_valid_split(bottle, {mass.center_of_mass, axes.col(k)}, true);
-  expect_valid_split(bottle, {{0, -1.1395981663397984e-18, 0.10345403452428749}, {0, 1.0000000000000002, 1.8214596497756474e-17}},
-                     true);
+  expect_valid_split(
+      bottle,
+      {{0, -1.1395981663397984e-18, 0.10345403452428749}, {0, 1.0000000000000002, 1.8214596497756474e-17}},
+      true);
 }
 
 TEST(Split, FarFromTheOriginVolumesStillAddUp) {
@@ -190,7 +194,8 @@ TEST(Split, SourceTrianglesPointIntoTheInput) {
       ASSERT_LT(std::size_t(f), s.triangles.size());
       // Each piece lies in the plane of its source triangle.
       const auto& t = s.triangles[f];
-      const Vec3 n = (s.vertices[t[1]] - s.vertices[t[0]]).cross(s.vertices[t[2]] - s.vertices[t[0]]).normalized();
+      const Vec3 n =
+          (s.vertices[t[1]] - s.vertices[t[0]]).cross(s.vertices[t[2]] - s.vertices[t[0]]).normalized();
       for (std::int32_t v : side->mesh.triangles[i])
         EXPECT_NEAR(n.dot(side->mesh.vertices[v] - s.vertices[t[0]]), 0.0, 1e-12);
     }
@@ -198,8 +203,8 @@ TEST(Split, SourceTrianglesPointIntoTheInput) {
   }
 }
 
-// Every directed edge meets its opposite as often as it occurs (SPEC §13: a part of overlapping solids has its
-// cap triangles twice where they overlap, so closedness is counted with multiplicity).
+// Every directed edge meets its opposite as often as it occurs (SPEC §13: a part of overlapping solids has
+// its cap triangles twice where they overlap, so closedness is counted with multiplicity).
 ::testing::AssertionResult edges_balanced(const TriangleMesh& m) {
   std::map<std::pair<std::int32_t, std::int32_t>, int> net;
   for (const auto& t : m.triangles)
@@ -208,13 +213,14 @@ TEST(Split, SourceTrianglesPointIntoTheInput) {
       net[{std::min(a, b), std::max(a, b)}] += a < b ? 1 : -1;
     }
   for (const auto& [edge, n] : net)
-    if (n != 0) return ::testing::AssertionFailure() << "edge " << edge.first << "-" << edge.second << " off by " << n;
+    if (n != 0)
+      return ::testing::AssertionFailure() << "edge " << edge.first << "-" << edge.second << " off by " << n;
   if (m.triangles.empty()) return ::testing::AssertionFailure() << "empty";
   return ::testing::AssertionSuccess();
 }
 
-// A split of solids that overlap, never united: both parts closed, and each part's (winding-number) volume the sum
-// of what the solids on their own leave on that side.
+// A split of solids that overlap, never united: both parts closed, and each part's (winding-number) volume
+// the sum of what the solids on their own leave on that side.
 void expect_overlapping_split(const TriangleMesh& a, const TriangleMesh& b, const Plane& plane) {
   const auto r = split(merged(a, b), plane);
   const auto ra = split(a, plane), rb = split(b, plane);
@@ -227,8 +233,8 @@ void expect_overlapping_split(const TriangleMesh& a, const TriangleMesh& b, cons
 }
 
 TEST(Split, NestedShellsAreCappedTwiceWhereTheyOverlap) {
-  // A bar inside a cube, both outward: the section x = 0.75 is the cube's square with the bar's inside it, winding
-  // number 2 there.
+  // A bar inside a cube, both outward: the section x = 0.75 is the cube's square with the bar's inside it,
+  // winding number 2 there.
   const TriangleMesh cube = unit_cube(), bar = translated(box(1, 0.5, 0.5), {0.5, 0.25, 0.25});
   const auto r = split(merged(cube, bar), {{0.75, 0, 0}, {1, 0, 0}});
   EXPECT_TRUE(edges_balanced(r.below.mesh));
@@ -272,8 +278,9 @@ TEST(Split, CoincidentShellsAndCutsOfParts) {
 }
 
 TEST(Split, DegenerateSolidWhoseSectionHasNoArea) {
-  // Found by fuzz_split: a unit cube with its corner (0,0,0) moved onto (1,1,0), cut by a tilted plane whose section
-  // is a line; the cap's triangulation is one-dimensional (it crashed walking faces it does not have).
+  // Found by fuzz_split: a unit cube with its corner (0,0,0) moved onto (1,1,0), cut by a tilted plane whose
+  // section is a line; the cap's triangulation is one-dimensional (it crashed walking faces it does not
+  // have).
   TriangleMesh cube = unit_cube();
   for (Vec3& v : cube.vertices)
     if (v.isZero()) v = Vec3(1, 1, 0);
@@ -287,10 +294,11 @@ TEST(Split, DegenerateSolidWhoseSectionHasNoArea) {
 }
 
 TEST(Split, OverlappingScanOfAMug) {
-  // The YCB mug: its handle passes through its wall (229 self-intersecting pairs), so the cut through both has
-  // crossing loops.
+  // The YCB mug: its handle passes through its wall (229 self-intersecting pairs), so the cut through both
+  // has crossing loops.
   geometry::RepairReport report;
-  const TriangleMesh mug = geometry::repair_mesh(io::read_mesh(data_path("ycb_025_mug.obj")).mesh, {}, report);
+  const TriangleMesh mug =
+      geometry::repair_mesh(io::read_mesh(data_path("ycb_025_mug.obj")).mesh, {}, report);
   const auto mass = geometry::mass_properties(mug);
   const auto axes = geometry::principal_frame(mass.inertia).axes;
   for (int k = 0; k < 3; ++k) {

@@ -42,7 +42,8 @@ TEST_P(RepairScan, BecomesClosedManifoldOutwardWithItsVolume) {
   EXPECT_FALSE(report.reoriented);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scans, RepairScan, ::testing::Values("ycb_006_mustard_bottle.obj", "ycb_025_mug.obj"));
+INSTANTIATE_TEST_SUITE_P(Scans, RepairScan,
+                         ::testing::Values("ycb_006_mustard_bottle.obj", "ycb_025_mug.obj"));
 
 TEST(Repair, InvertedCubeIsTurnedOutward) {
   RepairReport report;
@@ -80,7 +81,7 @@ TEST(Repair, LargeHoleIsLeftWhenOverTheLimit) {
 
 TEST(Repair, FoldedDuplicatePairIsRemovedAndDuplicateKeptOnce) {
   TriangleMesh m = unit_cube();
-  m.triangles.push_back(m.triangles[0]);                                          // same orientation
+  m.triangles.push_back(m.triangles[0]);                                             // same orientation
   m.triangles.push_back({m.triangles[3][0], m.triangles[3][2], m.triangles[3][1]});  // opposite orientation
   RepairReport report;
   const TriangleMesh fixed = repair_mesh(m, {}, report);
@@ -113,7 +114,9 @@ TEST(Repair, NonManifoldVertexIsSplit) {
 }
 
 // A cylinder pushed through the top of the unit cube (a mug's handle through its wall): 0.3 of it inside.
-TriangleMesh cube_and_handle() { return merged(unit_cube(), translated(cylinder(0.2, 1, 24), {0.5, 0.5, 0.7})); }
+TriangleMesh cube_and_handle() {
+  return merged(unit_cube(), translated(cylinder(0.2, 1, 24), {0.5, 0.5, 0.7}));
+}
 
 TEST(Repair, OverlappingPartsKeepTheirOrientation) {
   // CGAL's orientation takes the cylinder as nested in the cube (one point of it is inside) and would turn it
@@ -138,8 +141,8 @@ TEST(Repair, SelfIntersectionsResolvedIntoTheUnion) {
   EXPECT_EQ(geometry::count_self_intersections(handle), 0u);
   EXPECT_NEAR(mass_properties(handle).volume, 1 + 0.7 * mass_properties(cylinder_part).volume, 1e-12);
   // Two boxes overlapping in [0.5, 1] x [0.25, 0.75] x [0.25, 1]: 1 + 0.5 - 0.1875.
-  const TriangleMesh boxes =
-      geometry::resolve_self_intersections(merged(unit_cube(), translated(box(1, 0.5, 1), {0.5, 0.25, 0.25})), report);
+  const TriangleMesh boxes = geometry::resolve_self_intersections(
+      merged(unit_cube(), translated(box(1, 0.5, 1), {0.5, 0.25, 0.25})), report);
   expect_solid(boxes);
   EXPECT_NEAR(mass_properties(boxes).volume, 1.3125, 1e-14);
   // Nothing to do: the same mesh back.

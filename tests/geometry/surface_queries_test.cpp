@@ -48,7 +48,7 @@ TEST(SurfaceQueries, RaysHitWhereTheyMust) {
     EXPECT_NEAR((hit->normal - Vec3(1, 0, 0)).norm(), 0, 1e-15);
   }
   EXPECT_FALSE(box.first_hit(Vec3(0.25, 0.5, 0.5), Vec3(1, 0, 0), 0.7));  // too short
-  EXPECT_FALSE(box.first_hit(Vec3(2, 0.5, 0.5), Vec3(1, 0, 0), 10));    // pointing away
+  EXPECT_FALSE(box.first_hit(Vec3(2, 0.5, 0.5), Vec3(1, 0, 0), 10));      // pointing away
   // Through the diagonal edge that two triangles of a face share: no ray slips between them.
   for (int i = 1; i < 100; ++i) {
     const double s = i / 100.0;
@@ -57,17 +57,20 @@ TEST(SurfaceQueries, RaysHitWhereTheyMust) {
   }
 }
 
-// A ball cast at a unit cube touches a face, an edge and a corner where the distances say; one that passes by or
-// starts touching says so; and on a sphere mesh the cast agrees with stepping along the ray.
+// A ball cast at a unit cube touches a face, an edge and a corner where the distances say; one that passes by
+// or starts touching says so; and on a sphere mesh the cast agrees with stepping along the ray.
 TEST(SurfaceQueries, SphereCastsTouchFacesEdgesAndCorners) {
   const geometry::SurfaceQueries cube(testing::box(1, 1, 1));
   const Vec3 down(0, 0, -1);
-  EXPECT_NEAR(*cube.sphere_cast(Vec3(0.5, 0.5, 2), 0.1, down, 5), 0.9, 1e-12);                                // face
-  EXPECT_NEAR(*cube.sphere_cast(Vec3(1.05, 0.5, 2), 0.1, down, 5), 1 - std::sqrt(0.01 - 0.0025), 1e-12);     // edge
-  EXPECT_NEAR(*cube.sphere_cast(Vec3(1.05, 1.05, 2), 0.1, down, 5), 1 - std::sqrt(0.01 - 0.005), 1e-12);     // corner
-  EXPECT_NEAR(*cube.sphere_cast(Vec3(0.5, 0.5, 2), 0.1, Vec3(0, 0, -2), 5), 0.9, 1e-12) << "any length of direction";
-  EXPECT_FALSE(cube.sphere_cast(Vec3(1.2, 0.5, 2), 0.1, down, 5));   // passes by
-  EXPECT_FALSE(cube.sphere_cast(Vec3(0.5, 0.5, 2), 0.1, down, 0.8));  // too short
+  EXPECT_NEAR(*cube.sphere_cast(Vec3(0.5, 0.5, 2), 0.1, down, 5), 0.9, 1e-12);  // face
+  EXPECT_NEAR(*cube.sphere_cast(Vec3(1.05, 0.5, 2), 0.1, down, 5), 1 - std::sqrt(0.01 - 0.0025),
+              1e-12);  // edge
+  EXPECT_NEAR(*cube.sphere_cast(Vec3(1.05, 1.05, 2), 0.1, down, 5), 1 - std::sqrt(0.01 - 0.005),
+              1e-12);  // corner
+  EXPECT_NEAR(*cube.sphere_cast(Vec3(0.5, 0.5, 2), 0.1, Vec3(0, 0, -2), 5), 0.9, 1e-12)
+      << "any length of direction";
+  EXPECT_FALSE(cube.sphere_cast(Vec3(1.2, 0.5, 2), 0.1, down, 5));        // passes by
+  EXPECT_FALSE(cube.sphere_cast(Vec3(0.5, 0.5, 2), 0.1, down, 0.8));      // too short
   EXPECT_EQ(*cube.sphere_cast(Vec3(0.5, 0.5, 1.05), 0.1, down, 5), 0.0);  // touching already
   EXPECT_FALSE(cube.sphere_cast(Vec3(0.5, 0.5, 2), 0.1, Vec3::Zero(), 5));
 
@@ -85,13 +88,14 @@ TEST(SurfaceQueries, SphereCastsTouchFacesEdgesAndCorners) {
       ++hits;
       EXPECT_NEAR(ball.closest(c + *t * u).distance, r, 1e-9);
     }
-    for (double s = 0; s < end; s += 0.001) ASSERT_GT(ball.closest(c + s * u).distance, r - 1e-12) << i << " " << s;
+    for (double s = 0; s < end; s += 0.001)
+      ASSERT_GT(ball.closest(c + s * u).distance, r - 1e-12) << i << " " << s;
   }
   EXPECT_GT(hits, 50);
 }
 
-// The clearance bound of a ball: never above the clearance, within the slack of it, exact once the ball touches
-// or overlaps the surface; from near and from far, with and without a hint.
+// The clearance bound of a ball: never above the clearance, within the slack of it, exact once the ball
+// touches or overlaps the surface; from near and from far, with and without a hint.
 TEST(SurfaceQueries, ClearanceBoundsAreLowerBoundsWithinTheSlack) {
   const geometry::SurfaceQueries mesh(testing::torus(0.1, 0.03, 24, 32));
   std::mt19937 random(9);

@@ -1,4 +1,5 @@
-// Hands, finger contacts and the planner: every returned grasp checked independently of the planner's filters.
+// Hands, finger contacts and the planner: every returned grasp checked independently of the planner's
+// filters.
 #include <graspkit/common/error.h>
 #include <graspkit/decomposition/inertial_decomposition.h>
 #include <graspkit/geometry/surface_queries.h>
@@ -34,11 +35,12 @@ TEST(HandModel, ShippedHandsLoadAndTheirCapsulesCoverTheMeshes) {
     EXPECT_FALSE(hand.fingers.empty()) << name;
     for (const grasp::Link& link : hand.links) {
       ASSERT_FALSE(link.spheres.empty()) << name << " " << link.name;
-      // The collision capsules contain every vertex of the visual mesh (else the check of a posed mesh could see
-      // a penetration the planner did not).
+      // The collision capsules contain every vertex of the visual mesh (else the check of a posed mesh could
+      // see a penetration the planner did not).
       for (const Vec3& v : link.mesh.vertices) {
         double inside = 1e9;
-        for (const grasp::Capsule& c : link.capsules) inside = std::min(inside, segment_distance(v, c.a, c.b) - c.radius);
+        for (const grasp::Capsule& c : link.capsules)
+          inside = std::min(inside, segment_distance(v, c.a, c.b) - c.radius);
         ASSERT_LE(inside, 1e-9) << name << " " << link.name;
       }
       // And the spheres contain the capsules: sample each capsule's surface.
@@ -47,7 +49,8 @@ TEST(HandModel, ShippedHandsLoadAndTheirCapsulesCoverTheMeshes) {
         const Vec3 u = axis.unitOrthogonal(), w = axis.cross(u);
         for (int i = 0; i <= 20; ++i)
           for (int k = 0; k < 12; ++k) {
-            const Vec3 p = c.a + (i / 20.0) * (c.b - c.a) + c.radius * (std::cos(k * 0.5236) * u + std::sin(k * 0.5236) * w);
+            const Vec3 p = c.a + (i / 20.0) * (c.b - c.a) +
+                           c.radius * (std::cos(k * 0.5236) * u + std::sin(k * 0.5236) * w);
             bool covered = false;
             for (const grasp::Sphere& s : link.spheres) covered |= (p - s.center).norm() <= s.radius + 1e-12;
             ASSERT_TRUE(covered) << name << " " << link.name;
@@ -68,11 +71,12 @@ TEST(HandModel, BarrettCouplingAndScale) {
   const HandModel doubled = grasp::load_hand("barrett", 2.0);
   const auto a = hand.link_poses(grasp::Pose::Identity(), values);
   const auto b = doubled.link_poses(grasp::Pose::Identity(), values);
-  for (std::size_t l = 0; l < a.size(); ++l) EXPECT_NEAR((2 * a[l].translation() - b[l].translation()).norm(), 0, 1e-12);
+  for (std::size_t l = 0; l < a.size(); ++l)
+    EXPECT_NEAR((2 * a[l].translation() - b[l].translation()).norm(), 0, 1e-12);
 }
 
-// A link's sphere tree: its leaves are the link's spheres, and each node's sphere contains every leaf below it
-// (what lets a node stand for its leaves while it is far).
+// A link's sphere tree: its leaves are the link's spheres, and each node's sphere contains every leaf below
+// it (what lets a node stand for its leaves while it is far).
 TEST(HandModel, SphereTreesContainTheirLeaves) {
   for (const std::string& name : grasp::shipped_hands())
     for (const grasp::Link& link : grasp::load_hand(name).links) {
@@ -90,7 +94,8 @@ TEST(HandModel, SphereTreesContainTheirLeaves) {
             below.insert(below.end(), std::begin(n.children), std::end(n.children));
             continue;
           }
-          EXPECT_LE((n.sphere.center - node.sphere.center).norm() + n.sphere.radius, node.sphere.radius + 1e-12)
+          EXPECT_LE((n.sphere.center - node.sphere.center).norm() + n.sphere.radius,
+                    node.sphere.radius + 1e-12)
               << name << " " << link.name;
         }
       }
@@ -110,10 +115,12 @@ TEST(HandModel, FingertipApproachIsLevelWithTheTips) {
       for (const grasp::Finger& f : hand.fingers) {
         if (!f.active) continue;
         const grasp::Link& tip = hand.links[f.links.back()];
-        Vec3 end = tip.capsules.back().a.norm() > tip.capsules.back().b.norm() ? tip.capsules.back().a : tip.capsules.back().b;
+        Vec3 end = tip.capsules.back().a.norm() > tip.capsules.back().b.norm() ? tip.capsules.back().a
+                                                                               : tip.capsules.back().b;
         const Vec3 local = posture.approach.inverse() * (poses[f.links.back()] * end);
         EXPECT_NEAR(local.z(), 0, 1e-9) << name << " " << posture.name << " " << f.name;
-        EXPECT_GT(posture.approach.linear().col(2).dot(hand.approach.linear().col(2)), 0.5) << "z still points away from the palm";
+        EXPECT_GT(posture.approach.linear().col(2).dot(hand.approach.linear().col(2)), 0.5)
+            << "z still points away from the palm";
       }
     }
     EXPECT_GE(pinches, 2) << name;
@@ -124,8 +131,9 @@ TEST(HandModel, BadDescriptionsAreClearErrors) {
   EXPECT_THROW(grasp::load_hand("no_such_hand"), Error);
   const std::string dir = testing::temp_dir("hand_errors");
   const std::string file = dir + "/bad.json";
-  std::ofstream(file) << "{\"name\": \"x\", \"links\": [{\"name\": \"palm\"}], \"joints\": [{\"name\": \"j\", "
-                         "\"parent\": \"palm\", \"child\": \"nowhere\", \"lower\": 0, \"upper\": 1}]}";
+  std::ofstream(file)
+      << "{\"name\": \"x\", \"links\": [{\"name\": \"palm\"}], \"joints\": [{\"name\": \"j\", "
+         "\"parent\": \"palm\", \"child\": \"nowhere\", \"lower\": 0, \"upper\": 1}]}";
   try {
     grasp::load_hand(file);
     FAIL() << "accepted a joint to an unknown link";
@@ -135,7 +143,8 @@ TEST(HandModel, BadDescriptionsAreClearErrors) {
   std::ofstream(file) << "not json";
   EXPECT_THROW(grasp::load_hand(file), Error);
   // Found by fuzz_hand: a capsule thin for its length once overflowed the count of its collision spheres.
-  std::ofstream(file) << R"({"name": "x", "links": [{"name": "palm", "capsules": [[0, 0, 0, 1, 0, 0, 1e-300]]}]})";
+  std::ofstream(file)
+      << R"({"name": "x", "links": [{"name": "palm", "capsules": [[0, 0, 0, 1, 0, 0, 1e-300]]}]})";
   try {
     grasp::load_hand(file);
     FAIL() << "accepted a capsule of 1 m and radius 1e-300 m";
@@ -144,7 +153,8 @@ TEST(HandModel, BadDescriptionsAreClearErrors) {
   }
   EXPECT_THROW(grasp::load_hand("barrett", -1.0), Error);
   // A fingertip approach needs three active fingertips to be level with.
-  std::ofstream(file) << R"({"name": "two", "links": [{"name": "palm", "capsules": [[0, 0, 0, 0.05, 0, 0, 0.01]]},
+  std::ofstream(file)
+      << R"({"name": "two", "links": [{"name": "palm", "capsules": [[0, 0, 0, 0.05, 0, 0, 0.01]]},
     {"name": "a", "capsules": [[0, 0, 0, 0.04, 0, 0, 0.008]]}, {"name": "b", "capsules": [[0, 0, 0, 0.04, 0, 0, 0.008]]}],
     "joints": [{"name": "ja", "parent": "palm", "child": "a", "xyz": [0, 0.02, 0], "lower": 0, "upper": 1.5},
                {"name": "jb", "parent": "palm", "child": "b", "xyz": [0, -0.02, 0], "lower": 0, "upper": 1.5}],
@@ -163,8 +173,8 @@ struct Planned {
   grasp::WrenchSpaceOptions wrench;
 };
 
-Planned plan_on(const geometry::SurfaceQueries& object, const HandModel& hand, const grasp::Obstacles& obstacles,
-                std::uint64_t seed = 1) {
+Planned plan_on(const geometry::SurfaceQueries& object, const HandModel& hand,
+                const grasp::Obstacles& obstacles, std::uint64_t seed = 1) {
   const grasp::GraspTarget target = grasp::GraspTarget::of(object);
   grasp::PlannerOptions options;
   options.seed = seed;
@@ -175,11 +185,12 @@ Planned plan_on(const geometry::SurfaceQueries& object, const HandModel& hand, c
   return {grasp::plan_grasps(hand, target, obstacles, options), options.wrench};
 }
 
-// Every returned grasp checked independently of the planner's filters: force closure, ranked best first, contacts
-// on the surface with unit normals, ε reproduced by a fresh evaluation, joints within their limits, and no posed
-// sphere in the object beyond the tolerance or below the table top (z = 0) when there is a table.
-void expect_valid_grasps(const geometry::SurfaceQueries& object, const HandModel& hand, const Planned& planned,
-                         bool table) {
+// Every returned grasp checked independently of the planner's filters: force closure, ranked best first,
+// contacts on the surface with unit normals, ε reproduced by a fresh evaluation, joints within their limits,
+// and no posed sphere in the object beyond the tolerance or below the table top (z = 0) when there is a
+// table.
+void expect_valid_grasps(const geometry::SurfaceQueries& object, const HandModel& hand,
+                         const Planned& planned, bool table) {
   const std::string& name = hand.name;
   double previous = 1e9;
   for (const grasp::PlannedGrasp& g : planned.result.grasps) {
@@ -227,11 +238,12 @@ TEST(GraspPlanner, EveryHandGraspsACylinderOnATable) {
   }
 }
 
-// A rod 3 cm thick lying on the table (a screwdriver's handle, the hammer's): the palm cannot reach round it, the
-// articulated hands pinch it with pre-flexed fingertips that came down to the table.
+// A rod 3 cm thick lying on the table (a screwdriver's handle, the hammer's): the palm cannot reach round it,
+// the articulated hands pinch it with pre-flexed fingertips that came down to the table.
 TEST(GraspPlanner, PinchesPickALyingRodOffATable) {
   geometry::TriangleMesh rod = testing::cylinder(0.015, 0.2, 48);
-  for (Vec3& v : rod.vertices) v = Vec3(v.z() - 0.1, v.y(), 0.015 - v.x());  // turned onto x, resting on z = 0
+  for (Vec3& v : rod.vertices)
+    v = Vec3(v.z() - 0.1, v.y(), 0.015 - v.x());  // turned onto x, resting on z = 0
   const geometry::SurfaceQueries object(rod);
   const geometry::SurfaceQueries table(table_top());
   grasp::Obstacles obstacles;
@@ -250,7 +262,8 @@ TEST(GraspPlanner, PinchesPickALyingRodOffATable) {
   }
 }
 
-// A glass: its centre of mass lies in the hollow, yet the gripper takes it across the body (P1 on the outer wall).
+// A glass: its centre of mass lies in the hollow, yet the gripper takes it across the body (P1 on the outer
+// wall).
 TEST(GraspPlanner, Gripper3TakesAGlassAcrossItsBody) {
   const geometry::SurfaceQueries object(testing::glass(48, 8));
   const HandModel hand = grasp::load_hand("gripper3");
@@ -264,11 +277,12 @@ TEST(GraspPlanner, Gripper3TakesAGlassAcrossItsBody) {
     }
 }
 
-// The obstacles' clearance against brute force over a table and a robot's worth of spheres in their tree: never
-// above the true gap, within the quarter slack of it (or at least `enough`, when asked for no more), exact when
-// the sphere overlaps.
+// The obstacles' clearance against brute force over a table and a robot's worth of spheres in their tree:
+// never above the true gap, within the quarter slack of it (or at least `enough`, when asked for no more),
+// exact when the sphere overlaps.
 TEST(CollisionWorld, ObstacleGapIsALowerBoundWithinItsSlack) {
-  const geometry::SurfaceQueries table(testing::translated(testing::box(0.4, 0.4, 0.02), Vec3(-0.2, -0.2, -0.02)));
+  const geometry::SurfaceQueries table(
+      testing::translated(testing::box(0.4, 0.4, 0.02), Vec3(-0.2, -0.2, -0.02)));
   grasp::CollisionWorld world;
   world.obstacles.meshes.push_back(&table);
   std::mt19937_64 random(7);
@@ -280,7 +294,8 @@ TEST(CollisionWorld, ObstacleGapIsALowerBoundWithinItsSlack) {
   for (int k = 0; k < 2000; ++k) {
     const grasp::Sphere s{Vec3(u(random), u(random), 0.2 + u(random)), r(random)};
     double truth = table.closest(s.center).distance - s.radius;
-    for (const grasp::Sphere& o : spheres) truth = std::min(truth, (s.center - o.center).norm() - s.radius - o.radius);
+    for (const grasp::Sphere& o : spheres)
+      truth = std::min(truth, (s.center - o.center).norm() - s.radius - o.radius);
     for (const double enough : {std::numeric_limits<double>::infinity(), 0.01}) {
       const double gap = world.obstacle_gap(s, enough);
       EXPECT_LE(gap, truth + 1e-12);
@@ -298,11 +313,12 @@ TEST(CollisionWorld, ObstacleGapIsALowerBoundWithinItsSlack) {
 }
 
 // The open hand comes from afar until a link touches: it stops where some sphere touches the box (within the
-// overshoot allowance of a quarter of the tolerance) and nothing is in the box a millimetre before; an obstacle
-// above the box (a shelf) stops it first, exactly.
+// overshoot allowance of a quarter of the tolerance) and nothing is in the box a millimetre before; an
+// obstacle above the box (a shelf) stops it first, exactly.
 TEST(GraspPlanner, TheHandApproachesUntilItTouches) {
   const HandModel hand = grasp::load_hand("barrett");
-  const geometry::SurfaceQueries box(testing::translated(testing::box(0.06, 0.06, 0.1), Vec3(-0.03, -0.03, 0)));
+  const geometry::SurfaceQueries box(
+      testing::translated(testing::box(0.06, 0.06, 0.1), Vec3(-0.03, -0.03, 0)));
   const std::vector<double> open = hand.open_configuration(hand.postures.front());
   grasp::Pose start = grasp::Pose::Identity();
   start.linear() = Eigen::AngleAxisd(M_PI, Vec3::UnitX()).toRotationMatrix();  // palm facing down
@@ -326,7 +342,8 @@ TEST(GraspPlanner, TheHandApproachesUntilItTouches) {
   EXPECT_GT(gaps(*t - 1e-3, world).first, 0);
   EXPECT_FALSE(grasp::approach_until_contact(hand, open, start, Vec3(1, 0, 0), 2.0, world)) << "passes by";
 
-  const geometry::SurfaceQueries shelf(testing::translated(testing::box(0.5, 0.5, 0.01), Vec3(-0.25, -0.25, 0.3)));
+  const geometry::SurfaceQueries shelf(
+      testing::translated(testing::box(0.5, 0.5, 0.01), Vec3(-0.25, -0.25, 0.3)));
   world.obstacles.meshes.push_back(&shelf);
   const auto stopped = grasp::approach_until_contact(hand, open, start, Vec3(0, 0, -1), 2.0, world);
   ASSERT_TRUE(stopped);
@@ -338,7 +355,8 @@ TEST(GraspPlanner, DeterministicForASeed) {
   const geometry::TriangleMesh mesh = testing::box(0.05, 0.07, 0.12);
   const geometry::SurfaceQueries object(mesh);
   const HandModel hand = grasp::load_hand("gripper3");
-  const Planned a = plan_on(object, hand, {}, 7), b = plan_on(object, hand, {}, 7), c = plan_on(object, hand, {}, 8);
+  const Planned a = plan_on(object, hand, {}, 7), b = plan_on(object, hand, {}, 7),
+                c = plan_on(object, hand, {}, 8);
   ASSERT_FALSE(a.result.grasps.empty());
   ASSERT_EQ(a.result.grasps.size(), b.result.grasps.size());
   for (std::size_t i = 0; i < a.result.grasps.size(); ++i) {
@@ -374,13 +392,14 @@ TEST(GraspPlanner, PatienceStopsEarlyAndDeterministically) {
   options.volumes = true;
   const grasp::PlanResult c = grasp::plan_grasps(hand, target, {}, options);
   for (std::size_t i = 0; i < c.grasps.size(); ++i) {
-    EXPECT_EQ(c.grasps[i].quality.epsilon, a.grasps[i].quality.epsilon) << "the steered hull's epsilon is the whole hull's";
+    EXPECT_EQ(c.grasps[i].quality.epsilon, a.grasps[i].quality.epsilon)
+        << "the steered hull's epsilon is the whole hull's";
     EXPECT_GT(c.grasps[i].quality.volume, 0);
   }
 }
 
-// Candidates are evaluated in parallel batches and taken in order: one thread or several, the same plan, pose for
-// pose; a planner that let the threads race would rank or stop differently from run to run.
+// Candidates are evaluated in parallel batches and taken in order: one thread or several, the same plan, pose
+// for pose; a planner that let the threads race would rank or stop differently from run to run.
 TEST(GraspPlanner, SamePlanForAnyThreadCount) {
   const geometry::SurfaceQueries object(testing::paper_bottle());
   const HandModel hand = grasp::load_hand("barrett");
@@ -416,12 +435,13 @@ TEST(GraspPlanner, PlansAroundAnotherHand) {
   ASSERT_FALSE(second.result.grasps.empty());
   for (const grasp::PlannedGrasp& h : second.result.grasps)
     for (const grasp::Sphere& s : grasp::posed_spheres(hand, hand.link_poses(h.hand_pose, h.joints)))
-      for (const grasp::Sphere& o : other.spheres) ASSERT_GE((s.center - o.center).norm(), s.radius + o.radius - 1e-12);
+      for (const grasp::Sphere& o : other.spheres)
+        ASSERT_GE((s.center - o.center).norm(), s.radius + o.radius - 1e-12);
 }
 
 // The way the interactive planner calls it: one hand on each part of a decomposed bar (frames from the part,
-// collisions and contacts with the whole bar), the torque reference the whole bar's centre of mass, the second
-// hand avoiding the first one's posed links.
+// collisions and contacts with the whole bar), the torque reference the whole bar's centre of mass, the
+// second hand avoiding the first one's posed links.
 TEST(GraspPlanner, TwoHandsOnTheTwoPartsOfADecomposition) {
   const geometry::TriangleMesh bar = testing::cylinder(0.03, 0.4, 48);
   const geometry::SurfaceQueries whole(bar);
@@ -436,16 +456,19 @@ TEST(GraspPlanner, TwoHandsOnTheTwoPartsOfADecomposition) {
   options.wrench = grasp::default_wrench_options(bar, parts.nodes.front().mass.center_of_mass);
   grasp::Obstacles obstacles;
   for (const decomposition::Component* leaf : leaves) {
-    const grasp::PlanResult plan = grasp::plan_grasps(hand, grasp::GraspTarget::of_component(whole, *leaf), obstacles, options);
+    const grasp::PlanResult plan =
+        grasp::plan_grasps(hand, grasp::GraspTarget::of_component(whole, *leaf), obstacles, options);
     ASSERT_FALSE(plan.grasps.empty()) << leaf->path;
     const grasp::PlannedGrasp& g = plan.grasps.front();
     for (const grasp::FingerContact& c : g.contacts) {
       EXPECT_LE(whole.closest(c.contact.position).distance, 1e-9);
-      for (const geometry::Plane& p : leaf->region) EXPECT_LE(p.normal.dot(c.contact.position - p.point), 0.0);
+      for (const geometry::Plane& p : leaf->region)
+        EXPECT_LE(p.normal.dot(c.contact.position - p.point), 0.0);
     }
     const auto spheres = grasp::posed_spheres(hand, hand.link_poses(g.hand_pose, g.joints));
     for (const grasp::Sphere& s : spheres)
-      for (const grasp::Sphere& o : obstacles.spheres) ASSERT_GE((s.center - o.center).norm(), s.radius + o.radius - 1e-12);
+      for (const grasp::Sphere& o : obstacles.spheres)
+        ASSERT_GE((s.center - o.center).norm(), s.radius + o.radius - 1e-12);
     obstacles.add_spheres(spheres);
   }
 }
@@ -458,14 +481,16 @@ TEST(GraspPlanner, ObjectWithoutVolumeIsAnError) {
 
 TEST(SceneWriter, ObjGroupsAndGlbHeader) {
   const std::string dir = testing::temp_dir("scene_writer");
-  const std::vector<io::SceneGroup> groups{{"object", testing::unit_cube()}, {"grasp0_palm", testing::box(1, 2, 3)}};
+  const std::vector<io::SceneGroup> groups{{"object", testing::unit_cube()},
+                                           {"grasp0_palm", testing::box(1, 2, 3)}};
   io::write_scene(dir + "/s.obj", groups);
   std::ifstream obj(dir + "/s.obj");
   std::stringstream text;
   text << obj.rdbuf();
   EXPECT_NE(text.str().find("o object\n"), std::string::npos);
   EXPECT_NE(text.str().find("o grasp0_palm\n"), std::string::npos);
-  EXPECT_NE(text.str().find("f 9 "), std::string::npos) << "the second group's faces index past the first's vertices";
+  EXPECT_NE(text.str().find("f 9 "), std::string::npos)
+      << "the second group's faces index past the first's vertices";
   io::write_scene(dir + "/s.glb", groups);
   std::ifstream glb(dir + "/s.glb", std::ios::binary);
   char magic[4];

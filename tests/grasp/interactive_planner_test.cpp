@@ -14,8 +14,11 @@ namespace {
 
 using geometry::Vec3;
 
-// A bar 0.4 m long and 3 cm in radius along z, lying 0.1 m above the origin (the robots' bases stand at z = 0).
-geometry::TriangleMesh bar() { return testing::translated(testing::cylinder(0.03, 0.4, 48), Vec3(0, 0, 0.1)); }
+// A bar 0.4 m long and 3 cm in radius along z, lying 0.1 m above the origin (the robots' bases stand at z =
+// 0).
+geometry::TriangleMesh bar() {
+  return testing::translated(testing::cylinder(0.03, 0.4, 48), Vec3(0, 0, 0.1));
+}
 
 bool inside(const std::vector<geometry::Plane>& region, const Vec3& p) {
   for (const geometry::Plane& plane : region)
@@ -23,8 +26,8 @@ bool inside(const std::vector<geometry::Plane>& region, const Vec3& p) {
   return true;
 }
 
-// Contacts of a grasp planned on one half of the bar lie on the bar's own surface — its side or its ends, never the
-// cut's cap — inside that half, and no hand sphere enters the whole bar (the other half included).
+// Contacts of a grasp planned on one half of the bar lie on the bar's own surface — its side or its ends,
+// never the cut's cap — inside that half, and no hand sphere enters the whole bar (the other half included).
 TEST(ComponentTargets, ContactsOnTheObjectNeverOnTheCap) {
   const geometry::TriangleMesh mesh = bar();
   const geometry::SurfaceQueries object(mesh);
@@ -36,7 +39,8 @@ TEST(ComponentTargets, ContactsOnTheObjectNeverOnTheCap) {
   options.wrench = grasp::default_wrench_options(mesh, root.mass.center_of_mass);
   for (const decomposition::Component* part : {&below, &above}) {
     ASSERT_EQ(part->region.size(), 1u);
-    const grasp::PlanResult plan = grasp::plan_grasps(hand, grasp::GraspTarget::of_component(object, *part), {}, options);
+    const grasp::PlanResult plan =
+        grasp::plan_grasps(hand, grasp::GraspTarget::of_component(object, *part), {}, options);
     ASSERT_FALSE(plan.grasps.empty()) << part->path;
     for (const grasp::PlannedGrasp& g : plan.grasps) {
       for (const grasp::FingerContact& c : g.contacts) {
@@ -44,8 +48,10 @@ TEST(ComponentTargets, ContactsOnTheObjectNeverOnTheCap) {
         EXPECT_LE(object.closest(p).distance, 1e-9);
         EXPECT_TRUE(inside(part->region, p)) << part->path;
         const double radial = std::hypot(p.x(), p.y());
-        const bool side = std::abs(radial - 0.03) < 2e-3, end = std::abs(p.z() - 0.1) < 1e-9 || std::abs(p.z() - 0.5) < 1e-9;
-        EXPECT_TRUE(side || end) << "a contact at radius " << radial << ", height " << p.z() << ": on the cap";
+        const bool side = std::abs(radial - 0.03) < 2e-3,
+                   end = std::abs(p.z() - 0.1) < 1e-9 || std::abs(p.z() - 0.5) < 1e-9;
+        EXPECT_TRUE(side || end) << "a contact at radius " << radial << ", height " << p.z()
+                                 << ": on the cap";
       }
       for (const grasp::Sphere& s : grasp::posed_spheres(hand, hand.link_poses(g.hand_pose, g.joints))) {
         EXPECT_GE(object.closest(s.center).distance - s.radius, -1e-3 - 1e-9);
@@ -63,14 +69,15 @@ struct Pair {
   Pair() {
     first.base = grasp::facing_base(first, object.bounds(), -1);
     second.base = grasp::facing_base(second, object.bounds(), 1);
-    options.planner.wrench = grasp::default_wrench_options(mesh, geometry::mass_properties(mesh).center_of_mass);
+    options.planner.wrench =
+        grasp::default_wrench_options(mesh, geometry::mass_properties(mesh).center_of_mass);
   }
   grasp::HandoverResult plan() const { return grasp::plan_handover(first, second, object, {}, options); }
 };
 
-// The pair held at once: each grasp force closure on its own component, its arm within the limits with the hand
-// rigidly on the flange, the two robots at least the clearance apart (their spheres, which stand at most 0.5 mm
-// out of the capsules, tested pair by pair), and epsilon_both that of all the contacts together.
+// The pair held at once: each grasp force closure on its own component, its arm within the limits with the
+// hand rigidly on the flange, the two robots at least the clearance apart (their spheres, which stand at most
+// 0.5 mm out of the capsules, tested pair by pair), and epsilon_both that of all the contacts together.
 void expect_valid_pair(const Pair& pair, const grasp::HandoverResult& r) {
   ASSERT_TRUE(r.found);
   EXPECT_NE(r.component[0], r.component[1]);
@@ -99,7 +106,8 @@ void expect_valid_pair(const Pair& pair, const grasp::HandoverResult& r) {
   EXPECT_GE(r.clearance, pair.options.clearance);
   double least = 1e9;
   for (const grasp::Sphere& a : spheres[0])
-    for (const grasp::Sphere& b : spheres[1]) least = std::min(least, (a.center - b.center).norm() - a.radius - b.radius);
+    for (const grasp::Sphere& b : spheres[1])
+      least = std::min(least, (a.center - b.center).norm() - a.radius - b.radius);
   EXPECT_NEAR(r.clearance, least, 1e-12) << "the trees' clearance is not the spheres' least distance";
   EXPECT_NEAR(r.both.epsilon, grasp::grasp_quality(all, pair.options.planner.wrench).epsilon, 1e-12);
   EXPECT_GT(r.time_grasp_ms, 0);
@@ -122,7 +130,8 @@ TEST(InteractivePlanner, CompleteStrategyPairsTheBestLeaves) {
   expect_valid_pair(pair, r);
 }
 
-// Candidates are evaluated in parallel and taken in order: the same pair, pose for pose, for any thread count.
+// Candidates are evaluated in parallel and taken in order: the same pair, pose for pose, for any thread
+// count.
 TEST(InteractivePlanner, SameAnswerForAnyThreadCount) {
   Pair pair;
   pair.options.planner.threads = 1;

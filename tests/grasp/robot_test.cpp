@@ -1,5 +1,5 @@
-// Robots, inverse kinematics and reachability: the shipped arms against their published kinematics written out
-// here independently, IK round trips, limits, refusals, and bad robot files.
+// Robots, inverse kinematics and reachability: the shipped arms against their published kinematics written
+// out here independently, IK round trips, limits, refusals, and bad robot files.
 #include <graspkit/common/error.h>
 #include <graspkit/geometry/surface_queries.h>
 #include <graspkit/grasp/inverse_kinematics.h>
@@ -60,7 +60,8 @@ Eigen::Matrix4d panda_flange(const std::vector<double>& q) {
 std::vector<double> random_joints(const RobotModel& robot, std::mt19937_64& random) {
   std::vector<double> q;
   for (int v : robot.variables)
-    q.push_back(std::uniform_real_distribution<double>(robot.arm.joints[v].lower, robot.arm.joints[v].upper)(random));
+    q.push_back(
+        std::uniform_real_distribution<double>(robot.arm.joints[v].lower, robot.arm.joints[v].upper)(random));
   return q;
 }
 
@@ -85,8 +86,8 @@ TEST(Robots, ShippedArmsFollowTheirPublishedKinematicsAndLimits) {
 TEST(Robots, HumanArmScalesWithBodyHeight) {
   const RobotModel person = grasp::load_robot("human");
   const double degrees[7][2] = {{-60, 180}, {0, 180}, {-90, 70}, {0, 150}, {-80, 80}, {-70, 80}, {-20, 30}};
-  const char* names[7] = {"shoulder_flexion", "shoulder_abduction", "shoulder_rotation", "elbow_flexion",
-                          "forearm_pronation", "wrist_flexion", "wrist_deviation"};
+  const char* names[7] = {"shoulder_flexion",  "shoulder_abduction", "shoulder_rotation", "elbow_flexion",
+                          "forearm_pronation", "wrist_flexion",      "wrist_deviation"};
   ASSERT_EQ(person.variables.size(), 7u);
   for (int k = 0; k < 7; ++k) {
     const grasp::Joint& joint = person.arm.joints[person.variables[k]];
@@ -106,8 +107,8 @@ TEST(Robots, HumanArmScalesWithBodyHeight) {
   EXPECT_THROW(grasp::load_robot("ur5e", tall), Error) << "an industrial arm has no body height";
 }
 
-// Poses the arm reaches (from random joint values) are solved to 1e-9 m and rad, within the limits; the closed
-// form of the UR5e returns its eight solutions.
+// Poses the arm reaches (from random joint values) are solved to 1e-9 m and rad, within the limits; the
+// closed form of the UR5e returns its eight solutions.
 TEST(InverseKinematics, RoundTripsWithinTheLimits) {
   for (const char* name : {"ur5e", "panda", "human"}) {
     RobotModel robot = grasp::load_robot(name);
@@ -147,15 +148,17 @@ TEST(InverseKinematics, BeyondTheArmIsRefused) {
     EXPECT_FALSE(grasp::InverseKinematics(robot).solve(robot.base, far)) << name;
     const grasp::RobotReach reach(robot);
     EXPECT_FALSE(reach.may_reach(far * robot.mount)) << name;
-    const geometry::SurfaceQueries nothing(testing::translated(testing::box(0.01, 0.01, 0.01), Vec3(5, 5, 5)));
+    const geometry::SurfaceQueries nothing(
+        testing::translated(testing::box(0.01, 0.01, 0.01), Vec3(5, 5, 5)));
     grasp::CollisionWorld world;
     world.object = &nothing;
     EXPECT_FALSE(reach.reach(far * robot.mount, world)) << name;
   }
 }
 
-// The arm's links join the collision test: the rest posture's palm is reached (by the rest posture or another of
-// the eight solutions), but not with a ball at the shoulder, which every solution's shoulder link passes through.
+// The arm's links join the collision test: the rest posture's palm is reached (by the rest posture or another
+// of the eight solutions), but not with a ball at the shoulder, which every solution's shoulder link passes
+// through.
 TEST(RobotReach, ArmLinksMustKeepOutOfObstacles) {
   const RobotModel robot = grasp::load_robot("ur5e");
   const Pose palm = robot.flange_pose(robot.rest) * robot.mount;
@@ -165,7 +168,9 @@ TEST(RobotReach, ArmLinksMustKeepOutOfObstacles) {
   world.object = &far_away;
   const auto clear = reach.reach(palm, world);
   ASSERT_TRUE(clear);
-  EXPECT_LE((robot.flange_pose(clear->joints).translation() - robot.flange_pose(robot.rest).translation()).norm(), 1e-9);
+  EXPECT_LE(
+      (robot.flange_pose(clear->joints).translation() - robot.flange_pose(robot.rest).translation()).norm(),
+      1e-9);
   EXPECT_LE((clear->flange.translation() - robot.flange_pose(robot.rest).translation()).norm(), 1e-9);
   world.obstacles.add_spheres({{robot.base * Vec3(0, 0, 0.1625), 0.03}});
   EXPECT_FALSE(reach.reach(palm, world));
@@ -188,12 +193,14 @@ TEST(RobotReach, ClearanceOfTwoRobotsIsTheirSpheresLeastDistance) {
     b.base = grasp::base_pose(0.4 - 0.3 * unit(random), 0.1, 0, M_PI);
     std::vector<double> fingers_a(a.hand.joints.size()), fingers_b(b.hand.joints.size());
     for (std::size_t j = 0; j < fingers_a.size(); ++j)
-      fingers_a[j] = a.hand.joints[j].lower + unit(random) * (a.hand.joints[j].upper - a.hand.joints[j].lower);
+      fingers_a[j] =
+          a.hand.joints[j].lower + unit(random) * (a.hand.joints[j].upper - a.hand.joints[j].lower);
     const grasp::PosedRobot first(a, {random_joints(a, random), Pose::Identity()}, fingers_a);
     const grasp::PosedRobot second(b, {random_joints(b, random), Pose::Identity()}, fingers_b);
     double least = std::numeric_limits<double>::infinity();
     for (const grasp::Sphere& s : first.spheres())
-      for (const grasp::Sphere& t : second.spheres()) least = std::min(least, (s.center - t.center).norm() - s.radius - t.radius);
+      for (const grasp::Sphere& t : second.spheres())
+        least = std::min(least, (s.center - t.center).norm() - s.radius - t.radius);
     EXPECT_NEAR(grasp::clearance(first, second), least, 1e-12);
     overlapping += least < 0;
   }
@@ -218,30 +225,38 @@ TEST(Robots, BadDescriptionsAreClearErrors) {
     }
   };
   fails("{not json", "not JSON");
-  const std::string arm = R"({"name": "arm", "links": [{"name": "base"}, {"name": "a", "capsules": [[0,0,0,0,0,0.3,0.04]]}],
+  const std::string arm =
+      R"({"name": "arm", "links": [{"name": "base"}, {"name": "a", "capsules": [[0,0,0,0,0,0.3,0.04]]}],
       "joints": [{"name": "j", "parent": "base", "child": "a", "lower": -1, "upper": 1}], "flange": {"name": "a"},
       "default_hand": "barrett", "rest": [0]})";
   EXPECT_NO_THROW({
     std::ofstream(dir + "/good.json") << arm;
     grasp::load_robot(dir + "/good.json");
   });
-  fails(R"({"name": "arm", "links": [{"name": "base"}], "joints": [{"name": "j", "parent": "base", "child": "nowhere",
-      "lower": 0, "upper": 1}], "flange": {"name": "base"}, "default_hand": "barrett", "rest": []})", "nowhere");
+  fails(
+      R"({"name": "arm", "links": [{"name": "base"}], "joints": [{"name": "j", "parent": "base", "child": "nowhere",
+      "lower": 0, "upper": 1}], "flange": {"name": "base"}, "default_hand": "barrett", "rest": []})",
+      "nowhere");
   fails(R"({"name": "arm", "links": [{"name": "base"}, {"name": "a", "capsules": [[0,0,0,0,0,0.3,-0.04]]}],
       "joints": [{"name": "j", "parent": "base", "child": "a", "lower": -1, "upper": 1}], "flange": {"name": "a"},
-      "default_hand": "barrett", "rest": [0]})", "positive");
+      "default_hand": "barrett", "rest": [0]})",
+        "positive");
   fails(R"({"name": "arm", "links": [{"name": "base"}, {"name": "a"}],
       "joints": [{"name": "j", "parent": "base", "child": "a", "lower": "low", "upper": 1}], "flange": {"name": "a"},
-      "default_hand": "barrett", "rest": [0]})", "number");
+      "default_hand": "barrett", "rest": [0]})",
+        "number");
   fails(R"({"name": "arm", "links": [{"name": "base"}, {"name": "a"}],
       "joints": [{"name": "j", "parent": "base", "child": "a", "lower": -1, "upper": 1e999}], "flange": {"name": "a"},
-      "default_hand": "barrett", "rest": [0]})", "");
+      "default_hand": "barrett", "rest": [0]})",
+        "");
   fails(R"({"name": "arm", "links": [{"name": "base"}, {"name": "a"}],
       "joints": [{"name": "j", "parent": "base", "child": "a", "lower": -1, "upper": 1}], "flange": {"name": "a"},
-      "default_hand": "barrett", "rest": [2]})", "beyond its limits");
+      "default_hand": "barrett", "rest": [2]})",
+        "beyond its limits");
   fails(R"({"name": "arm", "dh": "standard", "ik": "ur", "base": {"name": "b"},
       "chain": [{"name": "j", "link": "l", "d": 0.1, "lower": -1, "upper": 1}], "flange": {"name": "f"},
-      "default_hand": "barrett", "rest": [0]})", "Universal Robots");
+      "default_hand": "barrett", "rest": [0]})",
+        "Universal Robots");
 }
 
 }  // namespace

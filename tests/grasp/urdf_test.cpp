@@ -1,6 +1,6 @@
-// Hands and robots from URDF, and soft contacts (SPEC §14): a fixture gripper read as its URDF, parallel jaws holding
-// a box in force closure only with their pads' soft contacts, sidecars, bad files, and the shipped DH arms against
-// their URDFs at random joint values.
+// Hands and robots from URDF, and soft contacts (SPEC §14): a fixture gripper read as its URDF, parallel jaws
+// holding a box in force closure only with their pads' soft contacts, sidecars, bad files, and the shipped DH
+// arms against their URDFs at random joint values.
 #include <graspkit/common/error.h>
 #include <graspkit/geometry/mass_properties.h>
 #include <graspkit/geometry/surface_queries.h>
@@ -35,7 +35,8 @@ std::string write(const std::string& dir, const std::string& name, const std::st
 
 TEST(SoftContacts, TwoAntipodalSoftFingersHoldWhatTwoHardOnesCannot) {
   // Two hard point contacts leave the rotation about the line through them free; torsional friction holds it.
-  std::vector<grasp::Contact> contacts{{Vec3(0.05, 0, 0), Vec3(1, 0, 0)}, {Vec3(-0.05, 0, 0), Vec3(-1, 0, 0)}};
+  std::vector<grasp::Contact> contacts{{Vec3(0.05, 0, 0), Vec3(1, 0, 0)},
+                                       {Vec3(-0.05, 0, 0), Vec3(-1, 0, 0)}};
   grasp::WrenchSpaceOptions options;
   options.torque_scale = 0.05;
   EXPECT_FALSE(grasp::grasp_quality(contacts, options).force_closure);
@@ -98,11 +99,12 @@ TEST(Urdf, TheFixtureGripperIsReadAsItsUrdf) {
   EXPECT_EQ(f.closed, 0.0);
   EXPECT_EQ(f.branches.size(), 2u);
   // The approach leaves the palm along +z from its face (0.04 m up, plus the proxies' margin).
-  EXPECT_GT(hand.approach.linear().col(2).dot(Vec3::UnitZ()), 0.9999);  // the proxies' grid: not exactly symmetric
+  EXPECT_GT(hand.approach.linear().col(2).dot(Vec3::UnitZ()),
+            0.9999);  // the proxies' grid: not exactly symmetric
   EXPECT_NEAR(hand.approach.translation().z(), 0.04, 0.005);
   EXPECT_TRUE(hand.pads);
-  // Proxies cover the geometry: random points of each link's faces within a sphere (the right jaw's cylinder's
-  // sides are slivers, 6 cm long and 1.3 mm wide).
+  // Proxies cover the geometry: random points of each link's faces within a sphere (the right jaw's
+  // cylinder's sides are slivers, 6 cm long and 1.3 mm wide).
   std::mt19937_64 random(3);
   std::uniform_real_distribution<double> unit(0, 1);
   for (const grasp::Link& link : hand.links)
@@ -118,7 +120,8 @@ TEST(Urdf, TheFixtureGripperIsReadAsItsUrdf) {
         EXPECT_TRUE(covered) << link.name << ": " << p.transpose();
       }
     }
-  // The visual geometry is what scenes draw: the right jaw's cylinder, the left jaw's collision box (no visual).
+  // The visual geometry is what scenes draw: the right jaw's cylinder, the left jaw's collision box (no
+  // visual).
   EXPECT_FALSE(hand.links[hand.link_index("right_jaw")].mesh.empty());
   EXPECT_EQ(hand.links[hand.link_index("left_jaw")].mesh.triangles.size(), 12u);
   EXPECT_TRUE(hand.links[hand.link_index("tcp")].mesh.empty());
@@ -129,8 +132,10 @@ struct JawPlan {
   grasp::WrenchSpaceOptions wrench;
 };
 
-JawPlan plan_box(const grasp::HandModel& hand, const geometry::SurfaceQueries& object, grasp::PlannerOptions options) {
-  options.wrench = grasp::default_wrench_options(object.mesh(), geometry::mass_properties(object.mesh()).center_of_mass);
+JawPlan plan_box(const grasp::HandModel& hand, const geometry::SurfaceQueries& object,
+                 grasp::PlannerOptions options) {
+  options.wrench =
+      grasp::default_wrench_options(object.mesh(), geometry::mass_properties(object.mesh()).center_of_mass);
   options.count = 4;
   options.threads = 1;
   return {grasp::plan_grasps(hand, grasp::GraspTarget::of(object), {}, options), options.wrench};
@@ -138,7 +143,8 @@ JawPlan plan_box(const grasp::HandModel& hand, const geometry::SurfaceQueries& o
 
 TEST(Urdf, ParallelJawsHoldABoxOnlyWithTheirPads) {
   const grasp::HandModel hand = grasp::load_hand(kGripper);
-  const geometry::SurfaceQueries box(testing::translated(testing::box(0.04, 0.05, 0.12), Vec3(-0.02, -0.025, 0)));
+  const geometry::SurfaceQueries box(
+      testing::translated(testing::box(0.04, 0.05, 0.12), Vec3(-0.02, -0.025, 0)));
   const JawPlan pads = plan_box(hand, box, {});
   ASSERT_FALSE(pads.result.grasps.empty());
   for (const grasp::PlannedGrasp& g : pads.result.grasps) {
@@ -156,7 +162,8 @@ TEST(Urdf, ParallelJawsHoldABoxOnlyWithTheirPads) {
     }
     EXPECT_EQ(links, (std::set<std::string>{"left_jaw", "right_jaw"}));
     EXPECT_GT(g.contacts.size(), 2u);
-    const testing::QhullAnswer reference = testing::qhull_epsilon(grasp::contact_wrenches(contacts, pads.wrench));
+    const testing::QhullAnswer reference =
+        testing::qhull_epsilon(grasp::contact_wrenches(contacts, pads.wrench));
     EXPECT_NEAR(g.quality.epsilon, reference.epsilon, 1e-9);
   }
   // Hard contacts of the same pads still hold (several points per pad); one point per jaw never does.
@@ -200,21 +207,40 @@ TEST(Urdf, SubtreesAndSidecars) {
 
 TEST(Urdf, BadFilesAreOneErrorNamingTheFile) {
   const std::string dir = testing::temp_dir("urdf-bad");
-  const std::string head = R"(<?xml version="1.0"?><robot name="r"><link name="a"><collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision></link>)";
+  const std::string head =
+      R"(<?xml version="1.0"?><robot name="r"><link name="a"><collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision></link>)";
   const std::vector<std::pair<std::string, std::string>> cases{
       {"garbage", "\x01\x02 not xml at all"},
       {"not_robot", "<?xml version=\"1.0\"?><scene/>"},
-      {"missing_child", head + R"(<joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)"},
-      {"nan_origin", head + R"(<link name="b"><collision><geometry><sphere radius="0.01"/></geometry></collision></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><origin xyz="nan 0 0"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)"},
-      {"negative_box", head + R"(<link name="b"><collision><geometry><box size="-0.1 0.1 0.1"/></geometry></collision></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)"},
-      {"missing_mesh", head + R"(<link name="b"><visual><geometry><mesh filename="nowhere.stl"/></geometry></visual></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)"},
-      {"mimic_cycle", head + R"(<link name="b"><collision><geometry><sphere radius="0.01"/></geometry></collision></link><link name="c"><collision><geometry><sphere radius="0.01"/></geometry></collision></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/><mimic joint="k"/></joint><joint name="k" type="revolute"><parent link="a"/><child link="c"/><limit lower="0" upper="1" effort="1" velocity="1"/><mimic joint="j"/></joint></robot>)"},
-      // Loops in the joint tree: urdfdom leaks these models (found by fuzz_urdf), so graspkit refuses them first.
-      {"self_parent", head + R"(<joint name="j" type="fixed"><parent link="a"/><child link="a"/></joint></robot>)"},
-      {"joint_loop", head + R"(<link name="b"/><link name="c"/><joint name="j" type="fixed"><parent link="b"/><child link="c"/></joint><joint name="k" type="fixed"><parent link="c"/><child link="b"/></joint></robot>)"},
+      {"missing_child",
+       head +
+           R"(<joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)"},
+      {"nan_origin",
+       head +
+           R"(<link name="b"><collision><geometry><sphere radius="0.01"/></geometry></collision></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><origin xyz="nan 0 0"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)"},
+      {"negative_box",
+       head +
+           R"(<link name="b"><collision><geometry><box size="-0.1 0.1 0.1"/></geometry></collision></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)"},
+      {"missing_mesh",
+       head +
+           R"(<link name="b"><visual><geometry><mesh filename="nowhere.stl"/></geometry></visual></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)"},
+      {"mimic_cycle",
+       head +
+           R"(<link name="b"><collision><geometry><sphere radius="0.01"/></geometry></collision></link><link name="c"><collision><geometry><sphere radius="0.01"/></geometry></collision></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/><mimic joint="k"/></joint><joint name="k" type="revolute"><parent link="a"/><child link="c"/><limit lower="0" upper="1" effort="1" velocity="1"/><mimic joint="j"/></joint></robot>)"},
+      // Loops in the joint tree: urdfdom leaks these models (found by fuzz_urdf), so graspkit refuses them
+      // first.
+      {"self_parent",
+       head + R"(<joint name="j" type="fixed"><parent link="a"/><child link="a"/></joint></robot>)"},
+      {"joint_loop",
+       head +
+           R"(<link name="b"/><link name="c"/><joint name="j" type="fixed"><parent link="b"/><child link="c"/></joint><joint name="k" type="fixed"><parent link="c"/><child link="b"/></joint></robot>)"},
       // A link of a 100 m box: billions of proxies' samples, refused before any is made.
-      {"huge_box", head + R"(<link name="b"><collision><geometry><box size="100 100 100"/></geometry></collision></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)"},
-      {"package_unresolved", head + R"(<link name="b"><visual><geometry><mesh filename="package://p/m.stl"/></geometry></visual></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)"},
+      {"huge_box",
+       head +
+           R"(<link name="b"><collision><geometry><box size="100 100 100"/></geometry></collision></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)"},
+      {"package_unresolved",
+       head +
+           R"(<link name="b"><visual><geometry><mesh filename="package://p/m.stl"/></geometry></visual></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)"},
   };
   for (const auto& [name, text] : cases) {
     const std::string path = write(dir, name + ".urdf", text);
@@ -241,7 +267,8 @@ void expect_same_chain(const grasp::RobotModel& dh, const grasp::RobotModel& urd
     std::vector<double> q;
     for (int k : dh.variables) {
       const grasp::Joint& j = dh.arm.joints[k];
-      q.push_back(std::uniform_real_distribution<double>(std::max(j.lower, -3.0), std::min(j.upper, 3.0))(random));
+      q.push_back(
+          std::uniform_real_distribution<double>(std::max(j.lower, -3.0), std::min(j.upper, 3.0))(random));
     }
     return q;
   };
@@ -288,8 +315,10 @@ TEST(Urdf, TheShippedArmsAreTheirUrdfsUpToFixedBaseAndFlangeFrames) {
   const grasp::RobotModel ur5e = grasp::load_robot(testing::data_path("urdf/ur5e_kinematics.urdf"), options);
   EXPECT_EQ(ur5e.arm.links[ur5e.flange].name, "tool0");
   expect_same_chain(grasp::load_robot("ur5e", options), ur5e, 1);
-  const grasp::RobotModel panda = grasp::load_robot(testing::data_path("urdf/panda_kinematics.urdf"), options);
-  EXPECT_EQ(panda.arm.links[panda.flange].name, "panda_hand_tcp");  // ties with the fingers, fewer moving joints
+  const grasp::RobotModel panda =
+      grasp::load_robot(testing::data_path("urdf/panda_kinematics.urdf"), options);
+  EXPECT_EQ(panda.arm.links[panda.flange].name,
+            "panda_hand_tcp");  // ties with the fingers, fewer moving joints
   EXPECT_EQ(panda.variables.size(), 7u);
   expect_same_chain(grasp::load_robot("panda", options), panda, 2);
 }
@@ -305,7 +334,8 @@ TEST(Urdf, AUrdfArmReachesRandomPosesWithinItsLimits) {
   for (int trial = 0; trial < 10; ++trial) {
     std::vector<double> q;
     for (int k : robot.variables)
-      q.push_back(std::uniform_real_distribution<double>(-2.5, 2.5)(random) * (robot.arm.joints[k].upper > 3 ? 1 : 0.5));
+      q.push_back(std::uniform_real_distribution<double>(-2.5, 2.5)(random) *
+                  (robot.arm.joints[k].upper > 3 ? 1 : 0.5));
     const Pose target = robot.flange_pose(q);
     const auto solution = ik.solve(robot.base, target);
     if (!solution) continue;

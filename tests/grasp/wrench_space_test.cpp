@@ -12,11 +12,11 @@
 namespace graspkit::testing {
 namespace {
 
-using grasp::Contact;
-using grasp::GraspStatus;
-using grasp::grasp_quality;
-using grasp::WrenchSpaceOptions;
 using geometry::Vec3;
+using grasp::Contact;
+using grasp::grasp_quality;
+using grasp::GraspStatus;
+using grasp::WrenchSpaceOptions;
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -36,7 +36,8 @@ std::vector<Contact> on_sphere(const std::vector<Vec3>& directions) {
 }
 
 TEST(WrenchSpace, ThreeContactsAtHundredTwentyDegreesOnASphere) {
-  const auto contacts = on_sphere({{1, 0, 0}, {std::cos(2 * kPi / 3), std::sin(2 * kPi / 3), 0},
+  const auto contacts = on_sphere({{1, 0, 0},
+                                   {std::cos(2 * kPi / 3), std::sin(2 * kPi / 3), 0},
                                    {std::cos(4 * kPi / 3), std::sin(4 * kPi / 3), 0}});
   const auto q = grasp_quality(contacts, options());
   EXPECT_EQ(q.status, GraspStatus::ok);
@@ -125,8 +126,9 @@ TEST(WrenchSpace, LInfinitySpaceContainsTheL1One) {
   EXPECT_GT(inf.volume, l1.volume);
 }
 
-// Random grasps as the acceptance checks draw them: points on a box and a sphere, 2-6 contacts, μ from 0 to 1,
-// 4-12 edges, some contacts duplicated. The verdict agrees with qhull's wherever qhull's is clear, and so does ε.
+// Random grasps as the acceptance checks draw them: points on a box and a sphere, 2-6 contacts, μ from 0 to
+// 1, 4-12 edges, some contacts duplicated. The verdict agrees with qhull's wherever qhull's is clear, and so
+// does ε.
 TEST(WrenchSpace, AgreesWithQhullOnRandomGrasps) {
   std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> unit(-1, 1);
@@ -161,11 +163,15 @@ TEST(WrenchSpace, AgreesWithQhullOnRandomGrasps) {
       // ε bounds every direction's largest support from below, and the weakest facet's normal attains it.
       const std::vector<grasp::Wrench> weakest{evaluator.weakest_direction()};
       std::vector<grasp::Wrench> random_directions(16);
-      for (auto& u : random_directions) u = grasp::Wrench::NullaryExpr([&] { return unit(rng); }).normalized();
+      for (auto& u : random_directions)
+        u = grasp::Wrench::NullaryExpr([&] { return unit(rng); }).normalized();
       EXPECT_FALSE(evaluator.epsilon_at_most(contacts, o, random_directions, steered.epsilon * (1 - 1e-9)));
-      EXPECT_FALSE(evaluator.epsilon_at_most(contacts, o, weakest, steered.epsilon * (1 - 1e-9))) << "trial " << trial;
-      EXPECT_TRUE(evaluator.epsilon_at_most(contacts, o, weakest, steered.epsilon * (1 + 1e-9))) << "trial " << trial;
-      // Giving up below a threshold: never for a grasp above it, and an answer, when it comes, is the whole one.
+      EXPECT_FALSE(evaluator.epsilon_at_most(contacts, o, weakest, steered.epsilon * (1 - 1e-9)))
+          << "trial " << trial;
+      EXPECT_TRUE(evaluator.epsilon_at_most(contacts, o, weakest, steered.epsilon * (1 + 1e-9)))
+          << "trial " << trial;
+      // Giving up below a threshold: never for a grasp above it, and an answer, when it comes, is the whole
+      // one.
       const auto above = evaluator.evaluate_above(contacts, o, steered.epsilon * (1 - 1e-6));
       ASSERT_TRUE(above.has_value()) << "trial " << trial;
       EXPECT_EQ(above->epsilon, steered.epsilon);

@@ -84,15 +84,17 @@ TEST(ObjReader, MissingMaterialFileDoesNotFailTheLoad) {
 }
 
 TEST(OffReader, CommentsCountsOnTheHeaderLineAndColours) {
-  const std::string text = "OFF 4 2 0 # counts here\n0 0 0\n1 0 0 # a comment\n\n1 1 0\n0 1 0\n"
-                           "3 0 1 2 255 0 0\n3 0 2 3\n";
+  const std::string text =
+      "OFF 4 2 0 # counts here\n0 0 0\n1 0 0 # a comment\n\n1 1 0\n0 1 0\n"
+      "3 0 1 2 255 0 0\n3 0 2 3\n";
   const auto m = parse_mesh(text, "off").mesh;
   EXPECT_EQ(m.vertices.size(), 4u);
   EXPECT_EQ(m.triangles.size(), 2u);
 }
 
 std::string binary_ply(bool big_endian) {
-  std::string header = std::string("ply\nformat ") + (big_endian ? "binary_big_endian" : "binary_little_endian") +
+  std::string header = std::string("ply\nformat ") +
+                       (big_endian ? "binary_big_endian" : "binary_little_endian") +
                        " 1.0\nelement vertex 3\nproperty double x\nproperty double y\nproperty double z\n"
                        "property uchar red\nelement face 1\nproperty list uchar int vertex_indices\n"
                        "element extra 1\nproperty list uchar float stuff\nend_header\n";
@@ -169,13 +171,16 @@ TEST(AssimpReader, ReadsGltfWithEmbeddedBuffer) {
   static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string b64;
   for (std::size_t i = 0; i < buffer.size(); i += 3) {
-    const unsigned n = (unsigned char)buffer[i] << 16 | (unsigned char)buffer[i + 1] << 8 | (unsigned char)buffer[i + 2];
+    const unsigned n =
+        (unsigned char)buffer[i] << 16 | (unsigned char)buffer[i + 1] << 8 | (unsigned char)buffer[i + 2];
     for (int k = 3; k >= 0; --k) b64 += table[(n >> (6 * k)) & 63];
   }
   const std::string gltf =
       R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
       R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],)"
-      R"("buffers":[{"byteLength":48,"uri":"data:application/octet-stream;base64,)" + b64 + R"("}],)"
+      R"("buffers":[{"byteLength":48,"uri":"data:application/octet-stream;base64,)" +
+      b64 +
+      R"("}],)"
       R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":6}],)"
       R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},)"
       R"({"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"}]})";
@@ -251,25 +256,30 @@ TEST_P(BadInputs, ThrowAnErrorNamingFileAndProblem) {
 
 INSTANTIATE_TEST_SUITE_P(
     Files, BadInputs,
-    ::testing::Values(BadInput{"empty.obj", "", "empty"}, BadInput{"garbage.stl", random_bytes(4096), "STL"},
-                      BadInput{"garbage.ply", random_bytes(4096), "PLY"},
-                      BadInput{"garbage.off", random_bytes(4096), "OFF"},
-                      BadInput{"garbage.obj", random_bytes(4096), "vert"},
-                      BadInput{"truncated.stl", std::string(80, '\0') + "\xe8\x03" + std::string(502, '\0'), "1000 triangles"},
-                      BadInput{"nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "non-finite"},
-                      BadInput{"inf.off", "OFF\n3 1 0\ninf 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "non-finite"},
-                      BadInput{"vertices_only.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n", "no faces"},
-                      BadInput{"bad_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n", "vertex 7 of 3"},
-                      BadInput{"zero_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "bad face index"},
-                      BadInput{"huge_counts.off", "OFF\n999999999 999999999 0\n", "counts"},
-                      BadInput{"short_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n", "face index"},
-                      // Found by fuzz_off: a face count that once reserved 4 GB.
-                      BadInput{"huge_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n500500000 0.5\n", "more vertices than its line"},
-                      // Found by fuzz_ply: an index beyond long long was cast before it was tested.
-                      BadInput{"huge_index.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                               "property float z\nelement face 1\nproperty list uchar double vertex_indices\nend_header\n"
-                               "0 0 0\n1 0 0\n0 1 0\n3 0 1 1e300\n", "not an integer"},
-                      BadInput{"garbage.gltf", "{ not json", ""}),
+    ::testing::Values(
+        BadInput{"empty.obj", "", "empty"}, BadInput{"garbage.stl", random_bytes(4096), "STL"},
+        BadInput{"garbage.ply", random_bytes(4096), "PLY"},
+        BadInput{"garbage.off", random_bytes(4096), "OFF"},
+        BadInput{"garbage.obj", random_bytes(4096), "vert"},
+        BadInput{"truncated.stl", std::string(80, '\0') + "\xe8\x03" + std::string(502, '\0'),
+                 "1000 triangles"},
+        BadInput{"nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "non-finite"},
+        BadInput{"inf.off", "OFF\n3 1 0\ninf 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "non-finite"},
+        BadInput{"vertices_only.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n", "no faces"},
+        BadInput{"bad_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n", "vertex 7 of 3"},
+        BadInput{"zero_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "bad face index"},
+        BadInput{"huge_counts.off", "OFF\n999999999 999999999 0\n", "counts"},
+        BadInput{"short_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n", "face index"},
+        // Found by fuzz_off: a face count that once reserved 4 GB.
+        BadInput{"huge_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n500500000 0.5\n",
+                 "more vertices than its line"},
+        // Found by fuzz_ply: an index beyond long long was cast before it was tested.
+        BadInput{"huge_index.ply",
+                 "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                 "property float z\nelement face 1\nproperty list uchar double vertex_indices\nend_header\n"
+                 "0 0 0\n1 0 0\n0 1 0\n3 0 1 1e300\n",
+                 "not an integer"},
+        BadInput{"garbage.gltf", "{ not json", ""}),
     [](const auto& test) {
       std::string n = test.param.name;
       for (char& c : n)
@@ -306,10 +316,18 @@ TEST(ReaderRobustness, MutatedFilesGiveAnErrorOrAMesh) {
       for (int e = 0; e < edits && !bytes.empty(); ++e) {
         const std::size_t at = rng() % bytes.size();
         switch (rng() % 4) {
-          case 0: bytes[at] = char(rng()); break;                      // flip a byte
-          case 1: bytes.erase(at, 1 + rng() % 16); break;              // drop a run
-          case 2: bytes.insert(at, std::string(1 + rng() % 4, "0123456789-e.nan \n"[rng() % 18])); break;
-          default: bytes.resize(at); break;                            // truncate
+          case 0:
+            bytes[at] = char(rng());
+            break;  // flip a byte
+          case 1:
+            bytes.erase(at, 1 + rng() % 16);
+            break;  // drop a run
+          case 2:
+            bytes.insert(at, std::string(1 + rng() % 4, "0123456789-e.nan \n"[rng() % 18]));
+            break;
+          default:
+            bytes.resize(at);
+            break;  // truncate
         }
       }
       try {

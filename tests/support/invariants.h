@@ -17,8 +17,8 @@ inline ::testing::AssertionResult is_closed_solid(const geometry::TriangleMesh& 
   const geometry::ValidityReport r = geometry::check_validity(mesh, fast);
   if (!r.closed) return ::testing::AssertionFailure() << r.boundary_edges << " boundary edges";
   if (!r.manifold())
-    return ::testing::AssertionFailure() << r.non_manifold_edges << " non-manifold edges, " << r.non_manifold_vertices
-                                         << " non-manifold vertices";
+    return ::testing::AssertionFailure() << r.non_manifold_edges << " non-manifold edges, "
+                                         << r.non_manifold_vertices << " non-manifold vertices";
   if (!r.oriented) return ::testing::AssertionFailure() << r.misoriented_edges << " misoriented edges";
   if (r.degenerate_faces) return ::testing::AssertionFailure() << r.degenerate_faces << " degenerate faces";
   const double volume = geometry::mass_properties(mesh).volume;

@@ -14,8 +14,8 @@ void add_quad(TriangleMesh& m, int a, int b, int c, int d) {
   m.triangles.push_back({a, c, d});
 }
 
-// Closed solid of revolution about z: profile (r, z) points from the bottom pole to the top, each r > 0, capped
-// by fans at both ends.
+// Closed solid of revolution about z: profile (r, z) points from the bottom pole to the top, each r > 0,
+// capped by fans at both ends.
 TriangleMesh revolve(const std::vector<std::pair<double, double>>& profile, int segments) {
   TriangleMesh m;
   const int rings = int(profile.size());

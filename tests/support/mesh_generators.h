@@ -20,8 +20,8 @@ TriangleMesh uv_sphere(double r, int rings, int segments);
 TriangleMesh cylinder(double r, double h, int segments);
 /// A torus about the z axis (genus 1).
 TriangleMesh torus(double major, double minor, int rings, int segments);
-/// A solid of revolution with a cavity opening upwards (the glass of the paper's Fig. 7), about 4·segments·rings
-/// triangles.
+/// A solid of revolution with a cavity opening upwards (the glass of the paper's Fig. 7), about
+/// 4·segments·rings triangles.
 TriangleMesh glass(int segments, int rings);
 
 /// The paper's bottle of 80 facets (Table I): 8 segments around, 5 rings, 0.26 m tall.

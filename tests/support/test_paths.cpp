@@ -1,8 +1,8 @@
 #include "test_paths.h"
 
+#include <unistd.h>
 #include <filesystem>
 #include <string>
-#include <unistd.h>
 
 namespace graspkit::testing {
 

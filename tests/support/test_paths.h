@@ -5,7 +5,9 @@
 
 namespace graspkit::testing {
 
-inline std::string data_path(const std::string& name) { return std::string(GRASPKIT_TEST_DATA_DIR) + "/" + name; }
+inline std::string data_path(const std::string& name) {
+  return std::string(GRASPKIT_TEST_DATA_DIR) + "/" + name;
+}
 
 /// A fresh, empty directory for one test's files, private to this process.
 std::string temp_dir(const std::string& test_name);
