@@ -1,7 +1,6 @@
 // A small pool of threads that runs one indexed job at a time across them and the caller: what the planner
-// needs to evaluate a batch of candidates at once. Idle threads block (no spinning): on a shared two-core
-// machine a spinning thread takes the core from the one doing the work (with libgomp's default spinning, an 8
-// ms plan took 8-30 ms).
+// needs to evaluate a batch of candidates at once. Idle threads block (no spinning): where cores are few, a
+// spinning thread takes the core from the one doing the work (README, Benchmarks).
 #pragma once
 
 #include <condition_variable>

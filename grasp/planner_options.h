@@ -48,9 +48,9 @@ struct PlannerOptions {
   /// Threads evaluating candidates (0: one per hardware thread). Candidates go in batches of a fixed size
   /// and their results are taken in order: the same plan for any thread count.
   int threads = 0;
-  /// Or the threads of a pool the caller keeps (not owned; `threads` is then ignored): starting a thread
-  /// costs 0.1-0.3 ms on a small VM, a few percent of a plan, and a caller planning many times (the
-  /// interactive planner, a benchmark) starts them once.
+  /// Or the threads of a pool the caller keeps (not owned; `threads` is then ignored): starting threads costs
+  /// a few percent of a plan (README, Benchmarks), and a caller planning many times (the interactive planner,
+  /// a benchmark) starts them once.
   ParallelFor* pool = nullptr;
   /// The arm that carries the hand (not owned; none: the hand alone). A force-closure grasp that would enter
   /// the ranking is kept only if the arm reaches it; the returned grasps carry the arm's configuration.
