@@ -57,6 +57,46 @@ void report_transfer(const HandoverJob& job, const std::vector<grasp::RobotModel
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
 }
 
+// The page of `--scene`: the object, the environment, and both robots holding it when a pair was found.
+void write_handover_scene(const HandoverJob& job, const std::vector<grasp::RobotModel>& robots,
+                          const grasp::HandoverResult& result, const geometry::TriangleMesh& object,
+                          const std::vector<geometry::TriangleMesh>& env, double mu) {
+  std::vector<io::SceneGroup> groups = object_and_environment(object, env);
+  const std::array<float, 3> colors[2] = {{0.3f, 0.4f, 0.8f}, {0.3f, 0.7f, 0.4f}};
+  if (result.found)
+    for (int r = 0; r < 2; ++r)
+      append_grasp_groups(robots[r].hand, result.grasps[r], &robots[r], "robot" + std::to_string(r) + "_",
+                          colors[r], groups);
+  io::SceneNotes notes{
+      "graspkit handover: " +
+          (job.input.path.empty() ? std::string("object")
+                                  : std::filesystem::path(job.input.path).filename().string()) +
+          ", " + robots[0].name + " and " + robots[1].name,
+      {},
+      mu};
+  if (result.found)
+    for (int r = 0; r < 2; ++r)
+      notes.grasps.push_back(scene_grasp("robot " + std::to_string(r) + " (" + robots[r].name + ")",
+                                         "robot" + std::to_string(r) + "_", result.grasps[r]));
+  io::write_scene(job.scene, groups, notes);
+}
+
+std::string handover_text(const std::vector<grasp::RobotModel>& robots, const grasp::HandoverResult& result,
+                          double time_ms) {
+  std::ostringstream text;
+  if (result.found) {
+    text << "hand-over: " << robots[0].name << " on component " << result.components[result.component[0]].path
+         << " (epsilon " << result.grasps[0].quality.epsilon << "), " << robots[1].name << " on "
+         << result.components[result.component[1]].path << " (epsilon " << result.grasps[1].quality.epsilon
+         << "); both " << result.both.epsilon << ", robots " << 1000 * result.clearance << " mm apart\n";
+  } else {
+    text << "no pair of grasps found in " << result.tries << " tries\n";
+  }
+  text << result.tries << " tries, " << result.statistics.candidates << " candidates, cut "
+       << result.time_cut_ms << " ms, grasps " << result.time_grasp_ms << " ms, total " << time_ms << " ms\n";
+  return text.str();
+}
+
 }  // namespace
 
 json run_handover(const HandoverJob& job, std::string* text_out) {
@@ -126,39 +166,11 @@ json run_handover(const HandoverJob& job, std::string* text_out) {
     report_transfer(job, robots, result, surface.mesh(), handover.planner, threads, out);
 
   if (!job.scene.empty()) {
-    std::vector<io::SceneGroup> groups = object_and_environment(surface.mesh(), env);
-    const std::array<float, 3> colors[2] = {{0.3f, 0.4f, 0.8f}, {0.3f, 0.7f, 0.4f}};
-    if (result.found)
-      for (int r = 0; r < 2; ++r)
-        append_grasp_groups(robots[r].hand, result.grasps[r], &robots[r], "robot" + std::to_string(r) + "_",
-                            colors[r], groups);
-    io::SceneNotes notes{
-        "graspkit handover: " +
-            (job.input.path.empty() ? std::string("object")
-                                    : std::filesystem::path(job.input.path).filename().string()) +
-            ", " + robots[0].name + " and " + robots[1].name,
-        {},
-        handover.planner.wrench.mu};
-    if (result.found)
-      for (int r = 0; r < 2; ++r)
-        notes.grasps.push_back(scene_grasp("robot " + std::to_string(r) + " (" + robots[r].name + ")",
-                                           "robot" + std::to_string(r) + "_", result.grasps[r]));
-    io::write_scene(job.scene, groups, notes);
+    write_handover_scene(job, robots, result, surface.mesh(), env, handover.planner.wrench.mu);
     out["scene"] = job.scene;
   }
 
-  std::ostringstream text;
-  if (result.found) {
-    text << "hand-over: " << robots[0].name << " on component " << result.components[result.component[0]].path
-         << " (epsilon " << result.grasps[0].quality.epsilon << "), " << robots[1].name << " on "
-         << result.components[result.component[1]].path << " (epsilon " << result.grasps[1].quality.epsilon
-         << "); both " << result.both.epsilon << ", robots " << 1000 * result.clearance << " mm apart\n";
-  } else {
-    text << "no pair of grasps found in " << result.tries << " tries\n";
-  }
-  text << result.tries << " tries, " << result.statistics.candidates << " candidates, cut "
-       << result.time_cut_ms << " ms, grasps " << result.time_grasp_ms << " ms, total " << time_ms << " ms\n";
-  if (text_out) *text_out = text.str();
+  if (text_out) *text_out = handover_text(robots, result, time_ms);
   return out;
 }
 

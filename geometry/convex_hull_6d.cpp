@@ -178,6 +178,7 @@ struct ConvexHull6::Impl {
   }
 
   bool initial_simplex(std::array<int, 7>& simplex);
+  void find_horizon(int start, int apex);
   void add_point(int facet_index);
   void expand_all();
   void expand_towards_origin();
@@ -221,11 +222,11 @@ bool ConvexHull6::Impl::initial_simplex(std::array<int, 7>& simplex) {
   return true;
 }
 
-void ConvexHull6::Impl::add_point(int start) {
-  const int apex = facets[start].furthest;
-  owner[apex] = -1;
-  // The facets that see the apex, found by walking from one that does. visit[f] is 2·epoch when f sees it,
-  // 2·epoch + 1 when it does not, anything smaller when not yet asked.
+// The facets that see the apex (`visible`), found by walking from `start`, which does, and the ridges between
+// them and those that do not (`horizon`).
+void ConvexHull6::Impl::find_horizon(int start, int apex) {
+  // visit[f] is 2·epoch when f sees the apex, 2·epoch + 1 when it does not, anything smaller when not yet
+  // asked.
   ++epoch;
   visit.resize(facets.size(), 0);
   visible.assign(1, start);
@@ -242,6 +243,12 @@ void ConvexHull6::Impl::add_point(int start) {
       if (visit[g] == 2 * epoch + 1) horizon.push_back({f, j, g});
     }
   }
+}
+
+void ConvexHull6::Impl::add_point(int start) {
+  const int apex = facets[start].furthest;
+  owner[apex] = -1;
+  find_horizon(start, apex);
   pool.clear();
   for (int f : visible) {
     for (int q = facets[f].outside; q >= 0; q = next[q])

@@ -183,105 +183,62 @@ struct SideBuilder {
   }
 };
 
-}  // namespace
-
-SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
-  if (!plane.normal.allFinite() || !plane.point.allFinite() || plane.normal.squaredNorm() == 0)
-    throw Error("the cut plane needs a finite point and a non-zero normal");
-  const std::vector<Vec3>& position = mesh.vertices;
-  const std::size_t nv = position.size();
-  std::vector<std::int8_t> side(nv);
-  for (std::size_t i = 0; i < nv; ++i) side[i] = std::int8_t(exact_side(position[i], plane));
-
-  Eigen::Index axis = 0;
-  plane.normal.cwiseAbs().maxCoeff(&axis);
-  auto straddles = [&](const Triangle& t) {
-    const int s0 = side[t[0]], s1 = side[t[1]], s2 = side[t[2]];
-    return !(s0 == s1 && s1 == s2 && s0 != 0);
-  };
-  // The band: triangles that touch or cross the plane. Crossings are computed once per edge; one within kSnap
-  // of an endpoint puts that endpoint on the plane instead, and the band is found again.
-  std::vector<std::int32_t> band;
-  std::unordered_map<std::uint64_t, std::int32_t> crossing_of;
+// The triangles that touch or cross the plane and the points where their edges cross it.
+struct Band {
+  std::vector<std::int32_t> triangles;
+  std::unordered_map<std::uint64_t, std::int32_t> crossing_of;  // edge_key -> index in crossings
   std::vector<Vec3> crossings;
+};
+
+bool straddles(const Triangle& t, const std::vector<std::int8_t>& side) {
+  const int s0 = side[t[0]], s1 = side[t[1]], s2 = side[t[2]];
+  return !(s0 == s1 && s1 == s2 && s0 != 0);
+}
+
+// Crossings are computed once per edge; one within kSnap of an endpoint puts that endpoint on the plane
+// instead (in `side`), and the band is found again.
+Band find_band(const TriangleMesh& mesh, const Plane& plane, std::vector<std::int8_t>& side) {
+  const std::vector<Vec3>& position = mesh.vertices;
+  Band out;
   for (bool snapped = true; snapped;) {
     snapped = false;
-    band.clear();
-    crossing_of.clear();
-    crossings.clear();
+    out = Band{};
     for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
-      if (straddles(mesh.triangles[f])) band.push_back(std::int32_t(f));
-    for (std::int32_t f : band) {
+      if (straddles(mesh.triangles[f], side)) out.triangles.push_back(std::int32_t(f));
+    for (std::int32_t f : out.triangles) {
       const Triangle& t = mesh.triangles[f];
       for (int k = 0; k < 3; ++k) {
         const std::int32_t a = std::min(t[k], t[(k + 1) % 3]), b = std::max(t[k], t[(k + 1) % 3]);
-        if (side[a] * side[b] >= 0 || crossing_of.count(edge_key(a, b))) continue;
+        if (side[a] * side[b] >= 0 || out.crossing_of.count(edge_key(a, b))) continue;
         const double along = crossing_parameter(position[a], position[b], plane);
         if (along <= kSnap || along >= 1 - kSnap) {
           side[along <= kSnap ? a : b] = 0;
           snapped = true;
         }
         const Vec3 x = position[a] + along * (position[b] - position[a]);
-        crossing_of.emplace(edge_key(a, b), std::int32_t(crossings.size()));
-        crossings.push_back(x);
+        out.crossing_of.emplace(edge_key(a, b), std::int32_t(out.crossings.size()));
+        out.crossings.push_back(x);
       }
     }
   }
+  return out;
+}
 
-  SplitResult result;
-  result.cut_vertices = crossings.size();
-  SideBuilder below{result.below, 0, 0, {}}, above{result.above, 0, 0, {}};
+// The band's triangles, each to the side it touches from or cut in two or three by the plane; true when some
+// lie in the plane (then each side needs a cap of its own).
+bool split_band(const TriangleMesh& mesh, const Plane& plane, const std::vector<std::int8_t>& side,
+                const std::vector<std::int32_t>& local, const Band& cut_band, SideBuilder& below,
+                SideBuilder& above) {
+  const std::vector<Vec3>& position = mesh.vertices;
   auto builder = [&](int side_sign) -> SideBuilder& { return side_sign < 0 ? below : above; };
-
-  // Vertex numbering: `local[v]` is v's index on its own side, or, for a vertex on the plane, its rank among
-  // those, which both sides place after their own vertices.
-  std::vector<std::int32_t> local;
-  reserve_fresh(local, nv);
-  local.resize(nv);
-  std::vector<std::int32_t> on_plane;
-  std::int32_t strict[2] = {0, 0};  // below, above
-  for (std::size_t i = 0; i < nv; ++i) {
-    if (side[i] == 0) {
-      local[i] = std::int32_t(on_plane.size());
-      on_plane.push_back(std::int32_t(i));
-    } else {
-      local[i] = strict[side[i] > 0]++;
-    }
-  }
-  for (int k = 0; k < 2; ++k) {
-    SideBuilder& s = k ? above : below;
-    s.first_on_plane = strict[k];
-    s.first_crossing = strict[k] + std::int32_t(on_plane.size());
-    std::vector<Vec3>& out = s.out.mesh.vertices;
-    reserve_fresh(out, std::size_t(s.first_crossing) + crossings.size());
-    out.resize(std::size_t(s.first_crossing) + crossings.size());
-    std::copy(crossings.begin(), crossings.end(), out.begin() + s.first_crossing);
-    for (std::size_t i = 0; i < on_plane.size(); ++i) out[s.first_on_plane + i] = position[on_plane[i]];
-  }
-  for (std::size_t i = 0; i < nv; ++i)
-    if (side[i] != 0) builder(side[i]).out.mesh.vertices[local[i]] = position[i];
   auto id = [&](SideBuilder& s, std::int32_t i) {
     return side[i] == 0 ? s.first_on_plane + local[i] : local[i];
   };
   auto cut = [&](SideBuilder& s, std::int32_t a, std::int32_t b) {
-    return s.first_crossing + crossing_of.at(edge_key(a, b));
+    return s.first_crossing + cut_band.crossing_of.at(edge_key(a, b));
   };
-
-  // Triangles strictly on one side, as they are (the bulk of the work), then the band.
-  for (SideBuilder* s : {&below, &above}) {
-    const std::size_t n =
-        mesh.triangles.size() * std::size_t(s->first_on_plane) / std::max<std::size_t>(nv, 1);
-    reserve_fresh(s->out.mesh.triangles, n + 4 * band.size());
-    reserve_fresh(s->out.source_triangle, n + 4 * band.size());
-  }
-  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-    const Triangle& t = mesh.triangles[f];
-    if (straddles(t)) continue;
-    builder(side[t[0]]).add(local[t[0]], local[t[1]], local[t[2]], std::int32_t(f));
-  }
-  const std::size_t first_band[2] = {below.out.mesh.triangles.size(), above.out.mesh.triangles.size()};
   bool faces_in_plane = false;
-  for (std::int32_t f : band) {
+  for (std::int32_t f : cut_band.triangles) {
     const Triangle& t = mesh.triangles[f];
     const int s0 = side[t[0]], s1 = side[t[1]], s2 = side[t[2]];
     const bool any_below = s0 < 0 || s1 < 0 || s2<0, any_above = s0> 0 || s1 > 0 || s2 > 0;
@@ -317,6 +274,72 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
       so.add_band(pq, id(so, r), pr, f);
     }
   }
+
+  return faces_in_plane;
+}
+
+}  // namespace
+
+SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
+  if (!plane.normal.allFinite() || !plane.point.allFinite() || plane.normal.squaredNorm() == 0)
+    throw Error("the cut plane needs a finite point and a non-zero normal");
+  const std::vector<Vec3>& position = mesh.vertices;
+  const std::size_t nv = position.size();
+  std::vector<std::int8_t> side(nv);
+  for (std::size_t i = 0; i < nv; ++i) side[i] = std::int8_t(exact_side(position[i], plane));
+
+  Eigen::Index axis = 0;
+  plane.normal.cwiseAbs().maxCoeff(&axis);
+  const Band cut_band = find_band(mesh, plane, side);
+  const std::vector<std::int32_t>& band = cut_band.triangles;
+  const std::vector<Vec3>& crossings = cut_band.crossings;
+  SplitResult result;
+  result.cut_vertices = crossings.size();
+  SideBuilder below{result.below, 0, 0, {}}, above{result.above, 0, 0, {}};
+  auto builder = [&](int side_sign) -> SideBuilder& { return side_sign < 0 ? below : above; };
+
+  // Vertex numbering: `local[v]` is v's index on its own side, or, for a vertex on the plane, its rank among
+  // those, which both sides place after their own vertices.
+  std::vector<std::int32_t> local;
+  reserve_fresh(local, nv);
+  local.resize(nv);
+  std::vector<std::int32_t> on_plane;
+  std::int32_t strict[2] = {0, 0};  // below, above
+  for (std::size_t i = 0; i < nv; ++i) {
+    if (side[i] == 0) {
+      local[i] = std::int32_t(on_plane.size());
+      on_plane.push_back(std::int32_t(i));
+    } else {
+      local[i] = strict[side[i] > 0]++;
+    }
+  }
+  for (int k = 0; k < 2; ++k) {
+    SideBuilder& s = k ? above : below;
+    s.first_on_plane = strict[k];
+    s.first_crossing = strict[k] + std::int32_t(on_plane.size());
+    std::vector<Vec3>& out = s.out.mesh.vertices;
+    reserve_fresh(out, std::size_t(s.first_crossing) + crossings.size());
+    out.resize(std::size_t(s.first_crossing) + crossings.size());
+    std::copy(crossings.begin(), crossings.end(), out.begin() + s.first_crossing);
+    for (std::size_t i = 0; i < on_plane.size(); ++i) out[s.first_on_plane + i] = position[on_plane[i]];
+  }
+  for (std::size_t i = 0; i < nv; ++i)
+    if (side[i] != 0) builder(side[i]).out.mesh.vertices[local[i]] = position[i];
+
+  // Triangles strictly on one side, as they are (the bulk of the work), then the band.
+  for (SideBuilder* s : {&below, &above}) {
+    const std::size_t n =
+        mesh.triangles.size() * std::size_t(s->first_on_plane) / std::max<std::size_t>(nv, 1);
+    reserve_fresh(s->out.mesh.triangles, n + 4 * band.size());
+    reserve_fresh(s->out.source_triangle, n + 4 * band.size());
+  }
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const Triangle& t = mesh.triangles[f];
+    if (straddles(t, side)) continue;
+    builder(side[t[0]]).add(local[t[0]], local[t[1]], local[t[2]], std::int32_t(f));
+  }
+  const std::size_t first_band[2] = {below.out.mesh.triangles.size(), above.out.mesh.triangles.size()};
+  const bool faces_in_plane = split_band(mesh, plane, side, local, cut_band, below, above);
 
   const detail::Cap cap = detail::triangulate_cap(above.out.mesh.vertices, above.border(), plane, int(axis));
   above.close(cap, 0, false, first_band[1]);

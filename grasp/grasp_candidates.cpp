@@ -29,6 +29,45 @@ void set_frame_and_extent(GraspTarget& t, const geometry::MassProperties& mass,
   }
 }
 
+// Points of the surface, area-weighted and seeded, that admit a contact: gripper3's aims besides the
+// principal axes, so that thin parts off them, a handle or a rim, get closing lines through them.
+std::vector<Vec3> surface_aims(const GraspTarget& target, std::mt19937_64& random) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const geometry::TriangleMesh& mesh = target.surface->mesh();
+  std::vector<double> area(mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    area[t] = (mesh.vertices[tri[1]] - mesh.vertices[tri[0]])
+                  .cross(mesh.vertices[tri[2]] - mesh.vertices[tri[0]])
+                  .norm();
+  }
+  std::discrete_distribution<std::size_t> pick(area.begin(), area.end());
+  std::vector<Vec3> points;
+  for (int i = 0, draws = 0; i < kSurfaceAims && draws < kSurfaceAims * kDrawsPerAim; ++draws) {
+    const auto& tri = mesh.triangles[pick(random)];
+    double u = unit(random), v = unit(random);
+    if (u + v > 1) u = 1 - u, v = 1 - v;
+    const Vec3& a = mesh.vertices[tri[0]];
+    const Vec3 p = a + u * (mesh.vertices[tri[1]] - a) + v * (mesh.vertices[tri[2]] - a);
+    if (!target.admits_contact(p)) continue;
+    points.push_back(p);
+    ++i;
+  }
+  return points;
+}
+
+// The indices of the (at most) two points of `points` nearest to points[o], nearest first.
+std::vector<int> two_nearest(const std::vector<Vec3>& points, std::size_t o) {
+  std::vector<int> others;
+  for (std::size_t q = 0; q < points.size(); ++q)
+    if (q != o) others.push_back(int(q));
+  std::sort(others.begin(), others.end(), [&](int a, int b) {
+    return (points[a] - points[o]).squaredNorm() < (points[b] - points[o]).squaredNorm();
+  });
+  others.resize(std::min<std::size_t>(2, others.size()));
+  return others;
+}
+
 }  // namespace
 
 GraspTarget GraspTarget::of(const geometry::SurfaceQueries& surface) {
@@ -85,28 +124,7 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
   const Eigen::Matrix3d& axes = target.frame.axes;
   // gripper3 also aims at points of the surface (area-weighted, seeded): thin parts off the principal axes, a
   // handle or a rim, get lines through them.
-  std::vector<Vec3> surface_points;
-  if (gripper) {
-    const geometry::TriangleMesh& mesh = target.surface->mesh();
-    std::vector<double> area(mesh.triangles.size());
-    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-      const auto& tri = mesh.triangles[t];
-      area[t] = (mesh.vertices[tri[1]] - mesh.vertices[tri[0]])
-                    .cross(mesh.vertices[tri[2]] - mesh.vertices[tri[0]])
-                    .norm();
-    }
-    std::discrete_distribution<std::size_t> pick(area.begin(), area.end());
-    for (int i = 0, draws = 0; i < kSurfaceAims && draws < kSurfaceAims * kDrawsPerAim; ++draws) {
-      const auto& tri = mesh.triangles[pick(random)];
-      double u = unit(random), v = unit(random);
-      if (u + v > 1) u = 1 - u, v = 1 - v;
-      const Vec3& a = mesh.vertices[tri[0]];
-      const Vec3 p = a + u * (mesh.vertices[tri[1]] - a) + v * (mesh.vertices[tri[2]] - a);
-      if (!target.admits_contact(p)) continue;
-      surface_points.push_back(p);
-      ++i;
-    }
-  }
+  const std::vector<Vec3> surface_points = gripper ? surface_aims(target, random) : std::vector<Vec3>{};
   // The six inertial axis directions, then those the caller adds (an arm's easiest approaches), each with the
   // axis it runs along (the one its origins are not displaced on) and the reference its turns start from. The
   // extra directions come kExtraPhases times, their turn combs shifted by a fraction of a step each: an arm
@@ -144,16 +162,7 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
     }
     origins.insert(origins.end(), surface_points.begin(), surface_points.end());
     origins_ = int(origins.size());  // the same count for every direction
-    for (std::size_t o = 0; o < origins.size(); ++o) {
-      std::vector<int> others;
-      for (std::size_t q = 0; q < origins.size(); ++q)
-        if (q != o) others.push_back(int(q));
-      std::sort(others.begin(), others.end(), [&](int a, int b) {
-        return (origins[a] - origins[o]).squaredNorm() < (origins[b] - origins[o]).squaredNorm();
-      });
-      others.resize(std::min<std::size_t>(2, others.size()));
-      near_origins_.push_back(others);
-    }
+    for (std::size_t o = 0; o < origins.size(); ++o) near_origins_.push_back(two_nearest(origins, o));
     for (const Vec3& origin : origins)
       for (int r = 0; r < rotations_; ++r)
         frames_.push_back(

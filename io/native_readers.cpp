@@ -234,17 +234,11 @@ class PlyBody {
 
 bool is_whole_count(double x) { return x >= 0 && x <= 1e6 && x == (long long)x; }
 
-}  // namespace
-
-RawMesh read_ply(std::string_view bytes) {
-  const std::size_t header_end = bytes.find("end_header");
-  if (bytes.substr(0, 3) != "ply" || header_end == std::string_view::npos) throw Error("not a PLY file");
-  std::size_t body_start = bytes.find('\n', header_end);
-  body_start = body_start == std::string_view::npos ? bytes.size() : body_start + 1;
-
-  int format = -1;
+// The header's elements and their properties; `format` 0 ascii, 1 little-endian, 2 big-endian binary.
+std::vector<PlyElement> read_ply_header(std::string_view header, int& format) {
+  format = -1;
   std::vector<PlyElement> elements;
-  Lines lines(bytes.substr(0, header_end));
+  Lines lines(header);
   std::string_view line;
   while (lines.next(line)) {
     Tokens tokens(line);
@@ -274,58 +268,74 @@ RawMesh read_ply(std::string_view bytes) {
     }
   }
   if (format < 0) throw Error("PLY header has no format line");
+  return elements;
+}
 
+// One element's records from `body` into `mesh`: vertices' x, y, z and faces' vertex indices; the rest is
+// read past.
+void read_ply_element(const PlyElement& e, PlyBody& body, RawMesh& mesh) {
+  const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
+  int xyz[3] = {-1, -1, -1};
+  for (std::size_t k = 0; k < e.properties.size(); ++k) {
+    const std::string& n = e.properties[k].name;
+    if (n == "x" || n == "y" || n == "z") {
+      xyz[n[0] - 'x'] = int(k);
+      if (e.properties[k].type == PlyType::float32) mesh.single_precision = true;
+    }
+  }
+  if (is_vertex && (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0))
+    throw Error("PLY vertex element lacks x, y or z");
+  std::vector<long long> polygon;
+  for (long long i = 0; i < e.count; ++i) {
+    Vec3 v = Vec3::Zero();
+    bool face_read = false;
+    for (std::size_t k = 0; k < e.properties.size(); ++k) {
+      const PlyProperty& p = e.properties[k];
+      if (!p.is_list) {
+        const double value = body.read(p.type);
+        for (int d = 0; d < 3; ++d)
+          if (xyz[d] == int(k)) v[d] = value;
+        continue;
+      }
+      const double n = body.read(p.count_type);
+      if (!is_whole_count(n)) throw Error("PLY list with a bad length in element '" + e.name + "'");
+      const bool indices = is_face && !face_read && (p.name == "vertex_indices" || p.name == "vertex_index");
+      polygon.clear();
+      for (long long j = 0; j < (long long)n; ++j) {
+        const double value = body.read(p.type);
+        if (indices) {
+          // The range test first: casting a NaN or a number beyond long long is undefined.
+          if (!(std::abs(value) < 9e15) || value != std::floor(value))
+            throw Error("PLY face index is not an integer");
+          polygon.push_back((long long)value);
+        }
+      }
+      if (indices) {
+        if (polygon.size() < 3) throw Error("PLY face with fewer than three vertices");
+        add_fan(mesh, polygon);
+        face_read = true;
+      }
+    }
+    if (is_vertex) mesh.vertices.push_back(v);
+  }
+}
+
+}  // namespace
+
+RawMesh read_ply(std::string_view bytes) {
+  const std::size_t header_end = bytes.find("end_header");
+  if (bytes.substr(0, 3) != "ply" || header_end == std::string_view::npos) throw Error("not a PLY file");
+  std::size_t body_start = bytes.find('\n', header_end);
+  body_start = body_start == std::string_view::npos ? bytes.size() : body_start + 1;
+  int format = -1;
+  const std::vector<PlyElement> elements = read_ply_header(bytes.substr(0, header_end), format);
   RawMesh mesh;
   PlyBody body(bytes.substr(body_start), format);
   const long long max_count =
       (long long)(bytes.size() - body_start) + 1;  // every element takes a byte at least
   for (const PlyElement& e : elements) {
     if (e.count > max_count) throw Error("PLY element '" + e.name + "' count larger than the file can hold");
-    const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
-    int xyz[3] = {-1, -1, -1};
-    for (std::size_t k = 0; k < e.properties.size(); ++k) {
-      const std::string& n = e.properties[k].name;
-      if (n == "x" || n == "y" || n == "z") {
-        xyz[n[0] - 'x'] = int(k);
-        if (e.properties[k].type == PlyType::float32) mesh.single_precision = true;
-      }
-    }
-    if (is_vertex && (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0))
-      throw Error("PLY vertex element lacks x, y or z");
-    std::vector<long long> polygon;
-    for (long long i = 0; i < e.count; ++i) {
-      Vec3 v = Vec3::Zero();
-      bool face_read = false;
-      for (std::size_t k = 0; k < e.properties.size(); ++k) {
-        const PlyProperty& p = e.properties[k];
-        if (!p.is_list) {
-          const double value = body.read(p.type);
-          for (int d = 0; d < 3; ++d)
-            if (xyz[d] == int(k)) v[d] = value;
-          continue;
-        }
-        const double n = body.read(p.count_type);
-        if (!is_whole_count(n)) throw Error("PLY list with a bad length in element '" + e.name + "'");
-        const bool indices =
-            is_face && !face_read && (p.name == "vertex_indices" || p.name == "vertex_index");
-        polygon.clear();
-        for (long long j = 0; j < (long long)n; ++j) {
-          const double value = body.read(p.type);
-          if (indices) {
-            // The range test first: casting a NaN or a number beyond long long is undefined.
-            if (!(std::abs(value) < 9e15) || value != std::floor(value))
-              throw Error("PLY face index is not an integer");
-            polygon.push_back((long long)value);
-          }
-        }
-        if (indices) {
-          if (polygon.size() < 3) throw Error("PLY face with fewer than three vertices");
-          add_fan(mesh, polygon);
-          face_read = true;
-        }
-      }
-      if (is_vertex) mesh.vertices.push_back(v);
-    }
+    read_ply_element(e, body, mesh);
   }
   return mesh;
 }

@@ -142,17 +142,9 @@ std::string base_text(const py::object& base) {
   return text;
 }
 
-}  // namespace
-}  // namespace graspkit::python
-
-PYBIND11_MODULE(_graspkit, m) {
+// The module's meshes: the type, reading, inspecting.
+void bind_meshes(py::module_& m) {
   using namespace graspkit;
-  using namespace graspkit::python;
-  m.doc() =
-      "graspkit: grasp planning on triangle meshes (the CLI's commands as functions; metres, SPEC "
-      "conventions)";
-  py::register_exception<Error>(m, "Error");
-
   py::class_<TriangleMesh>(m, "Mesh",
                            "A triangle mesh: vertices (n, 3) float64 in metres, triangles (m, 3) int64.")
       .def(py::init(&make_mesh), "vertices"_a, "triangles"_a)
@@ -174,7 +166,11 @@ PYBIND11_MODULE(_graspkit, m) {
   m.def(
       "inspect", [](const TriangleMesh& mesh) { return to_python(cli::mesh_report(mesh)); }, "mesh"_a,
       "Validity, mass properties and principal axes: the keys of `graspkit inspect --json`.");
+}
 
+// The module's the exact split.
+void bind_decompositions(py::module_& m) {
+  using namespace graspkit;
   m.def(
       "split",
       [](const TriangleMesh& mesh, const py::object& point, const py::object& normal) {
@@ -189,7 +185,11 @@ PYBIND11_MODULE(_graspkit, m) {
       },
       "mesh"_a, "point"_a, "normal"_a,
       "Cuts a closed mesh (repaired first as `split` does) by the plane: (below, above), both closed.");
+}
 
+// The module's grasp quality.
+void bind_quality(py::module_& m) {
+  using namespace graspkit;
   m.def(
       "quality",
       [](const py::object& positions, const py::object& normals, double mu, int cone_edges,
@@ -225,7 +225,11 @@ PYBIND11_MODULE(_graspkit, m) {
       "positions"_a, "normals"_a, "mu"_a = 0.5, "cone_edges"_a = 8, "center"_a = py::none(),
       "torque_scale"_a = py::none(),
       "Force closure and Ferrari-Canny epsilon of point contacts (outward normals), as `graspkit quality`.");
+}
 
+// The module's planning and the convex decomposition.
+void bind_planning(py::module_& m) {
+  using namespace graspkit;
   m.def(
       "plan",
       [](const TriangleMesh& mesh, const std::string& hand, const py::object& env, std::uint64_t seed,
@@ -287,7 +291,11 @@ PYBIND11_MODULE(_graspkit, m) {
       "Convex parts holding the mesh's surface, as `graspkit decompose --convex`: {parts: [Mesh], "
       "max_concavity, "
       "concavity_bound} (metres; the bound 1% of the diagonal unless given).");
+}
 
+// The module's the hand-over.
+void bind_handover(py::module_& m) {
+  using namespace graspkit;
   m.def(
       "handover",
       [](const TriangleMesh& mesh, const std::vector<std::string>& robots, const py::object& bases,
@@ -320,7 +328,11 @@ PYBIND11_MODULE(_graspkit, m) {
       "env"_a = py::tuple(), "seed"_a = 1, "count"_a = 3, "threads"_a = 0, "strategy"_a = "stepwise",
       "max_tries"_a = 24, "depth"_a = 2, "clearance"_a = 0.01, "height"_a = 0.0,
       "Plans a hand-over (Algorithm 3): the dict of `graspkit handover --json`. The GIL is released.");
+}
 
+// The module's batch planning: manifests, items, status files.
+void bind_batch(py::module_& m) {
+  using namespace graspkit;
   m.def(
       "read_manifest",
       [](const std::string& manifest) {
@@ -356,4 +368,23 @@ PYBIND11_MODULE(_graspkit, m) {
                        json::parse(py::module_::import("json").attr("dumps")(line).cast<std::string>()));
   });
   m.def("status_file", &cli::status_file, "output"_a, "shard"_a, "shards"_a);
+}
+
+}  // namespace
+}  // namespace graspkit::python
+
+PYBIND11_MODULE(_graspkit, m) {
+  using namespace graspkit;
+  using namespace graspkit::python;
+  m.doc() =
+      "graspkit: grasp planning on triangle meshes (the CLI's commands as functions; metres, SPEC "
+      "conventions)";
+  py::register_exception<Error>(m, "Error");
+
+  bind_meshes(m);
+  bind_decompositions(m);
+  bind_quality(m);
+  bind_planning(m);
+  bind_handover(m);
+  bind_batch(m);
 }
