@@ -553,216 +553,262 @@ std::vector<double> zero_values(const KinematicTree& tree) {
   return v;
 }
 
-json infer_hand(const KinematicTree& tree, const std::string& name) {
-  const std::size_t n = tree.joints.size();
-  const std::vector<double> zero = zero_values(tree);
-  const auto independent = [&](int k) {
-    return tree.joints[k].type != JointType::fixed && tree.joints[k].mimic < 0;
+// A URDF hand read from its kinematic tree: fingers are the chains from the palm to leaves that a joint moves
+// and that collide; each finger's drive, its closing sense, the approach frame and the spread postures
+// follow, in that order, each a step of its own.
+class HandInference {
+ public:
+  explicit HandInference(const KinematicTree& tree)
+      : tree_(tree), zero_(zero_values(tree)), poses_(tree.link_poses(Pose::Identity(), zero_)) {
+    find_chains();
+    // The first approach: from the palm towards the fingertips at zero.
+    for (const Chain& c : chains_) tips_.push_back(fingertip(tree_, chain_links(c), zero_));
+    for (const Vec3& t : tips_) centroid_ += t;
+    centroid_ /= double(tips_.size());
+    z_ = centroid_.norm() > 1e-9 ? Vec3(centroid_.normalized()) : Vec3::UnitZ();
+    find_drives();
+  }
+
+  json description(const std::string& name) const {
+    const json fingers = fingers_json();
+    const Approach approach = approach_frame(fingers);
+    return {{"name", name},
+            {"fingers", fingers},
+            {"approach",
+             {{"xyz", {approach.origin.x(), approach.origin.y(), approach.origin.z()}},
+              {"rpy", {approach.rpy[2], approach.rpy[1], approach.rpy[0]}}}},
+            {"postures", postures_json()},
+            {"standoffs",
+             {0.02 * approach.length, 0.1 * approach.length, 0.25 * approach.length, 0.45 * approach.length}},
+            {"pads", true},
+            {"fingers_must_touch", false}};
+  }
+
+ private:
+  struct Approach {
+    Vec3 origin, rpy;   // rpy as yaw, pitch, roll
+    double length = 0;  // from the palm's face to the farthest reach of the fingers
   };
 
-  // Chains from the palm to leaves that some joint moves.
-  std::vector<bool> parent_of(tree.links.size(), false);
-  for (const Joint& j : tree.joints) parent_of[j.parent] = true;
-  std::vector<Chain> chains;
-  for (int l = 1; l < int(tree.links.size()); ++l) {
-    if (parent_of[l]) continue;
-    Chain c{l, tree.chain_to(l)};
-    bool moves = false;
-    for (int k : c.joints) moves = moves || tree.joints[k].type != JointType::fixed;
-    bool has_geometry = false;
-    for (int k : c.joints) has_geometry = has_geometry || !tree.links[tree.joints[k].child].spheres.empty();
-    if (moves && has_geometry) chains.push_back(c);
+  bool independent(int k) const {
+    return tree_.joints[k].type != JointType::fixed && tree_.joints[k].mimic < 0;
   }
-  if (chains.empty())
-    throw Error("no finger: no chain from the palm to a leaf has a moving joint and collision geometry");
 
-  // The approach: from the palm towards the fingertips.
-  std::vector<Vec3> tips;
-  for (const Chain& c : chains) {
+  std::vector<int> chain_links(const Chain& c) const {
     std::vector<int> links;
-    for (int k : c.joints) links.push_back(tree.joints[k].child);
-    tips.push_back(fingertip(tree, links, zero));
+    for (int k : c.joints) links.push_back(tree_.joints[k].child);
+    return links;
   }
-  Vec3 centroid = Vec3::Zero();
-  for (const Vec3& t : tips) centroid += t;
-  centroid /= double(tips.size());
-  Vec3 z = centroid.norm() > 1e-9 ? Vec3(centroid.normalized()) : Vec3::UnitZ();
 
-  // Each independent moving joint: a spread (a revolute joint about the approach axis) or a bending joint;
-  // the first bending joint of a chain drives its finger. A joint that drives several chains (a parallel
-  // gripper's jaw with its mimic twin) is one finger.
-  const std::vector<Pose> poses = tree.link_poses(Pose::Identity(), zero);
-  const auto spreads = [&](int k) {
-    const Joint& j = tree.joints[k];
-    const Vec3 axis = (poses[j.parent] * j.origin).linear() * j.axis;
-    return j.type == JointType::revolute && std::abs(axis.dot(z)) > 0.8;
-  };
-  std::vector<int> drives, spread_joints;
-  std::map<int, std::vector<int>> bending;  // drive -> later bending joints of its chains
+  // Chains from the palm to leaves that some joint moves and that have collision geometry.
+  void find_chains() {
+    std::vector<bool> parent_of(tree_.links.size(), false);
+    for (const Joint& j : tree_.joints) parent_of[j.parent] = true;
+    for (int l = 1; l < int(tree_.links.size()); ++l) {
+      if (parent_of[l]) continue;
+      Chain c{l, tree_.chain_to(l)};
+      bool moves = false, has_geometry = false;
+      for (int k : c.joints) {
+        moves = moves || tree_.joints[k].type != JointType::fixed;
+        has_geometry = has_geometry || !tree_.links[tree_.joints[k].child].spheres.empty();
+      }
+      if (moves && has_geometry) chains_.push_back(c);
+    }
+    if (chains_.empty())
+      throw Error("no finger: no chain from the palm to a leaf has a moving joint and collision geometry");
+  }
+
+  // A spread: a revolute joint about the approach axis.
+  bool spreads(int k) const {
+    const Joint& j = tree_.joints[k];
+    const Vec3 axis = (poses_[j.parent] * j.origin).linear() * j.axis;
+    return j.type == JointType::revolute && std::abs(axis.dot(z_)) > 0.8;
+  }
+
   // How much a joint's first motion from zero moves a chain's tip towards or away from the approach axis.
-  const auto axis_rate = [&](const Chain& c, int joint) {
-    std::vector<int> links;
-    for (int k : c.joints) links.push_back(tree.joints[k].child);
-    const Joint& j = tree.joints[joint];
+  double axis_rate(const Chain& c, int joint) const {
+    const std::vector<int> links = chain_links(c);
+    const Joint& j = tree_.joints[joint];
     const double start = std::clamp(0.0, j.lower, j.upper), step = 0.05 * (j.upper - j.lower);
     const auto distance = [&](double value) {
-      std::vector<double> v = zero;
+      std::vector<double> v = zero_;
       v[joint] = value;
-      tree.apply_mimics(v);
-      const Vec3 off = fingertip(tree, links, v) - centroid;
-      return (off - off.dot(z) * z).norm();
+      tree_.apply_mimics(v);
+      const Vec3 off = fingertip(tree_, links, v) - centroid_;
+      return (off - off.dot(z_) * z_).norm();
     };
     return std::abs(distance(std::min(start + step, j.upper)) - distance(std::max(start - step, j.lower)));
-  };
-  for (const Chain& c : chains) {
-    // The drive: the bending joint that moves the tip most towards the axis (a thumb's flexion, not its
-    // rotation); bending joints after it close the tip by breakaway, those before it stay at zero.
-    int drive = -1;
-    double fastest = 0;
-    for (int k : c.joints) {
-      if (!independent(k)) continue;
-      if (spreads(k)) {
-        if (std::find(spread_joints.begin(), spread_joints.end(), k) == spread_joints.end())
-          spread_joints.push_back(k);
-      } else if (const double rate = axis_rate(c, k); rate > 1.5 * fastest) {
-        drive = k, fastest = rate;
-      }
-    }
-    for (int k : c.joints) {
-      if (drive < 0 || k <= drive || !independent(k) || spreads(k)) continue;
-      auto& later = bending[drive];
-      if (std::find(later.begin(), later.end(), k) == later.end()) later.push_back(k);
-    }
-    // A chain moved only by mimic joints belongs to the finger of the joint they follow.
-    if (drive < 0)
-      for (int k : c.joints)
-        if (tree.joints[k].mimic >= 0) {
-          int m = k;
-          for (std::size_t s = 0; tree.joints[m].mimic >= 0 && s <= n; ++s) m = tree.joints[m].mimic;
-          if (!spreads(m)) drive = m;
-        }
-    if (drive >= 0 && std::find(drives.begin(), drives.end(), drive) == drives.end()) drives.push_back(drive);
   }
-  if (drives.empty()) throw Error("no finger: no chain from the palm has a joint that bends it");
-  std::sort(drives.begin(), drives.end());
 
-  // Closing senses: the finger's tip towards the approach axis, the line from the palm through the
-  // fingertips' centroid (a jaw's branches: towards each other), at the start of the motion from the zero
-  // posture.
-  json fingers = json::array();
-  std::vector<std::vector<int>> finger_links;
-  for (int d : drives) finger_links.push_back(tree.moved_links(d));
-  const auto tip_distance = [&](std::size_t f, int joint, double value) {
-    std::vector<double> v = zero;
+  // Each independent moving joint is a spread or a bending joint; the first bending joint of a chain drives
+  // its finger. A joint that drives several chains (a parallel gripper's jaw with its mimic twin) is one
+  // finger.
+  void find_drives() {
+    for (const Chain& c : chains_) {
+      // The drive: the bending joint that moves the tip most towards the axis (a thumb's flexion, not its
+      // rotation); bending joints after it close the tip by breakaway, those before it stay at zero.
+      int drive = -1;
+      double fastest = 0;
+      for (int k : c.joints) {
+        if (!independent(k)) continue;
+        if (spreads(k)) {
+          if (std::find(spread_joints_.begin(), spread_joints_.end(), k) == spread_joints_.end())
+            spread_joints_.push_back(k);
+        } else if (const double rate = axis_rate(c, k); rate > 1.5 * fastest) {
+          drive = k, fastest = rate;
+        }
+      }
+      for (int k : c.joints) {
+        if (drive < 0 || k <= drive || !independent(k) || spreads(k)) continue;
+        auto& later = bending_[drive];
+        if (std::find(later.begin(), later.end(), k) == later.end()) later.push_back(k);
+      }
+      if (drive < 0) drive = followed_drive(c);
+      if (drive >= 0 && std::find(drives_.begin(), drives_.end(), drive) == drives_.end())
+        drives_.push_back(drive);
+    }
+    if (drives_.empty()) throw Error("no finger: no chain from the palm has a joint that bends it");
+    std::sort(drives_.begin(), drives_.end());
+  }
+
+  // A chain moved only by mimic joints belongs to the finger of the joint they follow (-1: none does).
+  int followed_drive(const Chain& c) const {
+    int drive = -1;
+    for (int k : c.joints)
+      if (tree_.joints[k].mimic >= 0) {
+        int m = k;
+        for (std::size_t s = 0; tree_.joints[m].mimic >= 0 && s <= tree_.joints.size(); ++s)
+          m = tree_.joints[m].mimic;
+        if (!spreads(m)) drive = m;
+      }
+    return drive;
+  }
+
+  // How far finger f's tip is from the approach axis (a jaw's branches: from each other) with `joint` at
+  // `value` and the rest at zero.
+  double tip_distance(std::size_t f, const std::vector<int>& finger_links, int joint, double value) const {
+    std::vector<double> v = zero_;
     v[joint] = value;
-    tree.apply_mimics(v);
-    const std::vector<Pose> p = tree.link_poses(Pose::Identity(), v);
+    tree_.apply_mimics(v);
+    const std::vector<Pose> p = tree_.link_poses(Pose::Identity(), v);
     // Branches of this finger: its links grouped by the joint that first moves them out of the palm's chain.
     std::map<int, std::vector<int>> branches;
-    for (int l : finger_links[f]) {
-      const std::vector<int> chain = tree.chain_to(l);
+    for (int l : finger_links) {
+      const std::vector<int> chain = tree_.chain_to(l);
       int first = -1;
       for (int k : chain)
-        if (k == drives[f] || tree.follows(k, drives[f])) {
+        if (k == drives_[f] || tree_.follows(k, drives_[f])) {
           first = k;
           break;
         }
       branches[first].push_back(l);
     }
-    const auto tip_of = [&](const std::vector<int>& links) { return tip_point(tree, links, p); };
-    if (branches.size() >= 2) {
-      Vec3 a = tip_of(branches.begin()->second), b = tip_of(std::next(branches.begin())->second);
-      return (a - b).norm();
-    }
-    const Vec3 off = tip_of(finger_links[f]) - centroid;
-    return (off - off.dot(z) * z).norm();
-  };
-  // The sense of a joint's first motion from its zero (clamped to its range) that brings the tip nearer.
-  const auto closing_sense = [&](std::size_t f, int joint) {
-    const Joint& j = tree.joints[joint];
+    if (branches.size() >= 2)
+      return (tip_point(tree_, branches.begin()->second, p) -
+              tip_point(tree_, std::next(branches.begin())->second, p))
+          .norm();
+    const Vec3 off = tip_point(tree_, finger_links, p) - centroid_;
+    return (off - off.dot(z_) * z_).norm();
+  }
+
+  // The sense of a joint's first motion from its zero (clamped to its range) that brings finger f's tip
+  // nearer to the approach axis (a jaw's branches: towards each other).
+  int closing_sense(std::size_t f, const std::vector<int>& finger_links, int joint) const {
+    const Joint& j = tree_.joints[joint];
     const double start = std::clamp(0.0, j.lower, j.upper), step = 0.05 * (j.upper - j.lower);
-    return tip_distance(f, joint, std::min(start + step, j.upper)) <
-                   tip_distance(f, joint, std::max(start - step, j.lower))
+    return tip_distance(f, finger_links, joint, std::min(start + step, j.upper)) <
+                   tip_distance(f, finger_links, joint, std::max(start - step, j.lower))
                ? 1
                : -1;
-  };
-  for (std::size_t f = 0; f < drives.size(); ++f) {
-    const Joint& d = tree.joints[drives[f]];
-    json finger = {{"name", d.name}, {"joint", d.name}, {"closing", closing_sense(f, drives[f])}};
-    const auto later = bending.find(drives[f]);
-    if (later != bending.end() && !later->second.empty()) {
-      // The last bending joint keeps closing the tip once the inner links stop (the others stay open).
-      finger["breakaway"] = true;
-      finger["tip_closing"] = closing_sense(f, later->second.back());
-    }
-    fingers.push_back(finger);
   }
 
-  // The approach: from the palm towards the fingertips half closed (in front of the palm, where they close on
-  // an object: along the fingers of a Barrett, obliquely between palm and fingers of a humanlike hand).
-  std::vector<double> half = zero;
-  for (const json& finger : fingers) {
-    const int k = tree.joint_index(finger["joint"].get<std::string>());
-    half[k] = 0.5 * (tree.joints[k].lower + tree.joints[k].upper);
-  }
-  tree.apply_mimics(half);
-  Vec3 half_centroid = Vec3::Zero();
-  for (const Chain& c : chains) {
-    std::vector<int> links;
-    for (int k : c.joints) links.push_back(tree.joints[k].child);
-    half_centroid += fingertip(tree, links, half) / double(chains.size());
-  }
-  if (half_centroid.norm() > 1e-9) z = half_centroid.normalized();
-  // The approach frame: on the palm's face (the farthest reach of the links no joint moves, along z), x
-  // across the first finger (a jaw's branches: between them).
-  std::vector<bool> moving(tree.links.size(), false);
-  for (std::size_t k = 0; k < n; ++k)
-    if (tree.joints[k].type != JointType::fixed)
-      for (int l : tree.moved_links(int(k))) moving[l] = true;
-  double face = 0, reach = 0;
-  for (std::size_t l = 0; l < tree.links.size(); ++l)
-    for (const Sphere& s : tree.links[l].spheres) {
-      const double along = (poses[l] * s.center).dot(z) + s.radius;
-      if (!moving[l])
-        face = std::max(face, along);
-      else
-        reach = std::max(reach, along);
+  json fingers_json() const {
+    json fingers = json::array();
+    for (std::size_t f = 0; f < drives_.size(); ++f) {
+      const std::vector<int> links = tree_.moved_links(drives_[f]);
+      const Joint& d = tree_.joints[drives_[f]];
+      json finger = {{"name", d.name}, {"joint", d.name}, {"closing", closing_sense(f, links, drives_[f])}};
+      const auto later = bending_.find(drives_[f]);
+      if (later != bending_.end() && !later->second.empty()) {
+        // The last bending joint keeps closing the tip once the inner links stop (the others stay open).
+        finger["breakaway"] = true;
+        finger["tip_closing"] = closing_sense(f, links, later->second.back());
+      }
+      fingers.push_back(finger);
     }
-  Vec3 x = tips.front() - tips.front().dot(z) * z;
-  if (tips.size() >= 2 && drives.size() == 1) x = tips[0] - tips[1], x -= x.dot(z) * z;
-  if (!(x.norm() > 1e-9)) x = z.unitOrthogonal();
-  x.normalize();
-  const Vec3 y = z.cross(x);
-  Eigen::Matrix3d r;
-  r << x, y, z;
-  const Vec3 rpy = r.eulerAngles(2, 1, 0);  // yaw, pitch, roll
-  const Vec3 origin = face * z;
-  const double length = std::max(reach - face, 1e-3);
+    return fingers;
+  }
 
-  // Postures: the spread joints together at fractions of their ranges from the end nearest zero.
-  json postures = json::array();
-  const std::vector<double> fractions =
-      spread_joints.empty() ? std::vector<double>{0.0} : std::vector<double>{0.0, 0.5, 1.0};
-  for (double t : fractions) {
-    json values = json::object();
-    for (int k : spread_joints) {
-      const Joint& j = tree.joints[k];
-      const double near = std::clamp(0.0, j.lower, j.upper);
-      const double far = std::abs(j.upper - near) >= std::abs(j.lower - near) ? j.upper : j.lower;
-      values[j.name] = near + t * (far - near);
+  // From the palm towards the fingertips half closed (in front of the palm, where they close on an object:
+  // along the fingers of a Barrett, obliquely between palm and fingers of a humanlike hand); the frame on the
+  // palm's face (the farthest reach of the links no joint moves, along z), x across the first finger (a jaw's
+  // branches: between them).
+  Approach approach_frame(const json& fingers) const {
+    std::vector<double> half = zero_;
+    for (const json& finger : fingers) {
+      const int k = tree_.joint_index(finger["joint"].get<std::string>());
+      half[k] = 0.5 * (tree_.joints[k].lower + tree_.joints[k].upper);
     }
-    postures.push_back(
-        {{"name", spread_joints.empty() ? std::string("open")
-                                        : "spread " + std::to_string(int(std::lround(100 * t))) + "%"},
-         {"values", values}});
+    tree_.apply_mimics(half);
+    Vec3 half_centroid = Vec3::Zero();
+    for (const Chain& c : chains_)
+      half_centroid += fingertip(tree_, chain_links(c), half) / double(chains_.size());
+    const Vec3 z = half_centroid.norm() > 1e-9 ? Vec3(half_centroid.normalized()) : z_;
+    std::vector<bool> moving(tree_.links.size(), false);
+    for (std::size_t k = 0; k < tree_.joints.size(); ++k)
+      if (tree_.joints[k].type != JointType::fixed)
+        for (int l : tree_.moved_links(int(k))) moving[l] = true;
+    double face = 0, reach = 0;
+    for (std::size_t l = 0; l < tree_.links.size(); ++l)
+      for (const Sphere& s : tree_.links[l].spheres) {
+        const double along = (poses_[l] * s.center).dot(z) + s.radius;
+        if (!moving[l])
+          face = std::max(face, along);
+        else
+          reach = std::max(reach, along);
+      }
+    Vec3 x = tips_.front() - tips_.front().dot(z) * z;
+    if (tips_.size() >= 2 && drives_.size() == 1) x = tips_[0] - tips_[1], x -= x.dot(z) * z;
+    if (!(x.norm() > 1e-9)) x = z.unitOrthogonal();
+    x.normalize();
+    Eigen::Matrix3d r;
+    r << x, z.cross(x), z;
+    return {face * z, r.eulerAngles(2, 1, 0), std::max(reach - face, 1e-3)};
   }
-  return {{"name", name},
-          {"fingers", fingers},
-          {"approach", {{"xyz", {origin.x(), origin.y(), origin.z()}}, {"rpy", {rpy[2], rpy[1], rpy[0]}}}},
-          {"postures", postures},
-          {"standoffs", {0.02 * length, 0.1 * length, 0.25 * length, 0.45 * length}},
-          {"pads", true},
-          {"fingers_must_touch", false}};
+
+  // The spread joints together at fractions of their ranges from the end nearest zero.
+  json postures_json() const {
+    json postures = json::array();
+    const std::vector<double> fractions =
+        spread_joints_.empty() ? std::vector<double>{0.0} : std::vector<double>{0.0, 0.5, 1.0};
+    for (double t : fractions) {
+      json values = json::object();
+      for (int k : spread_joints_) {
+        const Joint& j = tree_.joints[k];
+        const double near = std::clamp(0.0, j.lower, j.upper);
+        const double far = std::abs(j.upper - near) >= std::abs(j.lower - near) ? j.upper : j.lower;
+        values[j.name] = near + t * (far - near);
+      }
+      postures.push_back(
+          {{"name", spread_joints_.empty() ? std::string("open")
+                                           : "spread " + std::to_string(int(std::lround(100 * t))) + "%"},
+           {"values", values}});
+    }
+    return postures;
+  }
+
+  const KinematicTree& tree_;
+  const std::vector<double> zero_;  // every joint at 0 clamped to its range, mimics applied
+  const std::vector<Pose> poses_;   // the links' poses at zero_
+  std::vector<Chain> chains_;
+  std::vector<Vec3> tips_;  // of chains_, at zero_
+  Vec3 centroid_ = Vec3::Zero(), z_ = Vec3::UnitZ();
+  std::vector<int> drives_, spread_joints_;
+  std::map<int, std::vector<int>> bending_;  // drive -> later bending joints of its chains
+};
+
+json infer_hand(const KinematicTree& tree, const std::string& name) {
+  return HandInference(tree).description(name);
 }
 
 // A sidecar's "couplings": {"joint": {"joint": master, "multiplier": m, "offset": o}} added as mimics.
