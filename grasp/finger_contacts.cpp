@@ -547,6 +547,51 @@ std::optional<double> approach_until_contact(const HandModel& hand, const std::v
   return t;
 }
 
+namespace {
+
+// P2 of gripper3: the second fingertip of the pair, on the circle of radius `separation` about P1 in the
+// plane square to the approach `a`, on the surface; its facet's normal in `n2`.
+std::optional<Vec3> second_tip_contact(const Gripper3Geometry& g, const geometry::SurfaceQueries& object,
+                                       const geometry::RayHit& p1, const Vec3& a, const Vec3& d, Vec3& n2) {
+  // P2: walk the circle chord by chord, from just outside P1's tangent plane into the object (P1 − s·d), then
+  // from there back out towards P1 + s·d: on a convex patch the first chord across the tangent meets the
+  // surface.
+  const Vec3 e = a.cross(d).normalized();
+  const auto circle = [&](double phi) {
+    return Vec3(p1.point + g.separation * (std::cos(phi) * e - std::sin(phi) * d));
+  };
+  constexpr double kChord = M_PI / 12;
+  const double tangent = std::atan2(p1.normal.dot(e), p1.normal.dot(d));
+  std::vector<std::pair<double, double>> chords;
+  for (double phi = tangent - kChord; phi < M_PI / 2; phi += kChord)
+    chords.emplace_back(phi, std::min(phi + kChord, M_PI / 2));
+  for (double phi = tangent - kChord; phi > -M_PI / 2; phi -= kChord)
+    chords.emplace_back(std::max(phi - kChord, -M_PI / 2), phi);
+  std::optional<Vec3> p2;
+  for (const auto& [phi0, phi1] : chords) {
+    if (p2) break;
+    const Vec3 from = circle(phi0), to = circle(phi1);
+    const auto hit = object.first_hit(from, to - from, (to - from).norm());
+    if (!hit) continue;
+    // Exactly on the circle and on the hit facet's plane: A cos φ + B sin φ = C.
+    const Vec3& n = hit->normal;
+    const double A = g.separation * n.dot(e), B = -g.separation * n.dot(d), C = n.dot(hit->point - p1.point);
+    const double R = std::hypot(A, B);
+    if (!(R > 0) || std::abs(C) > R) continue;
+    const double base = std::atan2(B, A), spread = std::acos(C / R);
+    for (double phi : {base - spread, base + spread}) {
+      while (phi < phi0 - M_PI) phi += 2 * M_PI;
+      while (phi > phi1 + M_PI) phi -= 2 * M_PI;
+      if (phi < phi0 - 1e-9 || phi > phi1 + 1e-9) continue;
+      const Vec3 q = circle(phi);
+      if (object.closest(q).distance <= 1e-9 * (1 + g.separation)) p2 = q, n2 = n;
+    }
+  }
+  return p2;
+}
+
+}  // namespace
+
 std::optional<Gripper3Placement> place_gripper3(const HandModel& hand, const geometry::SurfaceQueries& object,
                                                 const Vec3& origin, const Vec3& approach,
                                                 const Vec3& closing) {
@@ -559,41 +604,8 @@ std::optional<Gripper3Placement> place_gripper3(const HandModel& hand, const geo
   const auto p1 = object.first_hit(origin + far * d, -d, far);
   if (!p1 || p1->normal.dot(d) <= 0) return std::nullopt;
 
-  // P2: walk the circle chord by chord, from just outside P1's tangent plane into the object (P1 − s·d), then
-  // from there back out towards P1 + s·d: on a convex patch the first chord across the tangent meets the
-  // surface.
-  const Vec3 e = a.cross(d).normalized();
-  const auto circle = [&](double phi) {
-    return Vec3(p1->point + g.separation * (std::cos(phi) * e - std::sin(phi) * d));
-  };
-  constexpr double kChord = M_PI / 12;
-  const double tangent = std::atan2(p1->normal.dot(e), p1->normal.dot(d));
-  std::vector<std::pair<double, double>> chords;
-  for (double phi = tangent - kChord; phi < M_PI / 2; phi += kChord)
-    chords.emplace_back(phi, std::min(phi + kChord, M_PI / 2));
-  for (double phi = tangent - kChord; phi > -M_PI / 2; phi -= kChord)
-    chords.emplace_back(std::max(phi - kChord, -M_PI / 2), phi);
-  std::optional<Vec3> p2;
   Vec3 n2 = Vec3::Zero();
-  for (const auto& [phi0, phi1] : chords) {
-    if (p2) break;
-    const Vec3 from = circle(phi0), to = circle(phi1);
-    const auto hit = object.first_hit(from, to - from, (to - from).norm());
-    if (!hit) continue;
-    // Exactly on the circle and on the hit facet's plane: A cos φ + B sin φ = C.
-    const Vec3& n = hit->normal;
-    const double A = g.separation * n.dot(e), B = -g.separation * n.dot(d), C = n.dot(hit->point - p1->point);
-    const double R = std::hypot(A, B);
-    if (!(R > 0) || std::abs(C) > R) continue;
-    const double base = std::atan2(B, A), spread = std::acos(C / R);
-    for (double phi : {base - spread, base + spread}) {
-      while (phi < phi0 - M_PI) phi += 2 * M_PI;
-      while (phi > phi1 + M_PI) phi -= 2 * M_PI;
-      if (phi < phi0 - 1e-9 || phi > phi1 + 1e-9) continue;
-      const Vec3 q = circle(phi);
-      if (object.closest(q).distance <= 1e-9 * (1 + g.separation)) p2 = q, n2 = n;
-    }
-  }
+  const std::optional<Vec3> p2 = second_tip_contact(hand.gripper3, object, *p1, a, d, n2);
   if (!p2) return std::nullopt;
 
   // The hand frame: y along the two fingertips, x across to the single one, z ≈ the approach.

@@ -127,7 +127,10 @@ nlohmann::json mesh_json(const geometry::TriangleMesh& mesh) {
 
 }  // namespace
 
-std::string html_scene(const std::vector<SceneGroup>& groups, const SceneNotes& notes) {
+namespace {
+
+// The page's data: the grasps with their contacts, the groups (posed shapes, a shared shape once) and shapes.
+nlohmann::json scene_json(const std::vector<SceneGroup>& groups, const SceneNotes& notes) {
   using json = nlohmann::json;
   json scene = {
       {"title", notes.title}, {"mu", notes.mu}, {"groups", json::array()}, {"grasps", json::array()}};
@@ -176,6 +179,13 @@ std::string html_scene(const std::vector<SceneGroup>& groups, const SceneNotes& 
     scene["groups"].push_back(entry);
   }
   scene["shapes"] = shapes;
+  return scene;
+}
+
+}  // namespace
+
+std::string html_scene(const std::vector<SceneGroup>& groups, const SceneNotes& notes) {
+  const nlohmann::json scene = scene_json(groups, notes);
   const std::string title = notes.title.empty() ? "graspkit" : notes.title;
   std::ostringstream page;
   page << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>"
@@ -197,12 +207,9 @@ std::string html_scene(const std::vector<SceneGroup>& groups, const SceneNotes& 
           "</style>\n</head>\n<body>\n<div id=\"view\"></div>\n<div id=\"panel\">\n<h1>"
        << escaped_html(title)
        << "</h1>\n<p>Click a grasp to show it alone, again to show all. Drag to orbit, right-drag to pan, "
-          "wheel to "
-          "zoom.</p>\n<ol id=\"grasps\"></ol>\n<p>Units: metres. ε: Ferrari–Canny quality (torques over the "
-          "largest "
-          "distance from the centre of mass to the surface). Cones: friction cones at the contacts "
-          "(half-angle "
-          "atan μ, μ = "
+          "wheel to zoom.</p>\n<ol id=\"grasps\"></ol>\n<p>Units: metres. ε: Ferrari–Canny quality (torques "
+          "over the largest distance from the centre of mass to the surface). Cones: friction cones at the "
+          "contacts (half-angle atan μ, μ = "
        << notes.mu << ").</p>\n</div>\n<script id=\"graspkit-scene\" type=\"application/json\">"
        << escaped_for_script(scene.dump()) << "</script>\n<script>" << escaped_for_script(viewer_script())
        << "</script>\n</body>\n</html>\n";
