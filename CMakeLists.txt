@@ -86,24 +86,26 @@ set(GRASPKIT_PUBLIC_HEADERS
   io/units.h
   decomposition/inertial_decomposition.h
   decomposition/convex_decomposition.h
-  grasp/wrench_space.h
-  grasp/contact_sets.h
+  grasp/wrench/wrench_space.h
+  grasp/wrench/contact_sets.h
   geometry/surface_queries.h
-  grasp/kinematic_tree.h
-  grasp/hand_model.h
-  grasp/hand_collision.h
-  grasp/finger_contacts.h
-  grasp/reachability.h
-  grasp/robot_model.h
-  grasp/urdf_import.h
-  grasp/inverse_kinematics.h
-  grasp/robot_reach.h
-  grasp/planner_options.h
-  grasp/grasp_candidates.h
-  grasp/grasp_evaluator.h
-  grasp/grasp_planner.h
-  grasp/interactive_planner.h
-  grasp/robust_quality.h
+  grasp/kinematics/kinematic_tree.h
+  grasp/hands/hand_model.h
+  grasp/kinematics/hand_collision.h
+  grasp/hands/finger_contacts.h
+  grasp/planning/reachability.h
+  grasp/robots/robot_model.h
+  grasp/descriptions/hand_loading.h
+  grasp/descriptions/robot_loading.h
+  grasp/descriptions/urdf_import.h
+  grasp/robots/inverse_kinematics.h
+  grasp/robots/robot_reach.h
+  grasp/planning/planner_options.h
+  grasp/planning/grasp_candidates.h
+  grasp/planning/grasp_evaluator.h
+  grasp/planning/grasp_planner.h
+  grasp/planning/interactive_planner.h
+  grasp/planning/robust_quality.h
   physics/physics_scene.h
   physics/grasp_physics.h
   io/scene_writer.h
@@ -128,25 +130,27 @@ set(GRASPKIT_SOURCES
   io/units.cpp
   decomposition/inertial_decomposition.cpp
   decomposition/convex_decomposition.cpp
-  grasp/wrench_space.cpp
-  grasp/contact_sets.cpp
+  grasp/wrench/wrench_space.cpp
+  grasp/wrench/contact_sets.cpp
   geometry/surface_queries.cpp
   geometry/detail/triangle_bvh.cpp
-  grasp/kinematic_tree.cpp
-  grasp/detail/description_json.cpp
-  grasp/hand_model.cpp
-  grasp/hand_collision.cpp
-  grasp/finger_contacts.cpp
-  grasp/robot_model.cpp
-  grasp/urdf_import.cpp
-  grasp/inverse_kinematics.cpp
-  grasp/detail/ur_kinematics.cpp
-  grasp/robot_reach.cpp
-  grasp/grasp_candidates.cpp
-  grasp/grasp_evaluator.cpp
-  grasp/grasp_planner.cpp
-  grasp/interactive_planner.cpp
-  grasp/robust_quality.cpp
+  grasp/kinematics/kinematic_tree.cpp
+  grasp/descriptions/detail/description_json.cpp
+  grasp/hands/hand_model.cpp
+  grasp/kinematics/hand_collision.cpp
+  grasp/hands/finger_contacts.cpp
+  grasp/robots/robot_model.cpp
+  grasp/descriptions/hand_loading.cpp
+  grasp/descriptions/robot_loading.cpp
+  grasp/descriptions/urdf_import.cpp
+  grasp/robots/inverse_kinematics.cpp
+  grasp/robots/detail/ur_kinematics.cpp
+  grasp/robots/robot_reach.cpp
+  grasp/planning/grasp_candidates.cpp
+  grasp/planning/grasp_evaluator.cpp
+  grasp/planning/grasp_planner.cpp
+  grasp/planning/interactive_planner.cpp
+  grasp/planning/robust_quality.cpp
   physics/physics_scene.cpp
   physics/grasp_physics.cpp
   io/scene_writer.cpp
@@ -169,9 +173,9 @@ target_link_libraries(graspkit
 include(GNUInstallDirs)
 # Shipped hands and robots: found in the source tree when run from the build, in share/graspkit/{hands,robots} when installed.
 target_compile_definitions(graspkit PRIVATE
-  GRASPKIT_HANDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/grasp/hands"
+  GRASPKIT_HANDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/grasp/descriptions/hands"
   GRASPKIT_HANDS_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/graspkit/hands"
-  GRASPKIT_ROBOTS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/grasp/robots"
+  GRASPKIT_ROBOTS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/grasp/descriptions/robots"
   GRASPKIT_ROBOTS_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/graspkit/robots"
   GRASPKIT_VIEWER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/io/viewer"
   GRASPKIT_VIEWER_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/graspkit/viewer")
@@ -211,8 +215,8 @@ foreach(header ${GRASPKIT_PUBLIC_HEADERS})
   get_filename_component(dir ${header} DIRECTORY)
   install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/graspkit/${dir})
 endforeach()
-install(DIRECTORY grasp/hands/ DESTINATION ${CMAKE_INSTALL_DATADIR}/graspkit/hands)
-install(DIRECTORY grasp/robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/graspkit/robots)
+install(DIRECTORY grasp/descriptions/hands/ DESTINATION ${CMAKE_INSTALL_DATADIR}/graspkit/hands)
+install(DIRECTORY grasp/descriptions/robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/graspkit/robots)
 install(FILES io/viewer/graspkit_viewer.js io/viewer/LICENSE-three.txt DESTINATION ${CMAKE_INSTALL_DATADIR}/graspkit/viewer)
 install(EXPORT graspkitTargets NAMESPACE graspkit:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspkit)
 configure_package_config_file(cmake/graspkitConfig.cmake.in ${PROJECT_BINARY_DIR}/graspkitConfig.cmake

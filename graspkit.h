@@ -1,38 +1,29 @@
-// graspkit: one include for the whole library. Data flows io -> geometry -> decomposition -> grasp ->
-// physics.
+// graspkit: the front door, one include for what a user calls. Data flows io -> geometry -> decomposition ->
+// grasp -> physics; the headers below include what their types need, internals live in detail/ folders.
 #pragma once
 
-#include "common/error.h"
-#include "common/parallel_for.h"
-#include "decomposition/convex_decomposition.h"
-#include "decomposition/inertial_decomposition.h"
-#include "geometry/convex_hull_6d.h"
+// Meshes in and out.
+#include "io/mesh_reader.h"
+#include "io/mesh_writer.h"
+#include "io/scene_writer.h"
+// A mesh's validity, repair, exact mass properties and principal axes; the exact plane split.
 #include "geometry/mass_properties.h"
 #include "geometry/mesh_repair.h"
 #include "geometry/mesh_validity.h"
 #include "geometry/plane_split.h"
-#include "geometry/surface_queries.h"
-#include "geometry/triangle_mesh.h"
-#include "grasp/contact_sets.h"
-#include "grasp/finger_contacts.h"
-#include "grasp/grasp_candidates.h"
-#include "grasp/grasp_evaluator.h"
-#include "grasp/grasp_planner.h"
-#include "grasp/hand_collision.h"
-#include "grasp/hand_model.h"
-#include "grasp/interactive_planner.h"
-#include "grasp/inverse_kinematics.h"
-#include "grasp/kinematic_tree.h"
-#include "grasp/planner_options.h"
-#include "grasp/reachability.h"
-#include "grasp/robot_model.h"
-#include "grasp/robot_reach.h"
-#include "grasp/robust_quality.h"
-#include "grasp/urdf_import.h"
-#include "grasp/wrench_space.h"
-#include "io/mesh_reader.h"
-#include "io/mesh_writer.h"
-#include "io/scene_writer.h"
-#include "io/units.h"
+// Decompositions: the inertial one of Algorithm 2, convex parts for physics.
+#include "decomposition/convex_decomposition.h"
+#include "decomposition/inertial_decomposition.h"
+// Grasp quality: force closure and Ferrari–Canny ε of contact sets.
+#include "grasp/wrench/contact_sets.h"
+#include "grasp/wrench/wrench_space.h"
+// Hands and robots: shipped, JSON and URDF.
+#include "grasp/descriptions/hand_loading.h"
+#include "grasp/descriptions/robot_loading.h"
+// Planning: one hand (Algorithm 1), an arm's reach, the hand-over (Algorithm 3), robust quality.
+#include "grasp/planning/grasp_planner.h"
+#include "grasp/planning/interactive_planner.h"
+#include "grasp/planning/robust_quality.h"
+#include "grasp/robots/robot_reach.h"
+// Whether a grasp holds: the physics test.
 #include "physics/grasp_physics.h"
-#include "physics/physics_scene.h"

@@ -7,7 +7,8 @@
 // prints rates with "/s").
 #include <graspkit/common/parallel_for.h>
 #include <graspkit/decomposition/inertial_decomposition.h>
-#include <graspkit/grasp/interactive_planner.h>
+#include <graspkit/grasp/descriptions/robot_loading.h>
+#include <graspkit/grasp/planning/interactive_planner.h>
 
 #include "support/mesh_generators.h"
 

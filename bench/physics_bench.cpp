@@ -7,7 +7,8 @@
 #include <graspkit/geometry/mesh_repair.h>
 #include <graspkit/geometry/plane_split.h>
 #include <graspkit/geometry/surface_queries.h>
-#include <graspkit/grasp/grasp_planner.h>
+#include <graspkit/grasp/descriptions/hand_loading.h>
+#include <graspkit/grasp/planning/grasp_planner.h>
 #include <graspkit/io/mesh_reader.h>
 #include <graspkit/physics/grasp_physics.h>
 

@@ -3,7 +3,8 @@
 // paper's two objects with the Barrett hand, the hand's approach and one finger's contact solve, and, as the
 // baseline in the same process, one closest-point query and one 3-contact hull (what a candidate is made of).
 #include <graspkit/geometry/surface_queries.h>
-#include <graspkit/grasp/grasp_planner.h>
+#include <graspkit/grasp/descriptions/hand_loading.h>
+#include <graspkit/grasp/planning/grasp_planner.h>
 #include <graspkit/io/mesh_reader.h>
 
 #include "support/mesh_generators.h"

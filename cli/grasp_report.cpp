@@ -1,6 +1,7 @@
 #include "grasp_report.h"
 
 #include <graspkit/common/error.h>
+#include <graspkit/grasp/descriptions/robot_loading.h>
 
 #include <cmath>
 #include <sstream>

@@ -5,8 +5,8 @@
 #include "mesh_report.h"
 #include "planning_options.h"
 
-#include <graspkit/grasp/grasp_planner.h>
-#include <graspkit/grasp/robot_model.h>
+#include <graspkit/grasp/planning/grasp_planner.h>
+#include <graspkit/grasp/robots/robot_model.h>
 #include <graspkit/io/scene_writer.h>
 
 #include <string>

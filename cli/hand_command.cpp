@@ -2,7 +2,8 @@
 #include "grasp_report.h"
 #include "planning_options.h"
 
-#include <graspkit/grasp/hand_model.h>
+#include <graspkit/grasp/descriptions/hand_loading.h>
+#include <graspkit/grasp/hands/hand_model.h>
 
 #include <memory>
 #include <sstream>

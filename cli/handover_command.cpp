@@ -6,7 +6,7 @@
 
 #include <graspkit/common/error.h>
 #include <graspkit/common/parallel_for.h>
-#include <graspkit/grasp/interactive_planner.h>
+#include <graspkit/grasp/planning/interactive_planner.h>
 #include <graspkit/io/scene_writer.h>
 
 #include <chrono>

@@ -4,7 +4,7 @@
 
 #include "mesh_report.h"
 
-#include <graspkit/grasp/grasp_planner.h>
+#include <graspkit/grasp/planning/grasp_planner.h>
 #include <graspkit/physics/grasp_physics.h>
 
 #include <string>

@@ -7,9 +7,10 @@
 #include <graspkit/common/error.h>
 #include <graspkit/common/parallel_for.h>
 #include <graspkit/geometry/surface_queries.h>
-#include <graspkit/grasp/grasp_planner.h>
-#include <graspkit/grasp/robot_reach.h>
-#include <graspkit/grasp/robust_quality.h>
+#include <graspkit/grasp/descriptions/hand_loading.h>
+#include <graspkit/grasp/planning/grasp_planner.h>
+#include <graspkit/grasp/planning/robust_quality.h>
+#include <graspkit/grasp/robots/robot_reach.h>
 #include <graspkit/io/scene_writer.h>
 
 #include <chrono>

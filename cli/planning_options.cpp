@@ -1,6 +1,7 @@
 #include "planning_options.h"
 
 #include <graspkit/geometry/mass_properties.h>
+#include <graspkit/grasp/descriptions/hand_loading.h>
 
 namespace graspkit::cli {
 

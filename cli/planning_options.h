@@ -6,7 +6,8 @@
 
 #include <graspkit/common/parallel_for.h>
 #include <graspkit/geometry/surface_queries.h>
-#include <graspkit/grasp/grasp_planner.h>
+#include <graspkit/grasp/descriptions/hand_loading.h>
+#include <graspkit/grasp/planning/grasp_planner.h>
 #include <graspkit/io/scene_writer.h>
 
 #include <optional>

@@ -3,8 +3,8 @@
 
 #include <graspkit/common/error.h>
 #include <graspkit/geometry/mass_properties.h>
-#include <graspkit/grasp/contact_sets.h>
-#include <graspkit/grasp/wrench_space.h>
+#include <graspkit/grasp/wrench/contact_sets.h>
+#include <graspkit/grasp/wrench/wrench_space.h>
 
 #include <chrono>
 #include <fstream>

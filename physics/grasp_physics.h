@@ -7,8 +7,8 @@
 
 #include "physics_scene.h"
 
-#include "../grasp/grasp_evaluator.h"
-#include "../grasp/planner_options.h"
+#include "../grasp/planning/grasp_evaluator.h"
+#include "../grasp/planning/planner_options.h"
 
 #include <memory>
 #include <mutex>

@@ -7,7 +7,7 @@
 #pragma once
 
 #include "../decomposition/convex_decomposition.h"
-#include "../grasp/hand_model.h"
+#include "../grasp/hands/hand_model.h"
 
 #include <Eigen/Core>
 

@@ -8,7 +8,7 @@
 #include <graspkit/common/error.h>
 #include <graspkit/decomposition/convex_decomposition.h>
 #include <graspkit/geometry/plane_split.h>
-#include <graspkit/grasp/contact_sets.h>
+#include <graspkit/grasp/wrench/contact_sets.h>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>

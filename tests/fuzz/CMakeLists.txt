@@ -12,13 +12,13 @@ set(fuzzed_sources
   io/mesh_reader.cpp
   io/native_readers.cpp
   io/assimp_reader.cpp
-  grasp/wrench_space.cpp
-  grasp/contact_sets.cpp
-  grasp/kinematic_tree.cpp
-  grasp/detail/description_json.cpp
-  grasp/hand_model.cpp
-  grasp/robot_model.cpp
-  grasp/urdf_import.cpp
+  grasp/wrench/wrench_space.cpp
+  grasp/wrench/contact_sets.cpp
+  grasp/kinematics/kinematic_tree.cpp
+  grasp/descriptions/detail/description_json.cpp
+  grasp/hands/hand_model.cpp
+  grasp/robots/robot_model.cpp
+  grasp/descriptions/urdf_import.cpp
 )
 list(TRANSFORM fuzzed_sources PREPEND ${PROJECT_SOURCE_DIR}/)
 add_library(graspkit_fuzzed STATIC ${fuzzed_sources})

@@ -1,6 +1,6 @@
 // libFuzzer target: a contacts file of arbitrary bytes, parsed and, where it parses, evaluated.
 #include <graspkit/common/error.h>
-#include <graspkit/grasp/contact_sets.h>
+#include <graspkit/grasp/wrench/contact_sets.h>
 
 #include <cstddef>
 #include <cstdint>

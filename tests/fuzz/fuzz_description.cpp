@@ -3,8 +3,10 @@
 #include "fuzz_files.h"
 
 #include <graspkit/common/error.h>
-#include <graspkit/grasp/hand_model.h>
-#include <graspkit/grasp/robot_model.h>
+#include <graspkit/grasp/descriptions/hand_loading.h>
+#include <graspkit/grasp/descriptions/robot_loading.h>
+#include <graspkit/grasp/hands/hand_model.h>
+#include <graspkit/grasp/robots/robot_model.h>
 
 #include <cstddef>
 #include <cstdint>

@@ -3,7 +3,8 @@
 #include <graspkit/common/error.h>
 #include <graspkit/decomposition/inertial_decomposition.h>
 #include <graspkit/geometry/surface_queries.h>
-#include <graspkit/grasp/grasp_planner.h>
+#include <graspkit/grasp/descriptions/hand_loading.h>
+#include <graspkit/grasp/planning/grasp_planner.h>
 #include <graspkit/io/scene_writer.h>
 
 #include "support/mesh_generators.h"

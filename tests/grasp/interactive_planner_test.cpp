@@ -2,8 +2,10 @@
 // contacts on the object's own surface and in their component, robots apart, arms within their limits.
 #include <graspkit/decomposition/inertial_decomposition.h>
 #include <graspkit/geometry/mass_properties.h>
-#include <graspkit/grasp/interactive_planner.h>
-#include <graspkit/grasp/robot_reach.h>
+#include <graspkit/grasp/descriptions/hand_loading.h>
+#include <graspkit/grasp/descriptions/robot_loading.h>
+#include <graspkit/grasp/planning/interactive_planner.h>
+#include <graspkit/grasp/robots/robot_reach.h>
 
 #include "support/mesh_generators.h"
 

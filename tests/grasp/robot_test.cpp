@@ -2,8 +2,9 @@
 // out here independently, IK round trips, limits, refusals, and bad robot files.
 #include <graspkit/common/error.h>
 #include <graspkit/geometry/surface_queries.h>
-#include <graspkit/grasp/inverse_kinematics.h>
-#include <graspkit/grasp/robot_reach.h>
+#include <graspkit/grasp/descriptions/robot_loading.h>
+#include <graspkit/grasp/robots/inverse_kinematics.h>
+#include <graspkit/grasp/robots/robot_reach.h>
 
 #include "support/mesh_generators.h"
 #include "support/test_paths.h"

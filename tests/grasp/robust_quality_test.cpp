@@ -3,8 +3,9 @@
 #include <graspkit/common/parallel_for.h>
 #include <graspkit/geometry/mass_properties.h>
 #include <graspkit/geometry/surface_queries.h>
-#include <graspkit/grasp/grasp_planner.h>
-#include <graspkit/grasp/robust_quality.h>
+#include <graspkit/grasp/descriptions/hand_loading.h>
+#include <graspkit/grasp/planning/grasp_planner.h>
+#include <graspkit/grasp/planning/robust_quality.h>
 
 #include "support/mesh_generators.h"
 

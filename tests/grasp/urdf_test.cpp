@@ -4,9 +4,11 @@
 #include <graspkit/common/error.h>
 #include <graspkit/geometry/mass_properties.h>
 #include <graspkit/geometry/surface_queries.h>
-#include <graspkit/grasp/grasp_planner.h>
-#include <graspkit/grasp/inverse_kinematics.h>
-#include <graspkit/grasp/urdf_import.h>
+#include <graspkit/grasp/descriptions/hand_loading.h>
+#include <graspkit/grasp/descriptions/robot_loading.h>
+#include <graspkit/grasp/descriptions/urdf_import.h>
+#include <graspkit/grasp/planning/grasp_planner.h>
+#include <graspkit/grasp/robots/inverse_kinematics.h>
 
 #include "support/mesh_generators.h"
 #include "support/qhull_reference.h"

@@ -1,6 +1,6 @@
 // Force closure and ε: analytic cases, degenerate sets, and agreement with qhull on random grasps.
 #include <graspkit/common/error.h>
-#include <graspkit/grasp/wrench_space.h>
+#include <graspkit/grasp/wrench/wrench_space.h>
 
 #include "support/qhull_reference.h"
 

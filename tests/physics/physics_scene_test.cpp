@@ -3,6 +3,7 @@
 // giver.
 #include <graspkit/common/error.h>
 #include <graspkit/geometry/mass_properties.h>
+#include <graspkit/grasp/descriptions/hand_loading.h>
 #include <graspkit/physics/physics_scene.h>
 
 #include "physics_test_hands.h"

@@ -3,8 +3,8 @@
 #pragma once
 
 #include <graspkit/decomposition/convex_decomposition.h>
-#include <graspkit/grasp/grasp_evaluator.h>
-#include <graspkit/grasp/hand_model.h>
+#include <graspkit/grasp/hands/hand_model.h>
+#include <graspkit/grasp/planning/grasp_evaluator.h>
 #include <graspkit/physics/physics_scene.h>
 
 #include "support/mesh_generators.h"

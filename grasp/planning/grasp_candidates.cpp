@@ -1,0 +1,203 @@
+#include "grasp_candidates.h"
+
+#include "../../common/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace graspkit::grasp {
+namespace {
+
+constexpr int kSurfaceAims = 48;
+constexpr int kDrawsPerAim = 64;  // tries to draw a surface point inside a component's region
+constexpr int kExtraPhases =
+    3;  // the extra directions' turn combs, each shifted by a third of a step  // cosine: approaches from
+        // beyond a cut within 45° of its normal are not sampled
+
+void set_frame_and_extent(GraspTarget& t, const geometry::MassProperties& mass,
+                          const geometry::TriangleMesh& mesh) {
+  t.center_of_mass = mass.center_of_mass;
+  t.frame = geometry::principal_frame(mass.inertia);
+  t.extent.setZero();
+  for (const Vec3& v : mesh.vertices) {
+    const Vec3 local = t.frame.axes.transpose() * (v - t.center_of_mass);
+    for (int k = 0; k < 3; ++k) {
+      t.extent(k, 0) = std::max(t.extent(k, 0), -local[k]);
+      t.extent(k, 1) = std::max(t.extent(k, 1), local[k]);
+    }
+  }
+}
+
+// Points of the surface, area-weighted and seeded, that admit a contact: gripper3's aims besides the
+// principal axes, so that thin parts off them, a handle or a rim, get closing lines through them.
+std::vector<Vec3> surface_aims(const GraspTarget& target, std::mt19937_64& random) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const geometry::TriangleMesh& mesh = target.surface->mesh();
+  std::vector<double> area(mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    area[t] = (mesh.vertices[tri[1]] - mesh.vertices[tri[0]])
+                  .cross(mesh.vertices[tri[2]] - mesh.vertices[tri[0]])
+                  .norm();
+  }
+  std::discrete_distribution<std::size_t> pick(area.begin(), area.end());
+  std::vector<Vec3> points;
+  for (int i = 0, draws = 0; i < kSurfaceAims && draws < kSurfaceAims * kDrawsPerAim; ++draws) {
+    const auto& tri = mesh.triangles[pick(random)];
+    double u = unit(random), v = unit(random);
+    if (u + v > 1) u = 1 - u, v = 1 - v;
+    const Vec3& a = mesh.vertices[tri[0]];
+    const Vec3 p = a + u * (mesh.vertices[tri[1]] - a) + v * (mesh.vertices[tri[2]] - a);
+    if (!target.admits_contact(p)) continue;
+    points.push_back(p);
+    ++i;
+  }
+  return points;
+}
+
+// The indices of the (at most) two points of `points` nearest to points[o], nearest first.
+std::vector<int> two_nearest(const std::vector<Vec3>& points, std::size_t o) {
+  std::vector<int> others;
+  for (std::size_t q = 0; q < points.size(); ++q)
+    if (q != o) others.push_back(int(q));
+  std::sort(others.begin(), others.end(), [&](int a, int b) {
+    return (points[a] - points[o]).squaredNorm() < (points[b] - points[o]).squaredNorm();
+  });
+  others.resize(std::min<std::size_t>(2, others.size()));
+  return others;
+}
+
+}  // namespace
+
+GraspTarget GraspTarget::of(const geometry::SurfaceQueries& surface) {
+  GraspTarget t;
+  t.surface = &surface;
+  const geometry::MassProperties mass = geometry::mass_properties(surface.mesh());
+  if (!(mass.volume > 0))
+    throw Error("the object to grasp must be a closed, outward-oriented mesh with volume");
+  set_frame_and_extent(t, mass, surface.mesh());
+  t.far = 2 * (t.extent.col(0) + t.extent.col(1)).norm() + 1.0;
+  return t;
+}
+
+GraspTarget GraspTarget::of_component(const geometry::SurfaceQueries& object,
+                                      const decomposition::Component& component) {
+  if (!(component.mass.volume > 0)) throw Error("the component to grasp has no volume");
+  GraspTarget t;
+  t.surface = &object;
+  set_frame_and_extent(t, component.mass, component.mesh);
+  t.region = component.region;
+  // The whole object lies within its bounding box's diagonal of any point of the component.
+  const geometry::BoundingBox& box = object.bounds();
+  t.far = 2 * (box.max - box.min).norm() + 1.0;
+  return t;
+}
+
+bool GraspTarget::admits_contact(const Vec3& p) const {
+  for (const geometry::Plane& plane : region)
+    if (plane.normal.dot(p - plane.point) > 0) return false;
+  return true;
+}
+
+Pose GraspFrame::pose(const Vec3& at) const {
+  const Vec3 z = approach.normalized();
+  const Vec3 u = (reference - reference.dot(z) * z).normalized();
+  const Vec3 x = std::cos(turn) * u + std::sin(turn) * z.cross(u);
+  Pose p = Pose::Identity();
+  p.linear() << x, z.cross(x), z;
+  p.translation() = at;
+  return p;
+}
+
+CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target, std::uint64_t seed,
+                               int rotations, const std::vector<double>& displacements,
+                               const std::vector<Vec3>& extra_directions) {
+  const bool gripper = hand.contact_model == ContactModel::gripper3;
+  rotations_ = rotations > 0 ? rotations : hand.rotations;
+  postures_ = gripper ? 1 : int(hand.postures.size());
+  standoffs_ = gripper ? 1 : int(hand.standoffs.size());
+  const std::vector<double>& fractions = displacements.empty() ? hand.displacements : displacements;
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double phase = unit(random);  // the seed turns the whole rotation comb
+  const Eigen::Matrix3d& axes = target.frame.axes;
+  // gripper3 also aims at points of the surface (area-weighted, seeded): thin parts off the principal axes, a
+  // handle or a rim, get lines through them.
+  const std::vector<Vec3> surface_points = gripper ? surface_aims(target, random) : std::vector<Vec3>{};
+  // The six inertial axis directions, then those the caller adds (an arm's easiest approaches), each with the
+  // axis it runs along (the one its origins are not displaced on) and the reference its turns start from. The
+  // extra directions come kExtraPhases times, their turn combs shifted by a fraction of a step each: an arm
+  // reaches a narrow band of turns (a person's wrist), which a comb of a few turns may straddle.
+  struct Direction {
+    Vec3 approach;
+    int axis;
+    double shift = 0;  // of the turn comb, in steps
+    bool leading = false;
+  };
+  std::vector<Direction> directions;
+  for (int k = 0; k < 3; ++k)
+    for (double sign : {1.0, -1.0}) directions.push_back({sign * axes.col(k), k});
+  for (int shift = 0; shift < kExtraPhases; ++shift)
+    for (const Vec3& d : extra_directions) {
+      int along = 0;
+      (axes.transpose() * d).cwiseAbs().maxCoeff(&along);
+      directions.push_back({d.normalized(), along, double(shift) / kExtraPhases, shift == 0});
+    }
+  for (std::size_t index = 0; index < directions.size(); ++index) {
+    const Vec3& approach = directions[index].approach;
+    const int k = directions[index].axis;
+    const Vec3 reference = axes.col((k + 1) % 3);
+    if (directions[index].leading)
+      leading_directions_.push_back(int(frames_.size()) / (origins_ > 0 ? origins_ * rotations_ : 1));
+    std::vector<Vec3> origins{target.center_of_mass};  // the first frame at the centre of mass
+    for (int j = 0; j < 3; ++j) {
+      // The palm of an articulated hand slides along the approach line: moving along it changes nothing.
+      if (j == k && !gripper) continue;
+      for (double f : fractions) {
+        const double reach = f < 0 ? target.extent(j, 0) : target.extent(j, 1);
+        const double jitter = 1 + 0.1 * (unit(random) - 0.5);
+        origins.push_back(target.center_of_mass + f * jitter * reach * axes.col(j));
+      }
+    }
+    origins.insert(origins.end(), surface_points.begin(), surface_points.end());
+    origins_ = int(origins.size());  // the same count for every direction
+    for (std::size_t o = 0; o < origins.size(); ++o) near_origins_.push_back(two_nearest(origins, o));
+    for (const Vec3& origin : origins)
+      for (int r = 0; r < rotations_; ++r)
+        frames_.push_back(
+            {origin, approach, reference, 2 * M_PI * (r + phase + directions[index].shift) / rotations_});
+  }
+}
+
+std::vector<int> CandidateSpace::leading(std::uint64_t seed) const {
+  // Every turn at the centre of mass of each added direction, with a seeded posture and standoff.
+  std::mt19937_64 random(seed ^ 0xD1B54A32D192ED03ull);
+  std::vector<int> out;
+  for (int direction : leading_directions_)
+    for (int r = 0; r < rotations_; ++r)
+      out.push_back(id({index(direction, 0, r), int(random() % std::uint64_t(postures_)),
+                        int(random() % std::uint64_t(standoffs_))}));
+  return out;
+}
+
+std::vector<int> CandidateSpace::neighbours(int id) const {
+  const Candidate c = (*this)[id];
+  const int per_direction = origins_ * rotations_;
+  const int direction = c.frame / per_direction, origin = (c.frame / rotations_) % origins_,
+            rotation = c.frame % rotations_;
+  std::vector<int> around;
+  for (int step : {-1, 1}) {
+    around.push_back(this->id(
+        {index(direction, origin, (rotation + step + rotations_) % rotations_), c.posture, c.standoff}));
+    if (c.posture + step >= 0 && c.posture + step < postures_)
+      around.push_back(this->id({c.frame, c.posture + step, c.standoff}));
+    if (c.standoff + step >= 0 && c.standoff + step < standoffs_)
+      around.push_back(this->id({c.frame, c.posture, c.standoff + step}));
+  }
+  for (int o : near_origins_[direction * origins_ + origin])
+    around.push_back(this->id({index(direction, o, rotation), c.posture, c.standoff}));
+  return around;
+}
+
+}  // namespace graspkit::grasp
