@@ -50,7 +50,7 @@ if(IS_SYMLINK ${GRASPKIT_BUILD_INCLUDE}/graspkit)
   file(REMOVE ${GRASPKIT_BUILD_INCLUDE}/graspkit)  # the single link of earlier builds
 endif()
 file(MAKE_DIRECTORY ${GRASPKIT_BUILD_INCLUDE}/graspkit)
-foreach(entry graspkit.h common geometry io decomposition grasp physics)
+foreach(entry graspkit.h common geometry io decomposition grasp physics app)
   if(NOT EXISTS ${GRASPKIT_BUILD_INCLUDE}/graspkit/${entry})
     file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${entry} ${GRASPKIT_BUILD_INCLUDE}/graspkit/${entry} SYMBOLIC)
   endif()
@@ -184,6 +184,7 @@ set_target_properties(graspkit PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 
 if(GRASPKIT_BUILD_CLI)
+  add_subdirectory(app)
   add_subdirectory(cli)
   if(GRASPKIT_BUILD_PYTHON)
     # Debian's interpreter (numpy, pytest, Dask come from its packages), not one that happens to be first on PATH.

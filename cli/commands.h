@@ -1,6 +1,8 @@
-// The subcommands of `graspkit`, one file each. The CLI is a thin driver: it reads, calls the library,
-// prints.
+// The subcommands of `graspkit`, one file each. The CLI is a front end of the application layer (app/): each
+// command binds its options to the typed inputs, calls it, and prints the answer.
 #pragma once
+
+#include "options.h"
 
 #include <CLI/CLI.hpp>
 

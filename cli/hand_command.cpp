@@ -1,6 +1,7 @@
 #include "commands.h"
-#include "grasp_report.h"
-#include "planning_options.h"
+#include "options.h"
+
+#include <graspkit/app/hand_report.h>
 
 #include <graspkit/grasp/descriptions/hand_loading.h>
 #include <graspkit/grasp/hands/hand_model.h>
@@ -9,102 +10,6 @@
 #include <sstream>
 
 namespace graspkit::cli {
-namespace {
-
-const char* type_name(const grasp::Joint& j) {
-  switch (j.type) {
-    case grasp::JointType::prismatic:
-      return "prismatic";
-    case grasp::JointType::fixed:
-      return "fixed";
-    default:
-      return j.continuous ? "continuous" : "revolute";
-  }
-}
-
-std::size_t collision_spheres(const grasp::HandModel& hand) {
-  std::size_t proxies = 0;
-  for (const grasp::Link& l : hand.links) proxies += l.spheres.size();
-  return proxies;
-}
-
-// What `hand --json` prints: links, joints, fingers, postures and the approach as loaded and inferred.
-json hand_report(const grasp::HandModel& hand) {
-  json links = json::array(), joints = json::array(), fingers = json::array(), postures = json::array();
-  for (const grasp::Link& l : hand.links) links.push_back(l.name);
-  for (const grasp::Joint& j : hand.joints) {
-    json mimic = nullptr;
-    if (j.mimic >= 0)
-      mimic = {{"joint", hand.joints[j.mimic].name}, {"multiplier", j.multiplier}, {"offset", j.offset}};
-    joints.push_back({{"name", j.name},
-                      {"type", type_name(j)},
-                      {"parent", hand.links[j.parent].name},
-                      {"child", hand.links[j.child].name},
-                      {"lower", j.lower},
-                      {"upper", j.upper},
-                      {"mimic", mimic}});
-  }
-  for (const grasp::Finger& f : hand.fingers) {
-    json moved = json::array();
-    for (int l : f.links) moved.push_back(hand.links[l].name);
-    fingers.push_back({{"name", f.name},
-                       {"joint", hand.joints[f.joint].name},
-                       {"closing", f.closed >= f.open ? 1 : -1},
-                       {"open", f.open},
-                       {"closed", f.closed},
-                       {"links", moved},
-                       {"jaws", f.branches.size()},
-                       {"breakaway", f.breakaway},
-                       {"active", f.active}});
-  }
-  for (const grasp::Posture& p : hand.postures) {
-    json values = json::object();
-    for (const auto& [k, v] : p.values) values[hand.joints[k].name] = v;
-    postures.push_back({{"name", p.name}, {"values", values}, {"approach", pose_json(p.approach)}});
-  }
-  const std::size_t proxies = collision_spheres(hand);
-  return {{"name", hand.name},
-          {"source", hand.source},
-          {"sidecar", hand.sidecar.empty() ? json(nullptr) : json(hand.sidecar)},
-          {"palm", hand.links.front().name},
-          {"links", links},
-          {"joints", joints},
-          {"fingers", fingers},
-          {"approach", pose_json(hand.approach)},
-          {"mount", pose_json(hand.mount)},
-          {"postures", postures},
-          {"standoffs", hand.standoffs},
-          {"pads", hand.pads},
-          {"collision_spheres", proxies}};
-}
-
-// The same, for people.
-std::string format_hand_report(const grasp::HandModel& hand) {
-  const std::size_t proxies = collision_spheres(hand);
-  std::ostringstream text;
-  text << hand.name << " (" << hand.source << (hand.sidecar.empty() ? "" : ", sidecar " + hand.sidecar)
-       << ")\n"
-       << "  palm " << hand.links.front().name << ", " << hand.links.size() << " links, "
-       << hand.joints.size() << " joints, " << proxies << " collision spheres" << (hand.pads ? ", pads" : "")
-       << "\n";
-  for (const grasp::Joint& j : hand.joints) {
-    if (j.type == grasp::JointType::fixed) continue;
-    text << "  joint " << j.name << ": " << type_name(j) << " [" << j.lower << ", " << j.upper << "]";
-    if (j.mimic >= 0)
-      text << " = " << j.multiplier << " * " << hand.joints[j.mimic].name << " + " << j.offset;
-    text << "\n";
-  }
-  for (const grasp::Finger& f : hand.fingers)
-    text << "  finger " << f.name << ": driven by " << hand.joints[f.joint].name << ", closing "
-         << (f.closed >= f.open ? "+" : "-") << " from " << f.open << " to " << f.closed << ", "
-         << f.links.size() << " links"
-         << (f.branches.size() > 1 ? ", " + std::to_string(f.branches.size()) + " jaws" : "")
-         << (f.breakaway ? ", breakaway" : "") << "\n";
-  for (const grasp::Posture& p : hand.postures) text << "  posture " << p.name << "\n";
-  return text.str();
-}
-
-}  // namespace
 
 void add_hand_command(CLI::App& app) {
   struct Options {
@@ -122,7 +27,7 @@ void add_hand_command(CLI::App& app) {
       ->required();
   command->add_option("--hand-scale", options->scale, "scale every length of a JSON hand")
       ->capture_default_str();
-  options->descriptions.add_to(*command);
+  add_description_options(*command, options->descriptions);
   command->add_flag("--json", options->json, "print the result as JSON");
   command->callback([options] {
     const grasp::HandModel hand = grasp::load_hand(options->hand, options->descriptions.hand(options->scale));

@@ -1,5 +1,5 @@
+#include <graspkit/app/mesh_report.h>
 #include "commands.h"
-#include "mesh_report.h"
 
 #include <graspkit/common/error.h>
 #include <graspkit/decomposition/convex_decomposition.h>

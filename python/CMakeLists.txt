@@ -4,7 +4,7 @@ find_package(pybind11 CONFIG REQUIRED)
 
 pybind11_add_module(_graspkit graspkit_module.cpp)
 set(GRASPKIT_PYTHON ${PYTHON_EXECUTABLE} PARENT_SCOPE)  # the tests run the package with the interpreter it was built for
-target_link_libraries(_graspkit PRIVATE graspkit_commands)
+target_link_libraries(_graspkit PRIVATE graspkit_app)
 target_compile_options(_graspkit PRIVATE ${GRASPKIT_WARNINGS})
 set_target_properties(_graspkit PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/graspkit)
 

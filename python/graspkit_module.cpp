@@ -1,9 +1,9 @@
 // The Python package's native part (`graspkit._graspkit`): meshes as numpy arrays, and every command as a
-// function that runs the CLI's own code (cli/jobs.h, cli/batch.h) and answers with the CLI's JSON as Python
-// objects, poses as (4, 4) arrays. Planning releases the GIL.
-#include "batch.h"
-#include "jobs.h"
-#include "mesh_report.h"
+// function of the application layer (app/: the same typed jobs the command line fills from its options),
+// answering with the command's JSON as Python objects, poses as (4, 4) arrays. Planning releases the GIL.
+#include <graspkit/app/batch.h>
+#include <graspkit/app/jobs.h>
+#include <graspkit/app/mesh_report.h>
 
 #include <graspkit/common/error.h>
 #include <graspkit/decomposition/convex_decomposition.h>
@@ -22,7 +22,7 @@ using namespace pybind11::literals;
 namespace graspkit::python {
 namespace {
 
-using cli::json;
+using app::json;
 using geometry::TriangleMesh;
 
 py::object to_python(const json& j, const std::string& key = "") {
@@ -110,7 +110,7 @@ geometry::Vec3 vec3(const py::object& o, const char* what) {
 }
 
 // The environment: file paths (read as the CLI reads --env) or meshes (in metres).
-void add_environment(const py::object& env, cli::EnvironmentInput& paths, std::vector<TriangleMesh>& meshes) {
+void add_environment(const py::object& env, app::EnvironmentInput& paths, std::vector<TriangleMesh>& meshes) {
   for (const py::handle item : env) {
     if (py::isinstance<py::str>(item))
       paths.paths.push_back(item.cast<std::string>());
@@ -119,9 +119,9 @@ void add_environment(const py::object& env, cli::EnvironmentInput& paths, std::v
   }
 }
 
-cli::SearchInput search(std::uint64_t seed, int count, int threads, double mu, int cone_edges,
+app::SearchInput search(std::uint64_t seed, int count, int threads, double mu, int cone_edges,
                         const std::string& contact, std::optional<std::size_t> patience) {
-  cli::SearchInput s;
+  app::SearchInput s;
   s.seed = seed;
   s.count = count;
   s.threads = threads;
@@ -142,6 +142,29 @@ std::string base_text(const py::object& base) {
   return text;
 }
 
+// A plan's job from plan()'s arguments (and batch_item()'s): what `graspkit plan` fills from its options.
+app::PlanJob plan_job(const std::string& hand, const py::object& env, std::uint64_t seed, int count,
+                      const py::object& robot, const py::object& base, int threads, double mu, int cone_edges,
+                      const std::string& contact, std::optional<std::size_t> patience, double hand_scale,
+                      double height, const std::vector<std::string>& package_paths,
+                      const std::string& hand_config, const std::string& physics, double density,
+                      const std::string& mjcf) {
+  app::PlanJob job;
+  if (!physics.empty() && physics != "report" && physics != "filter")
+    throw Error("physics must be \"\", \"report\" or \"filter\"");
+  job.physics = {physics, density, mjcf};
+  job.hand = hand;
+  job.hand_scale = hand_scale;
+  if (!robot.is_none()) job.robot = robot.cast<std::string>(), job.hand.clear();
+  job.base = base_text(base);
+  job.height = height;
+  add_environment(env, job.environment, job.environment_meshes);
+  job.descriptions.package_paths = package_paths;
+  job.descriptions.hand_config = hand_config;
+  job.search = search(seed, count, threads, mu, cone_edges, contact, patience);
+  return job;
+}
+
 // The module's meshes: the type, reading, inspecting.
 void bind_meshes(py::module_& m) {
   using namespace graspkit;
@@ -159,12 +182,12 @@ void bind_meshes(py::module_& m) {
       "read_mesh",
       [](const std::string& path, const std::string& units) {
         py::gil_scoped_release release;
-        return cli::MeshInput{path, units}.load().mesh;
+        return app::MeshInput{path, units}.load().mesh;
       },
       "path"_a, "units"_a = "m", "Reads a mesh file (OBJ, OFF, PLY, STL, and assimp's formats) into metres.");
 
   m.def(
-      "inspect", [](const TriangleMesh& mesh) { return to_python(cli::mesh_report(mesh)); }, "mesh"_a,
+      "inspect", [](const TriangleMesh& mesh) { return to_python(app::mesh_report(mesh)); }, "mesh"_a,
       "Validity, mass properties and principal axes: the keys of `graspkit inspect --json`.");
 }
 
@@ -179,7 +202,7 @@ void bind_decompositions(py::module_& m) {
         {
           py::gil_scoped_release release;
           json repaired;
-          result = geometry::split(cli::cleaned_solid(mesh, repaired), plane);
+          result = geometry::split(app::cleaned_solid(mesh, repaired), plane);
         }
         return py::make_tuple(result.below.mesh, result.above.mesh);
       },
@@ -237,24 +260,14 @@ void bind_planning(py::module_& m) {
          const std::string& contact, std::optional<std::size_t> patience, double hand_scale, double height,
          const std::vector<std::string>& package_paths, const std::string& hand_config,
          const std::string& physics, double density, const std::string& mjcf) {
-        cli::PlanJob job;
-        if (!physics.empty() && physics != "report" && physics != "filter")
-          throw Error("physics must be \"\", \"report\" or \"filter\"");
-        job.physics = {physics, density, mjcf};
+        app::PlanJob job =
+            plan_job(hand, env, seed, count, robot, base, threads, mu, cone_edges, contact, patience,
+                     hand_scale, height, package_paths, hand_config, physics, density, mjcf);
         job.mesh = mesh;
-        job.hand = hand;
-        job.hand_scale = hand_scale;
-        if (!robot.is_none()) job.robot = robot.cast<std::string>(), job.hand.clear();
-        job.base = base_text(base);
-        job.height = height;
-        add_environment(env, job.environment, job.environment_meshes);
-        job.descriptions.package_paths = package_paths;
-        job.descriptions.hand_config = hand_config;
-        job.search = search(seed, count, threads, mu, cone_edges, contact, patience);
         json out;
         {
           py::gil_scoped_release release;
-          out = cli::run_plan(job);
+          out = app::run_plan(job);
         }
         return to_python(out);
       },
@@ -277,7 +290,7 @@ void bind_planning(py::module_& m) {
           decomposition::ConvexDecompositionOptions options;
           options.max_concavity = max_concavity;
           options.max_parts = max_parts;
-          result = decomposition::convex_decomposition(cli::cleaned_solid(mesh, repaired), options);
+          result = decomposition::convex_decomposition(app::cleaned_solid(mesh, repaired), options);
         }
         py::list parts;
         for (const auto& part : result.parts) parts.append(part.hull);
@@ -302,7 +315,7 @@ void bind_handover(py::module_& m) {
          const py::object& env, std::uint64_t seed, int count, int threads, const std::string& strategy,
          int max_tries, int depth, double clearance, double height) {
         if (robots.size() != 2) throw Error("robots: give two, e.g. (\"ur5e\", \"human\")");
-        cli::HandoverJob job;
+        app::HandoverJob job;
         job.mesh = mesh;
         job.robots = robots[0] + "," + robots[1];
         if (!bases.is_none()) {
@@ -320,7 +333,7 @@ void bind_handover(py::module_& m) {
         json out;
         {
           py::gil_scoped_release release;
-          out = cli::run_handover(job);
+          out = app::run_handover(job);
         }
         return to_python(out);
       },
@@ -337,7 +350,7 @@ void bind_batch(py::module_& m) {
       "read_manifest",
       [](const std::string& manifest) {
         py::list out;
-        for (const cli::ManifestEntry& e : cli::read_manifest(manifest))
+        for (const app::ManifestEntry& e : app::read_manifest(manifest))
           out.append(py::dict("mesh"_a = e.mesh, "path"_a = e.path, "units"_a = e.units));
         return out;
       },
@@ -345,29 +358,53 @@ void bind_batch(py::module_& m) {
 
   m.def(
       "batch_item",
-      [](const std::string& manifest, std::size_t index, const std::string& output,
-         const std::vector<std::string>& args) {
-        // The per-mesh work of `graspkit batch MANIFEST -o OUTPUT ARGS...`, parsed by the batch command
-        // itself.
-        const std::vector<cli::ManifestEntry> entries = cli::read_manifest(manifest);
+      [](const std::string& manifest, std::size_t index, const std::string& output, const std::string& hand,
+         const py::object& robot, const py::object& robots, const py::object& env, std::uint64_t seed,
+         std::optional<int> count, int threads, double mu, int cone_edges, const std::string& contact,
+         std::optional<std::size_t> patience, double hand_scale, double height,
+         const std::vector<std::string>& package_paths, const std::string& hand_config,
+         const std::string& physics, double density, const std::string& mjcf) {
+        const std::vector<app::ManifestEntry> entries = app::read_manifest(manifest);
         if (index >= entries.size()) throw Error(manifest + ": no line " + std::to_string(index));
-        cli::BatchJob job = cli::parse_batch_job(args);
+        app::BatchJob job;
         job.output = output;
+        job.plan =
+            plan_job(hand, env, seed, count.value_or(10), robot, py::none(), threads, mu, cone_edges, contact,
+                     patience, hand_scale, height, package_paths, hand_config, physics, density, mjcf);
+        if (!robots.is_none()) {  // a hand-over per mesh, as `graspkit batch --robots A,B`
+          const auto pair = robots.cast<std::vector<std::string>>();
+          if (pair.size() != 2) throw Error("robots: give two, e.g. (\"ur5e\", \"human\")");
+          job.handovers = true;
+          app::HandoverJob& h = job.handover;
+          h.robots = pair[0] + "," + pair[1];
+          h.height = height;
+          h.environment = job.plan.environment;
+          h.environment_meshes = job.plan.environment_meshes;
+          h.descriptions = job.plan.descriptions;
+          h.physics = job.plan.physics;
+          if (h.physics.mode == "filter") h.physics.mode = "report";  // a hand-over tests its pair
+          h.search = job.plan.search;
+          h.search.count = count.value_or(app::HandoverJob().search.count);
+        }
         json line;
         {
           py::gil_scoped_release release;
-          line = cli::batch_item(job, entries[index], index);
+          line = app::batch_item(job, entries[index], index);
         }
         return to_python(line);
       },
-      "manifest"_a, "index"_a, "output"_a, "args"_a = std::vector<std::string>(),
-      "Plans one manifest line as `graspkit batch` does (output file, skipping one that exists); its status "
-      "line.");
+      "manifest"_a, "index"_a, "output"_a, "hand"_a = "barrett", "robot"_a = py::none(),
+      "robots"_a = py::none(), "env"_a = py::tuple(), "seed"_a = 1, "count"_a = py::none(), "threads"_a = 0,
+      "mu"_a = 0.5, "cone_edges"_a = 8, "contact"_a = "auto", "patience"_a = py::none(), "hand_scale"_a = 1.0,
+      "height"_a = 0.0, "package_paths"_a = std::vector<std::string>(), "hand_config"_a = "",
+      "physics"_a = "", "density"_a = 500.0, "mjcf"_a = "",
+      "Plans one manifest line as `graspkit batch` does (its output file, skipping one that exists), with "
+      "plan()'s options, or a hand-over between `robots`; its status line.");
   m.def("append_status", [](const std::string& file, const py::dict& line) {
-    cli::append_status(file,
+    app::append_status(file,
                        json::parse(py::module_::import("json").attr("dumps")(line).cast<std::string>()));
   });
-  m.def("status_file", &cli::status_file, "output"_a, "shard"_a, "shards"_a);
+  m.def("status_file", &app::status_file, "output"_a, "shard"_a, "shards"_a);
 }
 
 }  // namespace

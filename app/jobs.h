@@ -4,13 +4,13 @@
 
 #include "mesh_report.h"
 #include "physics_report.h"
-#include "planning_options.h"
+#include "planning_inputs.h"
 
 #include <optional>
 #include <string>
 #include <vector>
 
-namespace graspkit::cli {
+namespace graspkit::app {
 
 struct PlanJob {
   MeshInput input;                             // read from input.path unless `mesh` is given
@@ -54,4 +54,4 @@ json run_plan(const PlanJob& job, std::string* text = nullptr);
 /// `handover --json`'s answer.
 json run_handover(const HandoverJob& job, std::string* text = nullptr);
 
-}  // namespace graspkit::cli
+}  // namespace graspkit::app

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace graspkit::cli {
+namespace graspkit::app {
 
 json pose_json(const grasp::Pose& pose) {
   json rows = json::array();
@@ -125,4 +125,4 @@ grasp::Pose parse_base(const std::string& text) {
   return grasp::base_pose(values[0], values[1], values[2], values[3]);
 }
 
-}  // namespace graspkit::cli
+}  // namespace graspkit::app

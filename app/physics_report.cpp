@@ -6,23 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-namespace graspkit::cli {
-
-void PhysicsInput::add_to(CLI::App& command, bool filter) {
-  auto* physics = command.add_option(
-      "--physics", mode,
-      filter ? "test the grasps in MuJoCo (report), or return only grasps that hold (filter)"
-             : "test the hand-over in MuJoCo: both squeeze, the giver opens, the receiver holds");
-  physics->check(CLI::IsMember(filter ? std::vector<std::string>{"report", "filter"}
-                                      : std::vector<std::string>{"report"}));
-  command.add_option("--density", density, "the object's density for the physics test (kg/m^3)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  command
-      .add_option("--mjcf", mjcf,
-                  "write each tested scene as MJCF into this directory (MuJoCo's viewer replays it)")
-      ->needs(physics);
-}
+namespace graspkit::app {
 
 physics::PhysicsOptions PhysicsInput::options(const grasp::PlannerOptions& planner) const {
   physics::PhysicsOptions o;
@@ -75,4 +59,4 @@ void write_scene_file(const std::string& directory, const std::string& name, con
   if (!out.flush()) throw Error(path + ": cannot write the scene");
 }
 
-}  // namespace graspkit::cli
+}  // namespace graspkit::app

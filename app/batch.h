@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace graspkit::cli {
+namespace graspkit::app {
 
 struct ManifestEntry {
   std::string mesh;  // as the manifest writes it
@@ -29,10 +29,6 @@ struct BatchJob {
   std::string output;  // the folder
 };
 
-/// The job of `graspkit batch ARGS...` (its options besides the manifest, -o and --shard: --hand, --robot,
-/// --robots, --env, --seed, --count, ...). Throws Error on a usage error.
-BatchJob parse_batch_job(const std::vector<std::string>& args);
-
 /// Plans entry `index` into `<output>/<index>.json` (the command's JSON plus `mesh` and `units`; written to a
 /// temporary name and renamed), unless that file exists. Returns its status line: {index, mesh, status (ok,
 /// error, skipped), error, time_ms}. Never throws for a bad mesh: that is an error line.
@@ -44,4 +40,4 @@ void append_status(const std::string& file, const json& line);
 /// `status-<i>-of-<n>.jsonl` in `output`.
 std::string status_file(const std::string& output, std::size_t shard, std::size_t shards);
 
-}  // namespace graspkit::cli
+}  // namespace graspkit::app

@@ -7,7 +7,7 @@
 #include <iostream>
 #include <sstream>
 
-namespace graspkit::cli {
+namespace graspkit::app {
 namespace {
 
 json json_rows(const Eigen::Matrix3d& m) {
@@ -118,21 +118,6 @@ io::LoadedMesh MeshInput::load() const {
   return io::read_mesh(path, options);
 }
 
-void add_mesh_input(CLI::App& command, MeshInput& input, const std::string& what) {
-  command.add_option("mesh", input.path, what + " (OBJ, OFF, PLY, STL, or any format assimp reads)")
-      ->required();
-  command.add_option("--units", input.units, "length unit of the file; results are in metres")
-      ->check(CLI::IsMember({"m", "cm", "mm"}))
-      ->capture_default_str();
-}
-
-void print_result(const json& result, bool as_json, const std::string& text) {
-  if (as_json)
-    std::cout << result.dump(2) << "\n";
-  else
-    std::cout << text;
-}
-
 geometry::TriangleMesh cleaned_solid(geometry::TriangleMesh mesh, json& report) {
   geometry::ValidityOptions fast;
   fast.check_self_intersections = false;
@@ -150,4 +135,4 @@ geometry::TriangleMesh cleaned_solid(geometry::TriangleMesh mesh, json& report) 
   return mesh;
 }
 
-}  // namespace graspkit::cli
+}  // namespace graspkit::app

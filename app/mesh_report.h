@@ -5,12 +5,11 @@
 #include <graspkit/geometry/triangle_mesh.h>
 #include <graspkit/io/mesh_reader.h>
 
-#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <string>
 
-namespace graspkit::cli {
+namespace graspkit::app {
 
 /// The CLI's JSON: keys in the order they are written (a robot's joints in chain order, results in reading
 /// order).
@@ -26,13 +25,12 @@ json mesh_report(const geometry::TriangleMesh& mesh);
 /// The same, for people: a few aligned lines.
 std::string format_mesh_report(const json& report);
 
-/// Options every command that reads a mesh shares.
+/// A mesh file and its units.
 struct MeshInput {
   std::string path;
   std::string units = "m";
   io::LoadedMesh load() const;
 };
-void add_mesh_input(CLI::App& command, MeshInput& input, const std::string& what = "mesh file");
 
 /// The input as split, decompose and plan need it: a closed, manifold, outward surface without zero-area
 /// triangles. A scan that is not (coincident vertices leave collapsed triangles and zero-volume fins,
@@ -40,7 +38,4 @@ void add_mesh_input(CLI::App& command, MeshInput& input, const std::string& what
 /// what changed (null when nothing did).
 geometry::TriangleMesh cleaned_solid(geometry::TriangleMesh mesh, json& report);
 
-/// Prints `result` as JSON (`json`) or through `text`.
-void print_result(const json& result, bool json, const std::string& text);
-
-}  // namespace graspkit::cli
+}  // namespace graspkit::app

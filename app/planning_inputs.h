@@ -1,5 +1,5 @@
-// What `plan` and `handover` share on the command line: the environment, the search (seed, count, patience,
-// threads) and the wrench space (μ, cone edges) — options, loading and the planner's settings from them.
+// What a plan and a hand-over share as inputs: the environment, the descriptions' folders, the search (seed,
+// count, patience, threads) and the wrench space (μ, cone edges), with the planner's settings from them.
 #pragma once
 
 #include "mesh_report.h"
@@ -14,12 +14,11 @@
 #include <string>
 #include <vector>
 
-namespace graspkit::cli {
+namespace graspkit::app {
 
 struct EnvironmentInput {
   std::vector<std::string> paths;
   std::string units = "m";
-  void add_to(CLI::App& command);
   /// Each mesh read and cleaned into a solid.
   std::vector<geometry::TriangleMesh> load() const;
 };
@@ -42,7 +41,6 @@ std::vector<io::SceneGroup> object_and_environment(const geometry::TriangleMesh&
 struct DescriptionInput {
   std::vector<std::string> package_paths;
   std::string hand_config;
-  void add_to(CLI::App& command);
   grasp::HandOptions hand(double scale = 1.0) const;
 };
 
@@ -57,12 +55,10 @@ struct SearchInput {
   int cone_edges = 8;
   std::string contact = "auto";
   double torsion = grasp::kDefaultTorsion;
-  /// `count_help` says what --count counts.
-  void add_to(CLI::App& command, const std::string& count_help);
   /// `defaults` with what was given: the whole object's SPEC §4 wrench defaults with μ and the cone edges,
   /// the pool.
   grasp::PlannerOptions planner(const geometry::TriangleMesh& object, ParallelFor& pool,
                                 grasp::PlannerOptions defaults = {}) const;
 };
 
-}  // namespace graspkit::cli
+}  // namespace graspkit::app

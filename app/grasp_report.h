@@ -3,7 +3,7 @@
 #pragma once
 
 #include "mesh_report.h"
-#include "planning_options.h"
+#include "planning_inputs.h"
 
 #include <graspkit/grasp/planning/grasp_planner.h>
 #include <graspkit/grasp/robots/robot_model.h>
@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace graspkit::cli {
+namespace graspkit::app {
 
 /// A 4×4 pose as rows.
 json pose_json(const grasp::Pose& pose);
@@ -42,4 +42,4 @@ grasp::RobotModel load_robot_spec(const std::string& spec, double height,
 /// "x,y,z,yaw" as a base pose.
 grasp::Pose parse_base(const std::string& text);
 
-}  // namespace graspkit::cli
+}  // namespace graspkit::app

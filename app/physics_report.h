@@ -9,14 +9,12 @@
 
 #include <string>
 
-namespace graspkit::cli {
+namespace graspkit::app {
 
 struct PhysicsInput {
   std::string mode;      // empty (off), "report" or "filter"
   double density = 500;  // kg/m³
   std::string mjcf;      // directory for the scenes; empty: none
-  /// `filter`: whether the command offers --physics filter (a hand-over reports only).
-  void add_to(CLI::App& command, bool filter);
   bool on() const { return !mode.empty(); }
   /// The physics options of a plan with `planner`'s μ and torsion.
   physics::PhysicsOptions options(const grasp::PlannerOptions& planner) const;
@@ -37,4 +35,4 @@ json physics_summary(const physics::ObjectBody& object, const physics::PhysicsOp
 /// Writes `xml` as DIR/NAME (DIR made when missing).
 void write_scene_file(const std::string& directory, const std::string& name, const std::string& xml);
 
-}  // namespace graspkit::cli
+}  // namespace graspkit::app
