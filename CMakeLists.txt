@@ -123,10 +123,10 @@ set(GRASPKIT_SOURCES
   geometry/self_union.cpp
   geometry/mesh_repair.cpp
   geometry/plane_split.cpp
-  geometry/cut_cap.cpp
+  geometry/detail/cut_cap.cpp
   geometry/convex_hull_6d.cpp
   geometry/convex_hull_3d.cpp
-  geometry/hyperplane_6d.cpp
+  geometry/detail/hyperplane_6d.cpp
   io/units.cpp
   decomposition/inertial_decomposition.cpp
   decomposition/convex_decomposition.cpp
@@ -156,8 +156,8 @@ set(GRASPKIT_SOURCES
   io/scene_writer.cpp
   io/html_scene.cpp
   io/mesh_reader.cpp
-  io/native_readers.cpp
-  io/assimp_reader.cpp
+  io/detail/native_readers.cpp
+  io/detail/assimp_reader.cpp
   io/mesh_writer.cpp
 )
 

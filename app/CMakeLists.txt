@@ -1,6 +1,6 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # Debian's libhdf5-dev (FindHDF5 needs the C language)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET GLOBAL hdf5)  # Debian's libhdf5-dev (FindHDF5 needs the C language)
 
 # The application layer: plan, hand-over, batch, export and the reports as functions of typed inputs, answering
 # with the JSON of SPEC §7. The command line and the Python package are its two front ends, so both answer with

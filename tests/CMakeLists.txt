@@ -15,11 +15,16 @@ function(graspkit_test_suite name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-graspkit_test_suite(io_tests io/mesh_io_test.cpp)
+graspkit_test_suite(io_tests io/mesh_reader_test.cpp io/mesh_writer_test.cpp io/units_test.cpp
+  io/scene_writer_test.cpp io/html_scene_test.cpp)
+target_link_libraries(io_tests PRIVATE nlohmann_json::nlohmann_json)  # the page's data, read back
 graspkit_test_suite(geometry_tests
+  geometry/triangle_mesh_test.cpp
   geometry/mass_properties_test.cpp
-  geometry/validity_test.cpp
-  geometry/repair_test.cpp
+  geometry/mesh_validity_test.cpp
+  geometry/self_intersections_test.cpp
+  geometry/mesh_repair_test.cpp
+  geometry/self_union_test.cpp
   geometry/plane_split_test.cpp
   geometry/surface_queries_test.cpp
   geometry/convex_hull_3d_test.cpp)
@@ -33,10 +38,34 @@ find_library(GRASPKIT_QHULL_R qhull_r REQUIRED)
 add_library(graspkit_qhull_reference STATIC support/qhull_reference.cpp)
 target_link_libraries(graspkit_qhull_reference PUBLIC graspkit::graspkit ${GRASPKIT_QHULL_R})
 target_include_directories(graspkit_qhull_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-graspkit_test_suite(grasp_tests grasp/wrench_space_test.cpp geometry/convex_hull_6d_test.cpp grasp/grasp_planner_test.cpp
-  grasp/robot_test.cpp grasp/urdf_test.cpp grasp/interactive_planner_test.cpp grasp/robust_quality_test.cpp
+graspkit_test_suite(grasp_tests
+  geometry/convex_hull_6d_test.cpp
+  grasp/wrench/wrench_space_test.cpp
+  grasp/wrench/contact_sets_test.cpp
+  grasp/kinematics/kinematic_tree_test.cpp
+  grasp/kinematics/hand_collision_test.cpp
+  grasp/hands/hand_model_test.cpp
+  grasp/hands/finger_contacts_test.cpp
+  grasp/robots/robot_model_test.cpp
+  grasp/robots/inverse_kinematics_test.cpp
+  grasp/robots/robot_reach_test.cpp
+  grasp/descriptions/hand_loading_test.cpp
+  grasp/descriptions/robot_loading_test.cpp
+  grasp/descriptions/urdf_import_test.cpp
+  grasp/planning/grasp_candidates_test.cpp
+  grasp/planning/grasp_evaluator_test.cpp
+  grasp/planning/grasp_planner_test.cpp
+  grasp/planning/interactive_planner_test.cpp
+  grasp/planning/robust_quality_test.cpp
   common/parallel_for_test.cpp)
 target_link_libraries(grasp_tests PRIVATE graspkit_qhull_reference)
+if(TARGET graspkit_app)
+  # The application layer's functions, called as the command line and Python call them.
+  graspkit_test_suite(app_tests app/mesh_report_test.cpp app/planning_inputs_test.cpp app/grasp_report_test.cpp
+    app/hand_report_test.cpp app/physics_report_test.cpp app/plan_test.cpp app/handover_test.cpp
+    app/batch_test.cpp app/export_test.cpp)
+  target_link_libraries(app_tests PRIVATE graspkit_app PkgConfig::HDF5)
+endif()
 if(TARGET graspkit_cli)
   graspkit_test_suite(cli_tests cli/cli_test.cpp)
   target_compile_definitions(cli_tests PRIVATE GRASPKIT_CLI="$<TARGET_FILE:graspkit_cli>")

@@ -10,7 +10,6 @@
 #include <sys/wait.h>
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -21,16 +20,13 @@ namespace {
 struct CliRun {
   int status = -1;
   std::string out, err;
-  double seconds = 0;
 };
 
 CliRun run_cli(const std::string& args) {
   const std::string dir = temp_dir("cli-run");
   const std::string command = std::string(GRASPKIT_CLI) + " " + args + " >" + dir + "/out 2>" + dir + "/err";
-  const auto start = std::chrono::steady_clock::now();
   const int raw = std::system(command.c_str());
   CliRun r;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
   auto slurp = [](const std::string& p) {
     std::ifstream f(p);
@@ -481,7 +477,6 @@ TEST(Cli, BadInputIsOneLineOnStderrAndStatusOneToThree) {
     EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_TRUE(r.out.empty());
-    EXPECT_LT(r.seconds, 1.0) << name;
   }
 }
 

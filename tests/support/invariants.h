@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <string>
 
 namespace graspkit::testing {
@@ -24,6 +25,19 @@ inline ::testing::AssertionResult is_closed_solid(const geometry::TriangleMesh& 
   const double volume = geometry::mass_properties(mesh).volume;
   if (!(volume > 0)) return ::testing::AssertionFailure() << "volume " << volume;
   return ::testing::AssertionSuccess();
+}
+
+inline bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// Triangle by triangle, the corners are at the same positions, bit for bit.
+inline void expect_same_corners(const geometry::TriangleMesh& a, const geometry::TriangleMesh& b) {
+  ASSERT_EQ(a.triangles.size(), b.triangles.size());
+  for (std::size_t f = 0; f < a.triangles.size(); ++f)
+    for (int k = 0; k < 3; ++k)
+      for (int d = 0; d < 3; ++d) {
+        const double x = a.vertices[a.triangles[f][k]][d], y = b.vertices[b.triangles[f][k]][d];
+        ASSERT_TRUE(same_bits(x, y)) << "triangle " << f << " corner " << k << ": " << x << " vs " << y;
+      }
 }
 
 }  // namespace graspkit::testing

@@ -1,8 +1,9 @@
-// Readers and writers: exact round trips, every native format and variant, assimp formats, and bad input.
+// Readers: every native format and variant, assimp formats, files read by what they hold, and bad input.
 #include <graspkit/common/error.h>
 #include <graspkit/io/mesh_reader.h>
 #include <graspkit/io/mesh_writer.h>
 
+#include "support/invariants.h"
 #include "support/mesh_generators.h"
 #include "support/test_paths.h"
 
@@ -22,47 +23,6 @@ using io::read_mesh;
 void write_file(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
 }
-
-// A mesh whose coordinates need all 17 digits, and some that are awkward to print.
-TriangleMesh awkward_mesh() {
-  TriangleMesh m = uv_sphere(1.0 / 3.0, 6, 9);
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> jitter(-1e-3, 1e-3);
-  for (Vec3& v : m.vertices) v += Vec3(jitter(rng), jitter(rng), jitter(rng));
-  m.vertices[2] = {5e-324, -0.0, 1e300};
-  m.vertices[3] = {0.1, 0.2, 0.30000000000000004};
-  return m;
-}
-
-class RoundTrip : public ::testing::TestWithParam<const char*> {};
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
-// Triangle by triangle, the corners are at the same positions, bit for bit.
-void expect_same_corners(const TriangleMesh& a, const TriangleMesh& b) {
-  ASSERT_EQ(a.triangles.size(), b.triangles.size());
-  for (std::size_t f = 0; f < a.triangles.size(); ++f)
-    for (int k = 0; k < 3; ++k)
-      for (int d = 0; d < 3; ++d) {
-        const double x = a.vertices[a.triangles[f][k]][d], y = b.vertices[b.triangles[f][k]][d];
-        ASSERT_TRUE(same_bits(x, y)) << "triangle " << f << " corner " << k << ": " << x << " vs " << y;
-      }
-}
-
-TEST_P(RoundTrip, WriteThenReadGivesTheSameMeshBitForBit) {
-  const TriangleMesh m = awkward_mesh();
-  const std::string format = GetParam();
-  const std::string path = temp_dir("roundtrip") + "/mesh." + format;
-  io::write_mesh(path, m);
-  const TriangleMesh back = read_mesh(path).mesh;
-  expect_same_corners(back, m);
-  if (format != "stl") {  // STL has no shared vertices: welding numbers them in order of first use
-    EXPECT_EQ(back.triangles, m.triangles);
-    EXPECT_EQ(back.vertices.size(), m.vertices.size());
-  }
-}
-
-INSTANTIATE_TEST_SUITE_P(Formats, RoundTrip, ::testing::Values("off", "obj", "ply", "stl"));
 
 TEST(ObjReader, NegativeIndicesPolygonsAndAttributes) {
   const std::string text =
@@ -151,14 +111,6 @@ TEST(StlReader, TruncatedBinaryNamesTheSizes) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("12 triangles"), std::string::npos) << e.what();
   }
-}
-
-TEST(Units, MillimetresAreScaledToMetres) {
-  const std::string text = "v 0 0 0\nv 1000 0 0\nv 0 250 0\nf 1 2 3\n";
-  const auto m = parse_mesh(text, "obj", {io::Units::millimetres, true}).mesh;
-  EXPECT_EQ(m.vertices[1], Vec3(1, 0, 0));
-  EXPECT_EQ(m.vertices[2], Vec3(0, 0.25, 0));
-  EXPECT_THROW(io::parse_units("inch"), Error);
 }
 
 TEST(AssimpReader, ReadsGltfWithEmbeddedBuffer) {
@@ -290,11 +242,6 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(BadInput, MissingFileAndDirectory) {
   EXPECT_THROW(read_mesh("/nonexistent/mesh.obj"), Error);
   EXPECT_THROW(read_mesh(temp_dir("dir")), Error);
-}
-
-TEST(Writer, UnknownExtensionIsAnError) {
-  EXPECT_THROW(io::write_mesh(temp_dir("writer") + "/mesh.xyz", unit_cube()), Error);
-  EXPECT_THROW(io::write_mesh("/nonexistent/dir/mesh.obj", unit_cube()), Error);
 }
 
 }  // namespace

@@ -103,17 +103,6 @@ TEST(Validity, DisjointCubesAreTwoComponentsOfGenusZero) {
   EXPECT_TRUE(r.outward);
 }
 
-TEST(Validity, OverlappingCubesSelfIntersect) {
-  const auto r = check_validity(merged(unit_cube(), translated(unit_cube(), Vec3(0.5, 0.5, 0.5))));
-  EXPECT_GT(r.self_intersections, 0u);
-  EXPECT_FALSE(r.is_solid());
-}
-
-TEST(Validity, TouchingNeighboursAreNoSelfIntersection) {
-  // Sharing vertices and edges is what neighbours do; a fine sphere has thousands of such pairs.
-  EXPECT_EQ(geometry::count_self_intersections(uv_sphere(1, 40, 80)), 0u);
-}
-
 TEST(Validity, ZeroAreaAndCollapsedTrianglesAreDegenerate) {
   TriangleMesh m = unit_cube();
   m.vertices.push_back({0.5, 0, 0});  // on the edge (0,0,0)-(1,0,0)

@@ -1,9 +1,9 @@
 // assimp's importers, as Debian packages them, are not hardened against crafted files: some abort or corrupt
 // their heap (SPEC §13). So each import runs in a child process that sends the triangles back through a pipe;
 // its death or a hang is an error about the file, never a crash of graspkit.
-#include "detail/native_readers.h"
+#include "native_readers.h"
 
-#include "../common/error.h"
+#include "../../common/error.h"
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>

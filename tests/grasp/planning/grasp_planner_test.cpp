@@ -1,5 +1,5 @@
-// Hands, finger contacts and the planner: every returned grasp checked independently of the planner's
-// filters.
+// The planner (Algorithm 1): every returned grasp checked independently of the planner's filters, the same
+// plan for a seed and any thread count.
 #include <graspkit/common/error.h>
 #include <graspkit/decomposition/inertial_decomposition.h>
 #include <graspkit/geometry/surface_queries.h>
@@ -22,152 +22,6 @@ namespace {
 
 using geometry::Vec3;
 using grasp::HandModel;
-
-double segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
-  const Vec3 d = b - a;
-  const double t = d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-  return (p - (a + t * d)).norm();
-}
-
-TEST(HandModel, ShippedHandsLoadAndTheirCapsulesCoverTheMeshes) {
-  for (const std::string& name : grasp::shipped_hands()) {
-    const HandModel hand = grasp::load_hand(name);
-    EXPECT_EQ(hand.name, name);
-    EXPECT_FALSE(hand.fingers.empty()) << name;
-    for (const grasp::Link& link : hand.links) {
-      ASSERT_FALSE(link.spheres.empty()) << name << " " << link.name;
-      // The collision capsules contain every vertex of the visual mesh (else the check of a posed mesh could
-      // see a penetration the planner did not).
-      for (const Vec3& v : link.mesh.vertices) {
-        double inside = 1e9;
-        for (const grasp::Capsule& c : link.capsules)
-          inside = std::min(inside, segment_distance(v, c.a, c.b) - c.radius);
-        ASSERT_LE(inside, 1e-9) << name << " " << link.name;
-      }
-      // And the spheres contain the capsules: sample each capsule's surface.
-      for (const grasp::Capsule& c : link.capsules) {
-        const Vec3 axis = (c.b - c.a).norm() > 0 ? Vec3((c.b - c.a).normalized()) : Vec3::UnitZ();
-        const Vec3 u = axis.unitOrthogonal(), w = axis.cross(u);
-        for (int i = 0; i <= 20; ++i)
-          for (int k = 0; k < 12; ++k) {
-            const Vec3 p = c.a + (i / 20.0) * (c.b - c.a) +
-                           c.radius * (std::cos(k * 0.5236) * u + std::sin(k * 0.5236) * w);
-            bool covered = false;
-            for (const grasp::Sphere& s : link.spheres) covered |= (p - s.center).norm() <= s.radius + 1e-12;
-            ASSERT_TRUE(covered) << name << " " << link.name;
-          }
-      }
-    }
-  }
-}
-
-TEST(HandModel, BarrettCouplingAndScale) {
-  const HandModel hand = grasp::load_hand("barrett");
-  const int j12 = hand.joint_index("j12"), j13 = hand.joint_index("j13"), j21 = hand.joint_index("j21");
-  std::vector<double> values = hand.open_configuration(hand.postures[1]);  // spread 30°
-  values[j12] = 1.22;
-  hand.apply_mimics(hand.postures[1], values);
-  EXPECT_NEAR(values[j13], 1.22 * 0.84 / 2.44, 1e-6);  // the URDF's mimic ratio
-  EXPECT_NEAR(values[j21], 0.5236, 1e-12);             // fingers 1 and 2 spread together
-  const HandModel doubled = grasp::load_hand("barrett", 2.0);
-  const auto a = hand.link_poses(grasp::Pose::Identity(), values);
-  const auto b = doubled.link_poses(grasp::Pose::Identity(), values);
-  for (std::size_t l = 0; l < a.size(); ++l)
-    EXPECT_NEAR((2 * a[l].translation() - b[l].translation()).norm(), 0, 1e-12);
-}
-
-// A link's sphere tree: its leaves are the link's spheres, and each node's sphere contains every leaf below
-// it (what lets a node stand for its leaves while it is far).
-TEST(HandModel, SphereTreesContainTheirLeaves) {
-  for (const std::string& name : grasp::shipped_hands())
-    for (const grasp::Link& link : grasp::load_hand(name).links) {
-      std::size_t leaves = 0;
-      for (const grasp::SphereNode& node : link.tree) {
-        if (node.leaf()) {
-          ++leaves;
-          continue;
-        }
-        std::vector<int> below(std::begin(node.children), std::end(node.children));
-        while (!below.empty()) {
-          const grasp::SphereNode& n = link.tree[below.back()];
-          below.pop_back();
-          if (!n.leaf()) {
-            below.insert(below.end(), std::begin(n.children), std::end(n.children));
-            continue;
-          }
-          EXPECT_LE((n.sphere.center - node.sphere.center).norm() + n.sphere.radius,
-                    node.sphere.radius + 1e-12)
-              << name << " " << link.name;
-        }
-      }
-      EXPECT_EQ(leaves, link.spheres.size()) << name << " " << link.name;
-    }
-}
-
-// A posture that comes fingertips first has its approach frame level with the three active fingertips.
-TEST(HandModel, FingertipApproachIsLevelWithTheTips) {
-  for (const char* name : {"barrett", "human"}) {
-    const HandModel hand = grasp::load_hand(name);
-    int pinches = 0;
-    for (const grasp::Posture& posture : hand.postures) {
-      if (posture.name.rfind("pinch", 0) != 0) continue;
-      ++pinches;
-      const auto poses = hand.link_poses(grasp::Pose::Identity(), hand.open_configuration(posture));
-      for (const grasp::Finger& f : hand.fingers) {
-        if (!f.active) continue;
-        const grasp::Link& tip = hand.links[f.links.back()];
-        Vec3 end = tip.capsules.back().a.norm() > tip.capsules.back().b.norm() ? tip.capsules.back().a
-                                                                               : tip.capsules.back().b;
-        const Vec3 local = posture.approach.inverse() * (poses[f.links.back()] * end);
-        EXPECT_NEAR(local.z(), 0, 1e-9) << name << " " << posture.name << " " << f.name;
-        EXPECT_GT(posture.approach.linear().col(2).dot(hand.approach.linear().col(2)), 0.5)
-            << "z still points away from the palm";
-      }
-    }
-    EXPECT_GE(pinches, 2) << name;
-  }
-}
-
-TEST(HandModel, BadDescriptionsAreClearErrors) {
-  EXPECT_THROW(grasp::load_hand("no_such_hand"), Error);
-  const std::string dir = testing::temp_dir("hand_errors");
-  const std::string file = dir + "/bad.json";
-  std::ofstream(file)
-      << "{\"name\": \"x\", \"links\": [{\"name\": \"palm\"}], \"joints\": [{\"name\": \"j\", "
-         "\"parent\": \"palm\", \"child\": \"nowhere\", \"lower\": 0, \"upper\": 1}]}";
-  try {
-    grasp::load_hand(file);
-    FAIL() << "accepted a joint to an unknown link";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos) << e.what();
-  }
-  std::ofstream(file) << "not json";
-  EXPECT_THROW(grasp::load_hand(file), Error);
-  // Found by fuzz_hand: a capsule thin for its length once overflowed the count of its collision spheres.
-  std::ofstream(file)
-      << R"({"name": "x", "links": [{"name": "palm", "capsules": [[0, 0, 0, 1, 0, 0, 1e-300]]}]})";
-  try {
-    grasp::load_hand(file);
-    FAIL() << "accepted a capsule of 1 m and radius 1e-300 m";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("collision spheres"), std::string::npos) << e.what();
-  }
-  EXPECT_THROW(grasp::load_hand("barrett", -1.0), Error);
-  // A fingertip approach needs three active fingertips to be level with.
-  std::ofstream(file)
-      << R"({"name": "two", "links": [{"name": "palm", "capsules": [[0, 0, 0, 0.05, 0, 0, 0.01]]},
-    {"name": "a", "capsules": [[0, 0, 0, 0.04, 0, 0, 0.008]]}, {"name": "b", "capsules": [[0, 0, 0, 0.04, 0, 0, 0.008]]}],
-    "joints": [{"name": "ja", "parent": "palm", "child": "a", "xyz": [0, 0.02, 0], "lower": 0, "upper": 1.5},
-               {"name": "jb", "parent": "palm", "child": "b", "xyz": [0, -0.02, 0], "lower": 0, "upper": 1.5}],
-    "fingers": [{"name": "a", "joint": "ja"}, {"name": "b", "joint": "jb"}],
-    "postures": [{"name": "pinch", "values": {"ja": 0.5, "jb": 0.5}, "approach": "fingertips"}]})";
-  try {
-    grasp::load_hand(file);
-    FAIL() << "accepted a fingertip approach of two fingers";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("three active fingers"), std::string::npos) << e.what();
-  }
-}
 
 struct Planned {
   grasp::PlanResult result;
@@ -276,41 +130,6 @@ TEST(GraspPlanner, Gripper3TakesAGlassAcrossItsBody) {
       const Vec3 radial(c.contact.position.x(), c.contact.position.y(), 0);
       EXPECT_GT(c.contact.normal.dot(radial), 0) << "on the outer wall";
     }
-}
-
-// The obstacles' clearance against brute force over a table and a robot's worth of spheres in their tree:
-// never above the true gap, within the quarter slack of it (or at least `enough`, when asked for no more),
-// exact when the sphere overlaps.
-TEST(CollisionWorld, ObstacleGapIsALowerBoundWithinItsSlack) {
-  const geometry::SurfaceQueries table(
-      testing::translated(testing::box(0.4, 0.4, 0.02), Vec3(-0.2, -0.2, -0.02)));
-  grasp::CollisionWorld world;
-  world.obstacles.meshes.push_back(&table);
-  std::mt19937_64 random(7);
-  std::uniform_real_distribution<double> u(-0.3, 0.3), r(0.005, 0.03);
-  std::vector<grasp::Sphere> spheres;
-  for (int k = 0; k < 300; ++k) spheres.push_back({Vec3(u(random), u(random), 0.2 + u(random)), r(random)});
-  world.obstacles.add_spheres(spheres);
-  int overlapping = 0, capped = 0;
-  for (int k = 0; k < 2000; ++k) {
-    const grasp::Sphere s{Vec3(u(random), u(random), 0.2 + u(random)), r(random)};
-    double truth = table.closest(s.center).distance - s.radius;
-    for (const grasp::Sphere& o : spheres)
-      truth = std::min(truth, (s.center - o.center).norm() - s.radius - o.radius);
-    for (const double enough : {std::numeric_limits<double>::infinity(), 0.01}) {
-      const double gap = world.obstacle_gap(s, enough);
-      EXPECT_LE(gap, truth + 1e-12);
-      if (truth <= 0) {
-        EXPECT_NEAR(gap, truth, 1e-12);
-        ++overlapping;
-      } else {
-        EXPECT_GE(gap, std::min(0.75 * truth, enough) - 1e-12) << "truth " << truth << ", enough " << enough;
-        capped += gap < 0.75 * truth;
-      }
-    }
-  }
-  EXPECT_GT(overlapping, 100);
-  EXPECT_GT(capped, 100) << "enough never let a query stop early";
 }
 
 // The open hand comes from afar until a link touches: it stops where some sphere touches the box (within the
@@ -478,26 +297,6 @@ TEST(GraspPlanner, ObjectWithoutVolumeIsAnError) {
   EXPECT_THROW(geometry::SurfaceQueries{geometry::TriangleMesh{}}, Error);
   const geometry::SurfaceQueries inverted(testing::inverted(testing::box(1, 1, 1)));
   EXPECT_THROW(grasp::GraspTarget::of(inverted), Error);
-}
-
-TEST(SceneWriter, ObjGroupsAndGlbHeader) {
-  const std::string dir = testing::temp_dir("scene_writer");
-  const std::vector<io::SceneGroup> groups{{"object", testing::unit_cube()},
-                                           {"grasp0_palm", testing::box(1, 2, 3)}};
-  io::write_scene(dir + "/s.obj", groups);
-  std::ifstream obj(dir + "/s.obj");
-  std::stringstream text;
-  text << obj.rdbuf();
-  EXPECT_NE(text.str().find("o object\n"), std::string::npos);
-  EXPECT_NE(text.str().find("o grasp0_palm\n"), std::string::npos);
-  EXPECT_NE(text.str().find("f 9 "), std::string::npos)
-      << "the second group's faces index past the first's vertices";
-  io::write_scene(dir + "/s.glb", groups);
-  std::ifstream glb(dir + "/s.glb", std::ios::binary);
-  char magic[4];
-  glb.read(magic, 4);
-  EXPECT_EQ(std::string(magic, 4), "glTF");
-  EXPECT_THROW(io::write_scene(dir + "/s.xyz", groups), Error);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "detail/hyperplane_6d.h"
+#include "hyperplane_6d.h"
 
 #include <CGAL/Mpzf.h>
 

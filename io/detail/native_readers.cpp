@@ -1,7 +1,7 @@
-#include "detail/native_readers.h"
+#include "native_readers.h"
 
-#include "../common/error.h"
-#include "detail/text_scan.h"
+#include "../../common/error.h"
+#include "text_scan.h"
 
 #include <cstdint>
 #include <cstring>

@@ -132,25 +132,6 @@ TEST(Repair, OverlappingPartsKeepTheirOrientation) {
   EXPECT_TRUE(report.reoriented);
 }
 
-TEST(Repair, SelfIntersectionsResolvedIntoTheUnion) {
-  geometry::UnionReport report;
-  const TriangleMesh cylinder_part = cylinder(0.2, 1, 24);
-  const TriangleMesh handle = geometry::resolve_self_intersections(cube_and_handle(), report);
-  EXPECT_GT(report.self_intersecting_pairs, 0u);
-  expect_solid(handle);
-  EXPECT_EQ(geometry::count_self_intersections(handle), 0u);
-  EXPECT_NEAR(mass_properties(handle).volume, 1 + 0.7 * mass_properties(cylinder_part).volume, 1e-12);
-  // Two boxes overlapping in [0.5, 1] x [0.25, 0.75] x [0.25, 1]: 1 + 0.5 - 0.1875.
-  const TriangleMesh boxes = geometry::resolve_self_intersections(
-      merged(unit_cube(), translated(box(1, 0.5, 1), {0.5, 0.25, 0.25})), report);
-  expect_solid(boxes);
-  EXPECT_NEAR(mass_properties(boxes).volume, 1.3125, 1e-14);
-  // Nothing to do: the same mesh back.
-  const TriangleMesh sphere = uv_sphere(1, 8, 16);
-  EXPECT_EQ(geometry::resolve_self_intersections(sphere, report).triangles, sphere.triangles);
-  EXPECT_EQ(report.self_intersecting_pairs, 0u);
-}
-
 TEST(Repair, EmptyInputGivesEmptyOutput) {
   RepairReport report;
   EXPECT_TRUE(repair_mesh(TriangleMesh{}, {}, report).empty());

@@ -1,7 +1,7 @@
-#include "detail/cut_cap.h"
+#include "cut_cap.h"
 
-#include "../common/error.h"
-#include "detail/cgal_kernel.h"
+#include "../../common/error.h"
+#include "cgal_kernel.h"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Constrained_triangulation_plus_2.h>

@@ -1,0 +1,86 @@
+// Finger contacts: each finger of an articulated hand closes until a link touches, and its contact is then on
+// the surface with the normal of a sphere's surface; a finger with nothing in reach closes to its limit; the
+// gripper3 placement puts its three fingertips on a cylinder, P1 and P2 on one side and P3 across.
+#include <graspkit/geometry/surface_queries.h>
+#include <graspkit/grasp/descriptions/hand_loading.h>
+#include <graspkit/grasp/hands/finger_contacts.h>
+
+#include "support/mesh_generators.h"
+
+#include <gtest/gtest.h>
+
+namespace graspkit {
+namespace {
+
+using grasp::Pose;
+using grasp::Vec3;
+
+TEST(FingerContacts, FingersCloseOntoASphereInFrontOfThePalm) {
+  const grasp::HandModel hand = grasp::load_hand("barrett");
+  const grasp::Posture& posture = hand.postures.front();
+  const double radius = 0.03;
+  // A sphere on the approach axis, just clear of the open hand.
+  const Vec3 centre = hand.approach * Vec3(0, 0, radius + 0.02);
+  const geometry::SurfaceQueries sphere(testing::translated(testing::uv_sphere(radius, 24, 48), centre));
+  grasp::CollisionWorld world;
+  world.object = &sphere;
+  int touched = 0;
+  for (std::size_t f = 0; f < hand.fingers.size(); ++f) {
+    if (!hand.fingers[f].active) continue;
+    std::vector<double> values = hand.open_configuration(posture);
+    const grasp::ClosingResult r =
+        grasp::close_finger(hand, posture, int(f), Pose::Identity(), values, world);
+    ASSERT_EQ(r.outcome, grasp::FingerOutcome::touched) << hand.fingers[f].name;
+    ++touched;
+    for (const grasp::FingerContact& c : r.contacts) {
+      EXPECT_EQ(c.finger, int(f));
+      EXPECT_LE(sphere.closest(c.contact.position).distance, 1e-9);
+      // The mesh's facets are within 0.1 mm of the true sphere: its normal is nearly radial.
+      EXPECT_GT(c.contact.normal.dot((c.contact.position - centre).normalized()), 0.99);
+    }
+    // The finger moved from its open value towards its closed one, within its range.
+    const grasp::Finger& finger = hand.fingers[f];
+    EXPECT_GE((values[finger.joint] - finger.open) * (finger.closed - finger.open), 0);
+    EXPECT_LE(std::abs(values[finger.joint] - finger.open), std::abs(finger.closed - finger.open) + 1e-12);
+  }
+  EXPECT_GE(touched, 3);
+  // The same sphere far to the side: every finger closes to its limit.
+  const geometry::SurfaceQueries far(
+      testing::translated(testing::uv_sphere(radius, 12, 24), centre + Vec3(1, 0, 0)));
+  world.object = &far;
+  std::vector<double> values = hand.open_configuration(posture);
+  EXPECT_EQ(grasp::close_finger(hand, posture, 0, Pose::Identity(), values, world).outcome,
+            grasp::FingerOutcome::missed);
+}
+
+TEST(FingerContacts, Gripper3PlacesItsTipsAcrossACylinder) {
+  const grasp::HandModel hand = grasp::load_hand("gripper3");
+  const double radius = 0.025;
+  const geometry::SurfaceQueries cylinder(testing::cylinder(radius, 0.12, 64));  // axis z, from z = 0
+  const Vec3 origin(0, 0, 0.06), approach(0, 0, -1), closing(1, 0, 0);
+  const auto placed = grasp::place_gripper3(hand, cylinder, origin, approach, closing);
+  ASSERT_TRUE(placed.has_value());
+  ASSERT_EQ(placed->contacts.size(), 3u);
+  for (const grasp::FingerContact& c : placed->contacts) {
+    EXPECT_LE(cylinder.closest(c.contact.position).distance, 1e-9);
+    EXPECT_NEAR(c.contact.normal.z(), 0, 1e-9) << "on the side wall";
+  }
+  const Vec3 &p1 = placed->contacts[0].contact.position, &p2 = placed->contacts[1].contact.position,
+             &p3 = placed->contacts[2].contact.position;
+  EXPECT_NEAR(p1.x(), radius * std::cos(M_PI / 64), 2e-3) << "P1 where the closing line leaves the cylinder";
+  EXPECT_NEAR((p2 - p1).norm(), hand.gripper3.separation, 1e-9);
+  // The three tips surround the axis: it lies inside their triangle (seen along z).
+  const auto side = [](const Vec3& a, const Vec3& b, const Vec3& p) {
+    return (b.x() - a.x()) * (p.y() - a.y()) - (b.y() - a.y()) * (p.x() - a.x());
+  };
+  const Vec3 axis(0, 0, 0.06);
+  const double s1 = side(p1, p2, axis), s2 = side(p2, p3, axis), s3 = side(p3, p1, axis);
+  EXPECT_TRUE((s1 > 0 && s2 > 0 && s3 > 0) || (s1 < 0 && s2 < 0 && s3 < 0)) << "the axis outside the tips";
+  EXPECT_EQ(placed->contacts[0].finger, placed->contacts[1].finger);
+  EXPECT_NE(placed->contacts[2].finger, placed->contacts[0].finger);
+  // A line that misses the object places nothing.
+  EXPECT_FALSE(grasp::place_gripper3(hand, cylinder, Vec3(0, 0, 1), approach, closing).has_value());
+}
+
+}  // namespace
+}  // namespace graspkit

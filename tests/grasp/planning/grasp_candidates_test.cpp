@@ -1,0 +1,77 @@
+// The candidates of Algorithm 1: ids and candidates are inverse numberings, frames approach along the six
+// inertial axis directions from the centre of mass first, the sampling is the same for a seed, and each
+// candidate's neighbours are the next turns, postures, standoffs and the nearest origins.
+#include <graspkit/geometry/surface_queries.h>
+#include <graspkit/grasp/descriptions/hand_loading.h>
+#include <graspkit/grasp/planning/grasp_candidates.h>
+
+#include "support/mesh_generators.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+namespace graspkit {
+namespace {
+
+using grasp::CandidateSpace;
+using grasp::Vec3;
+
+TEST(GraspCandidates, NumberingFramesAndDeterminism) {
+  const geometry::SurfaceQueries object(testing::box(0.1, 0.06, 0.2));
+  const grasp::GraspTarget target = grasp::GraspTarget::of(object);
+  const grasp::HandModel hand = grasp::load_hand("barrett");
+  const CandidateSpace space(hand, target, 7, 6, {-0.5, 0.5});
+  ASSERT_GT(space.size(), 0);
+  EXPECT_EQ(space.size(), space.frames() * space.postures() * int(hand.standoffs.size()));
+  EXPECT_EQ(space.directions(), 6);
+  EXPECT_EQ(space.rotations(), 6);
+  for (int id = 0; id < space.size(); ++id) ASSERT_EQ(space.id(space[id]), id);
+  // The six directions are ± each principal axis, and each starts at the centre of mass.
+  for (int d = 0; d < 6; ++d) {
+    const grasp::GraspFrame& f = space.frame(space.frame_index(d, 0, 0));
+    EXPECT_TRUE(f.origin.isApprox(target.center_of_mass, 1e-12));
+    EXPECT_NEAR(std::abs(f.approach.dot(target.frame.axes.col(d / 2))), 1.0, 1e-12);
+    EXPECT_EQ(space.direction_and_turn(space.frame_index(d, 0, 3)), std::make_pair(d, 3));
+  }
+  const CandidateSpace again(hand, target, 7, 6, {-0.5, 0.5}), other(hand, target, 8, 6, {-0.5, 0.5});
+  bool differs = false;
+  for (int k = 0; k < space.frames(); ++k) {
+    EXPECT_EQ(space.frame(k).origin, again.frame(k).origin);
+    EXPECT_EQ(space.frame(k).turn, again.frame(k).turn);
+    differs = differs || space.frame(k).turn != other.frame(k).turn;
+  }
+  EXPECT_TRUE(differs) << "the seed turns the rotation comb";
+}
+
+TEST(GraspCandidates, NeighboursAreNearbyCandidates) {
+  const geometry::SurfaceQueries object(testing::box(0.1, 0.06, 0.2));
+  const grasp::GraspTarget target = grasp::GraspTarget::of(object);
+  const grasp::HandModel hand = grasp::load_hand("barrett");
+  const CandidateSpace space(hand, target, 1, 8, {-0.5, 0.5});
+  for (int id = 0; id < space.size(); id += 7) {
+    const grasp::Candidate c = space[id];
+    const auto [direction, turn] = space.direction_and_turn(c.frame);
+    std::set<int> seen;
+    for (int n : space.neighbours(id)) {
+      ASSERT_GE(n, 0);
+      ASSERT_LT(n, space.size());
+      EXPECT_NE(n, id);
+      EXPECT_TRUE(seen.insert(n).second) << "a neighbour twice";
+      const grasp::Candidate m = space[n];
+      // Same approach direction; at most one of turn, posture, standoff or origin changes.
+      EXPECT_EQ(space.direction_and_turn(m.frame).first, direction);
+      const int dturn = (space.direction_and_turn(m.frame).second - turn + 8) % 8;
+      const int changes = (dturn != 0) + (m.posture != c.posture) + (m.standoff != c.standoff) +
+                          (space.frame(m.frame).origin != space.frame(c.frame).origin);
+      EXPECT_EQ(changes, 1);
+      if (dturn != 0) {
+        EXPECT_TRUE(dturn == 1 || dturn == 7) << "the next turn either way";
+      }
+    }
+    EXPECT_GE(seen.size(), 2u);
+  }
+}
+
+}  // namespace
+}  // namespace graspkit
