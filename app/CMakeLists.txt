@@ -7,6 +7,7 @@ pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET GLOBAL hdf5)  # Debian's libhdf5
 # the same JSON for the same inputs.
 add_library(graspkit_app STATIC
   mesh_report.cpp
+  repair.cpp
   grasp_report.cpp
   hand_report.cpp
   physics_report.cpp

@@ -1,9 +1,6 @@
-#include <graspkit/app/mesh_report.h>
 #include "commands.h"
 
-#include <graspkit/common/error.h>
-#include <graspkit/geometry/mesh_repair.h>
-#include <graspkit/geometry/mesh_validity.h>
+#include <graspkit/app/repair.h>
 #include <graspkit/io/mesh_writer.h>
 
 #include <memory>
@@ -38,41 +35,14 @@ void add_repair_command(CLI::App& app) {
   command->add_flag("--json", options->json, "print the result as JSON");
   command->callback([options] {
     const io::LoadedMesh loaded = options->input.load();
-    geometry::RepairReport changes;
-    geometry::TriangleMesh repaired = geometry::repair_mesh(loaded.mesh, options->repair, changes);
-    geometry::UnionReport united;
-    if (options->resolve) {
-      geometry::ValidityOptions topology_only;
-      topology_only.check_self_intersections = false;
-      const geometry::ValidityReport v = geometry::check_validity(repaired, topology_only);
-      if (!v.closed || !v.manifold() || !v.oriented)
-        throw Error(options->input.path +
-                    ": --resolve-self-intersections needs a closed, manifold mesh; after repair it has " +
-                    std::to_string(v.boundary_edges) + " boundary edges and " +
-                    std::to_string(v.non_manifold_vertices) +
-                    " non-manifold vertices (raise --max-hole-edges?)");
-      repaired = geometry::resolve_self_intersections(repaired, united);
-    }
-    io::write_mesh(options->output, repaired);
-    json changed = {{"welded_vertices", loaded.welded_vertices + changes.welded_vertices},
-                    {"collapsed_faces_removed", changes.collapsed_faces_removed},
-                    {"duplicate_faces_removed", changes.duplicate_faces_removed},
-                    {"unused_vertices_removed", changes.unused_vertices_removed},
-                    {"non_manifold_vertices_split", changes.non_manifold_vertices_split},
-                    {"border_edges_stitched", changes.border_edges_stitched},
-                    {"degenerate_faces_removed", changes.degenerate_faces_removed},
-                    {"holes_filled", changes.holes_filled},
-                    {"holes_left", changes.holes_left},
-                    {"reoriented", changes.reoriented},
-                    {"components_removed", changes.components_removed}};
-    if (options->resolve) {
-      changed["self_intersecting_pairs_resolved"] = united.self_intersecting_pairs;
-      changed["triangles_added_by_the_union"] = united.triangles_added;
-    }
+    const RepairJob job{options->repair, options->resolve, loaded.welded_vertices, options->input.path};
+    const RepairOutcome repaired = app::repair(loaded.mesh, job);
+    io::write_mesh(options->output, repaired.mesh);
+    const json& changed = repaired.changed;
     json result = {{"input", options->input.path},
                    {"output", options->output},
                    {"changed", changed},
-                   {"mesh", mesh_report(repaired)}};
+                   {"mesh", mesh_report(repaired.mesh)}};
     std::ostringstream text;
     text << "wrote " << options->output << "\nchanged:\n";
     for (const auto& [key, value] : changed.items()) text << "  " << key << " " << value << "\n";

@@ -2,13 +2,19 @@
 // function of the application layer (app/: the same typed jobs the command line fills from its options),
 // answering with the command's JSON as Python objects, poses as (4, 4) arrays. Planning releases the GIL.
 #include <graspkit/app/batch.h>
+#include <graspkit/app/export.h>
+#include <graspkit/app/hand_report.h>
 #include <graspkit/app/jobs.h>
 #include <graspkit/app/mesh_report.h>
+#include <graspkit/app/repair.h>
 
 #include <graspkit/common/error.h>
 #include <graspkit/decomposition/convex_decomposition.h>
+#include <graspkit/decomposition/inertial_decomposition.h>
 #include <graspkit/geometry/plane_split.h>
+#include <graspkit/grasp/descriptions/hand_loading.h>
 #include <graspkit/grasp/wrench/contact_sets.h>
+#include <graspkit/io/mesh_writer.h>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -187,6 +193,30 @@ void bind_meshes(py::module_& m) {
       "path"_a, "units"_a = "m", "Reads a mesh file (OBJ, OFF, PLY, STL, and assimp's formats) into metres.");
 
   m.def(
+      "write_mesh", [](const std::string& path, const TriangleMesh& mesh) { io::write_mesh(path, mesh); },
+      "path"_a, "mesh"_a,
+      "Writes a mesh as the extension says (.off, .obj, .ply, .stl), every double exactly.");
+
+  m.def(
+      "repair",
+      [](const TriangleMesh& mesh, std::size_t max_hole_edges, bool keep_largest,
+         bool resolve_self_intersections) {
+        app::RepairJob job;
+        job.repair.max_hole_edges = max_hole_edges;
+        job.repair.keep_largest_component = keep_largest;
+        job.resolve_self_intersections = resolve_self_intersections;
+        app::RepairOutcome out;
+        {
+          py::gil_scoped_release release;
+          out = app::repair(mesh, job);
+        }
+        return py::make_tuple(out.mesh, to_python(out.changed));
+      },
+      "mesh"_a, "max_hole_edges"_a = geometry::RepairOptions().max_hole_edges, "keep_largest"_a = false,
+      "resolve_self_intersections"_a = false,
+      "Repairs a mesh as `graspkit repair` does: (repaired mesh, the dict `changed` of `repair --json`).");
+
+  m.def(
       "inspect", [](const TriangleMesh& mesh) { return to_python(app::mesh_report(mesh)); }, "mesh"_a,
       "Validity, mass properties and principal axes: the keys of `graspkit inspect --json`.");
 }
@@ -208,6 +238,34 @@ void bind_decompositions(py::module_& m) {
       },
       "mesh"_a, "point"_a, "normal"_a,
       "Cuts a closed mesh (repaired first as `split` does) by the plane: (below, above), both closed.");
+
+  m.def(
+      "decompose",
+      [](const TriangleMesh& mesh, int depth, const std::vector<int>& axes) {
+        if (axes.empty() || axes.size() > 3) throw Error("axes: give one to three of 0, 1, 2");
+        decomposition::DecompositionOptions options;
+        options.depth = depth;
+        for (int k = 0; k < 3; ++k) {
+          const int axis = axes[std::size_t(k) % axes.size()];
+          if (axis < 0 || axis > 2) throw Error("axes: give one to three of 0, 1, 2");
+          options.axis_order[std::size_t(k)] = axis;
+        }
+        decomposition::Decomposition tree;
+        {
+          py::gil_scoped_release release;
+          json repaired;
+          tree = decomposition::decompose(app::cleaned_solid(mesh, repaired), options);
+        }
+        py::list out;
+        for (const decomposition::Component* c : tree.leaves())
+          out.append(py::dict("path"_a = c->path, "mesh"_a = c->mesh, "volume"_a = c->mass.volume,
+                              "center_of_mass"_a = to_python(app::json_vector(c->mass.center_of_mass))));
+        return out;
+      },
+      "mesh"_a, "depth"_a = 1, "axes"_a = std::vector<int>{0, 1, 2},
+      "The inertial decomposition (Algorithm 2) as `graspkit decompose`: its leaves, each {path, mesh, "
+      "volume, "
+      "center_of_mass}.");
 }
 
 // The module's grasp quality.
@@ -344,6 +402,23 @@ void bind_handover(py::module_& m) {
 }
 
 // The module's batch planning: manifests, items, status files.
+// The module's hands: what one is, as loaded and inferred.
+void bind_hands(py::module_& m) {
+  using namespace graspkit;
+  m.def(
+      "hand",
+      [](const std::string& hand, double scale, const std::vector<std::string>& package_paths,
+         const std::string& hand_config) {
+        grasp::HandOptions options;
+        options.scale = scale;
+        options.package_paths = package_paths;
+        options.config = hand_config;
+        return to_python(app::hand_report(grasp::load_hand(hand, options)));
+      },
+      "hand"_a, "scale"_a = 1.0, "package_paths"_a = std::vector<std::string>(), "hand_config"_a = "",
+      "What a hand is (a shipped name, a JSON or URDF file): the dict of `graspkit hand --json`.");
+}
+
 void bind_batch(py::module_& m) {
   using namespace graspkit;
   m.def(
@@ -405,6 +480,10 @@ void bind_batch(py::module_& m) {
                        json::parse(py::module_::import("json").attr("dumps")(line).cast<std::string>()));
   });
   m.def("status_file", &app::status_file, "output"_a, "shard"_a, "shards"_a);
+  m.def("export", &app::export_h5, "plan"_a, "h5"_a,
+        "Writes a plan's grasps (a plan --json file, a batch's <k>.json) into an HDF5 file in the ACRONYM "
+        "layout, "
+        "as `graspkit export`.");
 }
 
 }  // namespace
@@ -423,5 +502,6 @@ PYBIND11_MODULE(_graspkit, m) {
   bind_quality(m);
   bind_planning(m);
   bind_handover(m);
+  bind_hands(m);
   bind_batch(m);
 }

@@ -12,8 +12,9 @@ plan in parallel. Failures raise graspkit.Error with the library's message.
 
 `python3 -m graspkit.dask MANIFEST -o DIR ...` runs `graspkit batch`'s per-mesh work on a Dask cluster.
 """
-from ._graspkit import (Error, Mesh, append_status, batch_item, decompose_convex, handover, inspect, plan, quality,
-                        read_manifest, read_mesh, split, status_file)
+from ._graspkit import (Error, Mesh, append_status, batch_item, decompose, decompose_convex, export, hand, handover,
+                        inspect, plan, quality, read_manifest, read_mesh, repair, split, status_file, write_mesh)
 
-__all__ = ["Error", "Mesh", "read_mesh", "inspect", "split", "decompose_convex", "quality", "plan", "handover",
-           "read_manifest", "batch_item"]
+__all__ = ["Error", "Mesh", "read_mesh", "write_mesh", "inspect", "repair", "split", "decompose", "decompose_convex",
+           "quality", "hand", "plan", "handover", "read_manifest", "batch_item", "append_status", "status_file",
+           "export"]

@@ -230,3 +230,34 @@ def test_decompose_convex_holds_every_vertex():
     out = gk.decompose_convex(box)
     assert len(out["parts"]) == 1 and out["max_concavity"] <= out["concavity_bound"]
     assert gk.inspect(out["parts"][0])["volume"] == pytest.approx(6.0)
+
+
+def test_repair_decompose_hand_and_write_mesh_equal_the_cli(tmp_path):
+    mug = os.path.join(DATA, "ycb_025_mug.obj")
+    mesh = gk.read_mesh(mug)
+    repaired, changed = gk.repair(mesh)
+    cli = cli_json("repair", mug, "-o", str(tmp_path / "mug.off"))
+    assert {k: v for k, v in changed.items() if k != "welded_vertices"} == \
+        {k: v for k, v in cli["changed"].items() if k != "welded_vertices"}
+    assert gk.inspect(repaired)["volume"] == cli["mesh"]["volume"]
+    gk.write_mesh(str(tmp_path / "again.off"), repaired)
+    assert gk.inspect(gk.read_mesh(str(tmp_path / "again.off")))["volume"] == cli["mesh"]["volume"]
+    leaves = gk.decompose(mesh, depth=2, axes=(0, 1))
+    cli = cli_json("decompose", mug, "--depth", "2", "--axes", "0,1", "-o", str(tmp_path / "parts"))
+    assert [leaf["path"] for leaf in leaves] == [c["path"] for c in cli["components"]]
+    assert [leaf["volume"] for leaf in leaves] == [c["volume"] for c in cli["components"]]
+    assert sum(leaf["volume"] for leaf in leaves) == pytest.approx(cli["input_volume"], rel=1e-12)
+    assert gk.hand("barrett") == cli_json("hand", "barrett")
+    with pytest.raises(gk.Error):
+        gk.decompose(mesh, axes=(3,))
+
+
+def test_export_equals_the_cli(bottle, tmp_path):
+    h5py = pytest.importorskip("h5py")
+    plan = cli_json("plan", BOTTLE, "--count", "2")
+    (tmp_path / "plan.json").write_text(json.dumps(plan))
+    gk.export(str(tmp_path / "plan.json"), str(tmp_path / "py.h5"))
+    subprocess.run([CLI, "export", str(tmp_path / "plan.json"), "--h5", str(tmp_path / "cli.h5")], check=True)
+    with h5py.File(tmp_path / "py.h5", "r") as a, h5py.File(tmp_path / "cli.h5", "r") as b:
+        assert (a["grasps/transforms"][()] == b["grasps/transforms"][()]).all()
+        assert (a["grasps/qualities/epsilon"][()] == b["grasps/qualities/epsilon"][()]).all()
