@@ -9,6 +9,8 @@
 #include "support/mesh_generators.h"
 #include "support/test_paths.h"
 
+#include "support/random_joints.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,6 +20,8 @@
 
 namespace graspkit {
 namespace {
+
+using testing::random_joints;
 
 using geometry::Vec3;
 using grasp::Pose;
@@ -56,14 +60,6 @@ Eigen::Matrix4d panda_flange(const std::vector<double>& q) {
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
   for (int i = 0; i < 7; ++i) m = m * rot_x(alpha[i]) * trans(a[i], 0) * rot_z(q[i]) * trans(0, d[i]);
   return m * trans(0, 0.107);
-}
-
-std::vector<double> random_joints(const RobotModel& robot, std::mt19937_64& random) {
-  std::vector<double> q;
-  for (int v : robot.variables)
-    q.push_back(
-        std::uniform_real_distribution<double>(robot.arm.joints[v].lower, robot.arm.joints[v].upper)(random));
-  return q;
 }
 
 TEST(Robots, ShippedArmsFollowTheirPublishedKinematicsAndLimits) {

@@ -8,6 +8,8 @@
 
 #include "support/mesh_generators.h"
 
+#include "support/random_joints.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,17 +18,11 @@
 namespace graspkit {
 namespace {
 
+using testing::random_joints;
+
 using geometry::Vec3;
 using grasp::Pose;
 using grasp::RobotModel;
-
-std::vector<double> random_joints(const RobotModel& robot, std::mt19937_64& random) {
-  std::vector<double> q;
-  for (int v : robot.variables)
-    q.push_back(
-        std::uniform_real_distribution<double>(robot.arm.joints[v].lower, robot.arm.joints[v].upper)(random));
-  return q;
-}
 
 TEST(InverseKinematics, RoundTripsWithinTheLimits) {
   for (const char* name : {"ur5e", "panda", "human"}) {
