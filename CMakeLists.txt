@@ -77,6 +77,7 @@ set(GRASPKIT_PUBLIC_HEADERS
   common/error.h
   common/parallel_for.h
   geometry/triangle_mesh.h
+  geometry/primitives.h
   geometry/mass_properties.h
   geometry/mesh_validity.h
   geometry/mesh_repair.h
@@ -115,6 +116,7 @@ set(GRASPKIT_PUBLIC_HEADERS
 set(GRASPKIT_SOURCES
   common/parallel_for.cpp
   geometry/triangle_mesh.cpp
+  geometry/primitives.cpp
   geometry/detail/cgal_kernel.cpp
   geometry/detail/mesh_topology.cpp
   geometry/mass_properties.cpp

@@ -20,6 +20,7 @@ graspkit_test_suite(io_tests io/mesh_reader_test.cpp io/mesh_writer_test.cpp io/
 target_link_libraries(io_tests PRIVATE nlohmann_json::nlohmann_json)  # the page's data, read back
 graspkit_test_suite(geometry_tests
   geometry/triangle_mesh_test.cpp
+  geometry/primitives_test.cpp
   geometry/mass_properties_test.cpp
   geometry/mesh_validity_test.cpp
   geometry/self_intersections_test.cpp

@@ -1,6 +1,7 @@
 #include "urdf_import.h"
 
 #include "../../common/error.h"
+#include "../../geometry/primitives.h"
 #include "../../io/mesh_reader.h"
 #include "detail/description_json.h"
 #include "detail/hand_description.h"
@@ -126,65 +127,6 @@ Pose pose_of(const urdf::Pose& p, const std::string& what) {
 
 // --- geometry: what a link looks like (visual) and what it collides by (collision), in its frame ---
 
-TriangleMesh box_mesh(const Vec3& size) {
-  TriangleMesh m;
-  for (int k = 0; k < 8; ++k)
-    m.vertices.push_back(
-        0.5 * Vec3((k & 1 ? 1 : -1) * size.x(), (k & 2 ? 1 : -1) * size.y(), (k & 4 ? 1 : -1) * size.z()));
-  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  return m;
-}
-
-// A cylinder along z (URDF's), its polygon circumscribing the circle so that the mesh contains the solid.
-TriangleMesh cylinder_mesh(double radius, double length, int sides = 24) {
-  TriangleMesh m;
-  const double r = radius / std::cos(M_PI / sides);
-  for (int s = 0; s < sides; ++s) {
-    const double a = 2 * M_PI * s / sides;
-    for (const double z : {-0.5 * length, 0.5 * length})
-      m.vertices.push_back({r * std::cos(a), r * std::sin(a), z});
-  }
-  m.vertices.push_back({0, 0, -0.5 * length});
-  m.vertices.push_back({0, 0, 0.5 * length});
-  const int bottom = 2 * sides, top = bottom + 1;
-  for (int s = 0; s < sides; ++s) {
-    const int a = 2 * s, b = 2 * ((s + 1) % sides);
-    m.triangles.push_back({a, b, a + 1});
-    m.triangles.push_back({b, b + 1, a + 1});
-    m.triangles.push_back({bottom, b, a});
-    m.triangles.push_back({top, a + 1, b + 1});
-  }
-  return m;
-}
-
-// A UV sphere whose faces lie outside the true sphere (vertices pushed out by the worst chord's sag).
-TriangleMesh sphere_mesh(double radius, int rings = 8, int sectors = 16) {
-  TriangleMesh m;
-  const double r = radius / (std::cos(M_PI / rings) * std::cos(M_PI / sectors));
-  m.vertices.push_back({0, 0, -r});
-  for (int i = 1; i < rings; ++i) {
-    const double polar = M_PI * i / rings;
-    for (int j = 0; j < sectors; ++j) {
-      const double a = 2 * M_PI * j / sectors;
-      m.vertices.push_back(
-          {r * std::sin(polar) * std::cos(a), r * std::sin(polar) * std::sin(a), -r * std::cos(polar)});
-    }
-  }
-  m.vertices.push_back({0, 0, r});
-  const int top = int(m.vertices.size()) - 1;
-  const auto at = [&](int ring, int j) { return 1 + (ring - 1) * sectors + (j % sectors); };
-  for (int j = 0; j < sectors; ++j) {
-    m.triangles.push_back({0, at(1, j + 1), at(1, j)});
-    m.triangles.push_back({top, at(rings - 1, j), at(rings - 1, j + 1)});
-    for (int i = 1; i + 1 < rings; ++i) {
-      m.triangles.push_back({at(i, j), at(i, j + 1), at(i + 1, j)});
-      m.triangles.push_back({at(i, j + 1), at(i + 1, j + 1), at(i + 1, j)});
-    }
-  }
-  return m;
-}
-
 void append(TriangleMesh& to, const TriangleMesh& from, const Pose& pose) {
   const auto base = std::int32_t(to.vertices.size());
   for (const Vec3& v : from.vertices) to.vertices.push_back(pose * v);
@@ -207,14 +149,14 @@ class GeometryReader {
       case urdf::Geometry::BOX: {
         const Vec3 size = vec(std::static_pointer_cast<urdf::Box>(g)->dim);
         for (int k = 0; k < 3; ++k) positive(size[k], "box size");
-        return box_mesh(size);
+        return geometry::box_mesh(size);
       }
       case urdf::Geometry::CYLINDER: {
         const auto c = std::static_pointer_cast<urdf::Cylinder>(g);
-        return cylinder_mesh(positive(c->radius, "radius"), positive(c->length, "length"));
+        return geometry::cylinder_mesh(positive(c->radius, "radius"), positive(c->length, "length"));
       }
       case urdf::Geometry::SPHERE:
-        return sphere_mesh(positive(std::static_pointer_cast<urdf::Sphere>(g)->radius, "radius"));
+        return geometry::sphere_mesh(positive(std::static_pointer_cast<urdf::Sphere>(g)->radius, "radius"));
       case urdf::Geometry::MESH: {
         const auto m = std::static_pointer_cast<urdf::Mesh>(g);
         const Vec3 scale = vec(m->scale);

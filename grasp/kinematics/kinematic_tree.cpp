@@ -1,5 +1,7 @@
 #include "kinematic_tree.h"
 
+#include "../../geometry/primitives.h"
+
 #include "../../common/error.h"
 
 #include <algorithm>
@@ -190,36 +192,12 @@ geometry::TriangleMesh posed_link_mesh(const Link& link, const Pose& pose) {
   if (!link.mesh.empty()) {
     mesh = link.mesh;
   } else {
-    // Each capsule as a closed mesh: a UV sphere split at its equator and stretched along the axis.
-    constexpr int kSegments = 16, kRings = 8;  // kRings per hemisphere
     for (const Capsule& c : link.capsules) {
-      const Vec3 axis = (c.b - c.a).norm() > 0 ? Vec3((c.b - c.a).normalized()) : Vec3::UnitZ();
-      const Vec3 u = axis.unitOrthogonal(), v = axis.cross(u);
+      const geometry::TriangleMesh part = geometry::capsule_mesh(c.a, c.b, c.radius);
       const auto base = std::int32_t(mesh.vertices.size());
-      mesh.vertices.push_back(c.a - c.radius * axis);
-      for (int ring = 1; ring <= 2 * kRings; ++ring) {
-        const int r = ring <= kRings ? ring : ring - 1;  // the equator ring appears twice: once per cap
-        const double polar = M_PI * r / (2 * kRings);
-        const Vec3 centre = ring <= kRings ? c.a : c.b;
-        for (int s = 0; s < kSegments; ++s) {
-          const double azimuth = 2 * M_PI * s / kSegments;
-          mesh.vertices.push_back(
-              centre + c.radius * (-std::cos(polar) * axis +
-                                   std::sin(polar) * (std::cos(azimuth) * u + std::sin(azimuth) * v)));
-        }
-      }
-      mesh.vertices.push_back(c.b + c.radius * axis);
-      const int rings = 2 * kRings;
-      const auto at = [&](int ring, int s) { return base + 1 + (ring - 1) * kSegments + (s % kSegments); };
-      const std::int32_t top = std::int32_t(mesh.vertices.size()) - 1;
-      for (int s = 0; s < kSegments; ++s) {
-        mesh.triangles.push_back({base, at(1, s + 1), at(1, s)});
-        mesh.triangles.push_back({top, at(rings, s), at(rings, s + 1)});
-        for (int ring = 1; ring < rings; ++ring) {
-          mesh.triangles.push_back({at(ring, s), at(ring, s + 1), at(ring + 1, s + 1)});
-          mesh.triangles.push_back({at(ring, s), at(ring + 1, s + 1), at(ring + 1, s)});
-        }
-      }
+      mesh.vertices.insert(mesh.vertices.end(), part.vertices.begin(), part.vertices.end());
+      for (const geometry::Triangle& t : part.triangles)
+        mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
     }
   }
   for (Vec3& p : mesh.vertices) p = pose * p;
