@@ -175,9 +175,9 @@ target_link_libraries(graspkit
 include(GNUInstallDirs)
 # Shipped hands and robots: found in the source tree when run from the build, in share/graspkit/{hands,robots} when installed.
 target_compile_definitions(graspkit PRIVATE
-  GRASPKIT_HANDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/grasp/descriptions/hands"
+  GRASPKIT_HANDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/grasp/hands"
   GRASPKIT_HANDS_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/graspkit/hands"
-  GRASPKIT_ROBOTS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/grasp/descriptions/robots"
+  GRASPKIT_ROBOTS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/grasp/robots"
   GRASPKIT_ROBOTS_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/graspkit/robots"
   GRASPKIT_VIEWER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/io/viewer"
   GRASPKIT_VIEWER_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/graspkit/viewer")
@@ -218,8 +218,10 @@ foreach(header ${GRASPKIT_PUBLIC_HEADERS})
   get_filename_component(dir ${header} DIRECTORY)
   install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/graspkit/${dir})
 endforeach()
-install(DIRECTORY grasp/descriptions/hands/ DESTINATION ${CMAKE_INSTALL_DATADIR}/graspkit/hands)
-install(DIRECTORY grasp/descriptions/robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/graspkit/robots)
+install(DIRECTORY grasp/hands/ DESTINATION ${CMAKE_INSTALL_DATADIR}/graspkit/hands
+        FILES_MATCHING PATTERN "*.json" PATTERN "*.stl" PATTERN "LICENSE*")
+install(DIRECTORY grasp/robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/graspkit/robots
+        FILES_MATCHING PATTERN "*.json" PATTERN "*.stl" PATTERN "LICENSE*")
 install(FILES io/viewer/graspkit_viewer.js io/viewer/LICENSE-three.txt DESTINATION ${CMAKE_INSTALL_DATADIR}/graspkit/viewer)
 install(EXPORT graspkitTargets NAMESPACE graspkit:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspkit)
 configure_package_config_file(cmake/graspkitConfig.cmake.in ${PROJECT_BINARY_DIR}/graspkitConfig.cmake

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Collision capsules for a robot file's arm links, fitted to the collision meshes of the arm's URDF (how the
-capsules of grasp/descriptions/robots/ur5e.json and panda.json were made).
+capsules of grasp/robots/ur5e.json and panda.json were made).
 
 Usage: fit_arm_capsules.py ROBOT.json URDF URDF_BASE_LINK LINK=URDF_LINK[:K] ... [--write]
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Covering capsules for a link mesh (how grasp/descriptions/hands/barrett.json's collision capsules were made).
+"""Covering capsules for a link mesh (how grasp/hands/barrett.json's collision capsules were made).
 
 Usage: fit_capsules.py MESH.stl AXIS NY NZ [SHRINK] [YMIN YMAX]
 AXIS is 0, 1, 2 or pca (the vertices' longest principal direction). Only vertices with YMIN <= y < YMAX are

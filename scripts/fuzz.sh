@@ -32,8 +32,8 @@ for format in obj off ply stl; do
   seed "fuzz_$format" tests/data/*."$format" "$models"/**/*."$format"
 done
 seed fuzz_file "$models"/**/*
-seed fuzz_hand grasp/descriptions/hands/*.json
-seed fuzz_robot grasp/descriptions/robots/*.json
+seed fuzz_hand grasp/hands/*.json
+seed fuzz_robot grasp/robots/*.json
 seed fuzz_urdf tests/data/urdf/*.urdf
 mkdir -p "$out/corpus/fuzz_contacts" "$out/corpus/fuzz_split"
 echo '{"contacts": [{"position": [1, 0, 0], "normal": [1, 0, 0]}, {"position": [-0.5, 0.866, 0], "normal": [-0.5, 0.866, 0]}, {"position": [-0.5, -0.866, 0], "normal": [-0.5, -0.866, 0]}], "mu": 0.5, "cone_edges": 8}' \

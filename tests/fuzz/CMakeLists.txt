@@ -3,21 +3,24 @@
 set(fuzzed_sources
   common/parallel_for.cpp
   geometry/triangle_mesh.cpp
+  geometry/primitives.cpp
   geometry/mass_properties.cpp
   geometry/plane_split.cpp
-  geometry/cut_cap.cpp
+  geometry/detail/cut_cap.cpp
   geometry/convex_hull_6d.cpp
-  geometry/hyperplane_6d.cpp
+  geometry/detail/hyperplane_6d.cpp
   io/units.cpp
   io/mesh_reader.cpp
-  io/native_readers.cpp
-  io/assimp_reader.cpp
+  io/detail/native_readers.cpp
+  io/detail/assimp_reader.cpp
   grasp/wrench/wrench_space.cpp
   grasp/wrench/contact_sets.cpp
   grasp/kinematics/kinematic_tree.cpp
   grasp/descriptions/detail/description_json.cpp
   grasp/hands/hand_model.cpp
   grasp/robots/robot_model.cpp
+  grasp/descriptions/hand_loading.cpp
+  grasp/descriptions/robot_loading.cpp
   grasp/descriptions/urdf_import.cpp
 )
 list(TRANSFORM fuzzed_sources PREPEND ${PROJECT_SOURCE_DIR}/)
