@@ -57,7 +57,7 @@ TEST(Export, TheAcronymLayout) {
   EXPECT_EQ(values_of(file, "grasps/qualities/epsilon", 2), (std::vector<double>{0.2, 0.1}));
   EXPECT_EQ(values_of(file, "grasps/qualities/physics_held", 2), (std::vector<double>{1, 0}));
   EXPECT_EQ(values_of(file, "grasps/joints", 4), (std::vector<double>{0.5, 1, 0.25, 2}));
-  EXPECT_EQ(values_of(file, "grasps/transforms", 16)[3], 0.1);
+  EXPECT_EQ(values_of(file, "grasps/transforms", 32)[3], 0.1);  // two 4x4 poses, row-major
   H5Fclose(file);
 
   std::ofstream(dir + "/not_a_plan.json") << "{\"grasps\": 3}";

@@ -33,7 +33,8 @@ TEST(ContactSets, OneSetTakesTheDefaultsAndItsContactsCentre) {
   EXPECT_LT(s.options.center.norm(), 1e-15);
   EXPECT_NEAR(s.options.torque_scale, 1.0, 1e-3);
   // With the object's centre, the defaults' centre and torque scale.
-  const grasp::ContactSet& o = parse_contact_sets(kTriangle, defaults, true).sets[0];
+  const grasp::ContactSet o =
+      parse_contact_sets(kTriangle, defaults, true).sets[0];  // a copy: the document is a temporary
   EXPECT_EQ(o.options.center, Vec3(5, 5, 5));
   EXPECT_EQ(o.options.torque_scale, 9);
 }
