@@ -61,19 +61,21 @@ json hand_report(const grasp::HandModel& hand) {
     postures.push_back({{"name", p.name}, {"values", values}, {"approach", pose_json(p.approach)}});
   }
   const std::size_t proxies = collision_spheres(hand);
-  return {{"name", hand.name},
-          {"source", hand.source},
-          {"sidecar", hand.sidecar.empty() ? json(nullptr) : json(hand.sidecar)},
-          {"palm", hand.links.front().name},
-          {"links", links},
-          {"joints", joints},
-          {"fingers", fingers},
-          {"approach", pose_json(hand.approach)},
-          {"mount", pose_json(hand.mount)},
-          {"postures", postures},
-          {"standoffs", hand.standoffs},
-          {"pads", hand.pads},
-          {"collision_spheres", proxies}};
+  json out = {{"name", hand.name},
+              {"source", hand.source},
+              {"sidecar", hand.sidecar.empty() ? json(nullptr) : json(hand.sidecar)},
+              {"palm", hand.links.front().name},
+              {"links", links},
+              {"joints", joints},
+              {"fingers", fingers},
+              {"approach", pose_json(hand.approach)},
+              {"mount", pose_json(hand.mount)},
+              {"postures", postures},
+              {"standoffs", hand.standoffs},
+              {"pads", hand.pads},
+              {"collision_spheres", proxies}};
+  if (!hand.warnings.empty()) out["warnings"] = hand.warnings;
+  return out;
 }
 
 // The same, for people.
@@ -99,6 +101,7 @@ std::string format_hand_report(const grasp::HandModel& hand) {
          << (f.branches.size() > 1 ? ", " + std::to_string(f.branches.size()) + " jaws" : "")
          << (f.breakaway ? ", breakaway" : "") << "\n";
   for (const grasp::Posture& p : hand.postures) text << "  posture " << p.name << "\n";
+  for (const std::string& w : hand.warnings) text << "  warning: " << w << "\n";
   return text.str();
 }
 

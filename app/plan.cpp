@@ -154,6 +154,7 @@ json run_plan(const PlanJob& job, std::string* text_out) {
               {"time_ms", time_ms},
               {"repaired", repaired}};
   if (robot) out["robot"] = robot->name;
+  if (!hand.warnings.empty()) out["warnings"] = hand.warnings;
   if (job.robust > 0) report_robust(job, hand, result, surface, environment.obstacles, planner, threads, out);
   std::vector<bool> held;
   if (physics_test) report_physics(job, *physics_test, result, threads, physics_setup_ms, out, held);
@@ -165,6 +166,7 @@ json run_plan(const PlanJob& job, std::string* text_out) {
   }
 
   std::ostringstream text;
+  for (const std::string& w : hand.warnings) text << "warning: " << w << "\n";
   text << hand.name << (robot ? " on " + robot->name : "") << ": " << result.grasps.size()
        << " force-closure grasps from " << s.candidates << " candidates in " << time_ms << " ms\n";
   for (std::size_t i = 0; i < result.grasps.size(); ++i)

@@ -172,6 +172,15 @@ class GeometryReader {
     throw Error(what + ": unknown geometry");
   }
 
+  /// Whether a mesh file name resolves to a file.
+  bool readable(const std::string& name) const {
+    try {
+      return fs::is_regular_file(resolve(name, ""));
+    } catch (const Error&) {
+      return false;
+    }
+  }
+
  private:
   fs::path resolve(const std::string& name, const std::string& what) const {
     if (name.rfind("file://", 0) == 0) return name.substr(7);
@@ -213,18 +222,32 @@ struct LinkShapes {
   TriangleMesh visual, collision;  // in the link frame
 };
 
-LinkShapes link_shapes(const urdf::Link& link, GeometryReader& reader, const std::string& file) {
+// A link's shapes. A visual mesh file that is missing (a description published without its visual meshes) is
+// drawn as the link's collision geometry, with a warning, when the link has any; a missing collision mesh, or
+// a visual one on a link with nothing else, is an error.
+LinkShapes link_shapes(const urdf::Link& link, GeometryReader& reader, const std::string& file,
+                       std::vector<std::string>& warnings) {
   LinkShapes out;
   const std::string what = file + ": link " + link.name;
-  for (const auto& v : link.visual_array)
-    if (v)
-      append(out.visual, reader.shape(v->geometry, what + " (visual)"),
-             pose_of(v->origin, what + " (visual)"));
   for (const auto& c : link.collision_array)
     if (c)
       append(out.collision, reader.shape(c->geometry, what + " (collision)"),
              pose_of(c->origin, what + " (collision)"));
-  if (out.visual.empty()) out.visual = out.collision;
+  bool missing = false;
+  for (const auto& v : link.visual_array) {
+    if (!v) continue;
+    if (!out.collision.empty() && v->geometry && v->geometry->type == urdf::Geometry::MESH &&
+        !reader.readable(std::static_pointer_cast<urdf::Mesh>(v->geometry)->filename)) {
+      if (!missing)
+        warnings.push_back(what + ": its visual mesh " +
+                           std::static_pointer_cast<urdf::Mesh>(v->geometry)->filename +
+                           " is missing; drawn as its collision geometry");
+      missing = true;
+      continue;
+    }
+    append(out.visual, reader.shape(v->geometry, what + " (visual)"), pose_of(v->origin, what + " (visual)"));
+  }
+  if (out.visual.empty() || missing) out.visual = out.collision;
   return out;
 }
 
@@ -353,6 +376,7 @@ struct ImportedTree {
   KinematicTree tree;
   std::vector<LinkShapes> shapes;     // per link
   std::vector<std::string> mimic_of;  // per joint: the URDF's mimic master, resolved after all joints exist
+  std::vector<std::string> warnings;  // what link_shapes let pass
 };
 
 void add_subtree(const urdf::Link& link, int parent_joint_parent, const urdf::Joint* via,
@@ -361,7 +385,7 @@ void add_subtree(const urdf::Link& link, int parent_joint_parent, const urdf::Jo
   Link l;
   l.name = link.name;
   out.tree.links.push_back(std::move(l));
-  out.shapes.push_back(link_shapes(link, reader, file));
+  out.shapes.push_back(link_shapes(link, reader, file, out.warnings));
   const int index = int(out.tree.links.size()) - 1;
   if (via) {
     const std::string what = file + ": joint " + via->name;
@@ -843,6 +867,7 @@ HandModel load_urdf_hand(const std::string& spec, const HandOptions& options) {
     HandModel hand = detail::hand_from_description(description, std::move(t.tree), 1.0, where);
     hand.source = spec;
     hand.sidecar = sidecar_file;
+    hand.warnings = t.warnings;
     return hand;
   });
 }

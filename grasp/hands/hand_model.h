@@ -75,6 +75,9 @@ struct HandModel : KinematicTree {
   bool fingers_must_touch = true;
   std::string source;   // the file it was read from
   std::string sidecar;  // the file that overrode what a URDF implies; empty: none
+  /// What loading it let pass with a repair of its own (a URDF visual mesh that is missing: its collision
+  /// geometry drawn instead), one sentence each naming the file.
+  std::vector<std::string> warnings;
 
   /// Joint values of a posture with every finger open.
   std::vector<double> open_configuration(const Posture& posture) const;

@@ -20,6 +20,7 @@
 #include <fstream>
 #include <random>
 #include <set>
+#include <sstream>
 
 namespace graspkit {
 namespace {
@@ -179,6 +180,38 @@ TEST(Urdf, ParallelJawsHoldABoxOnlyWithTheirPads) {
   grasp::PlannerOptions soft;
   soft.soft_contacts = grasp::PlannerOptions::SoftContacts::all;
   EXPECT_FALSE(plan_box(points, box, soft).result.grasps.empty());
+}
+
+TEST(Urdf, AMissingVisualMeshIsDrawnAsTheCollisionGeometry) {
+  // The fixture gripper with its palm's visual box replaced by a mesh file that is not there.
+  std::ifstream in(kGripper);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string urdf = text.str();
+  const std::string box =
+      R"(<visual><origin xyz="0 0 0.02"/><geometry><box size="0.04 0.12 0.04"/></geometry></visual>)";
+  ASSERT_NE(urdf.find(box), std::string::npos);
+  urdf.replace(urdf.find(box), box.size(),
+               R"(<visual><geometry><mesh filename="meshes/palm_visual.dae"/></geometry></visual>)");
+  const std::string path = write(testing::temp_dir("urdf-missing-visual"), "gripper.urdf", urdf);
+  const grasp::HandModel hand = grasp::load_hand(path);
+  const grasp::HandModel original = grasp::load_hand(kGripper);
+  ASSERT_EQ(hand.warnings.size(), 1u);
+  EXPECT_NE(hand.warnings[0].find("palm_visual.dae"), std::string::npos) << hand.warnings[0];
+  EXPECT_EQ(hand.warnings[0].rfind(path, 0), 0u) << "names the file: " << hand.warnings[0];
+  EXPECT_TRUE(original.warnings.empty());
+  // Drawn as its collision box, which is where the visual box was: the same mesh, the same proxies.
+  EXPECT_EQ(hand.links[0].mesh.vertices, original.links[0].mesh.vertices);
+  EXPECT_EQ(hand.links[0].spheres.size(), original.links[0].spheres.size());
+  // A collision mesh that is missing still refuses the hand.
+  std::string no_collision = text.str();
+  const std::string collision =
+      R"(<collision><origin xyz="0 0 0.02"/><geometry><box size="0.04 0.12 0.04"/></geometry></collision>)";
+  no_collision.replace(no_collision.find(collision), collision.size(),
+                       R"(<collision><geometry><mesh filename="meshes/palm.stl"/></geometry></collision>)");
+  EXPECT_THROW(
+      grasp::load_hand(write(testing::temp_dir("urdf-missing-collision"), "gripper.urdf", no_collision)),
+      Error);
 }
 
 TEST(Urdf, SubtreesAndSidecars) {
