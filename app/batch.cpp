@@ -84,6 +84,23 @@ void append_status(const std::string& file, const json& line) {
   if (written != ssize_t(text.size())) throw Error(file + ": cannot append");
 }
 
+void hand_over_each(BatchJob& job, const std::string& robots, const std::string& bases,
+                    std::optional<int> count) {
+  job.handovers = true;
+  HandoverJob& h = job.handover;
+  h.robots = robots;
+  h.bases = bases;
+  h.height = job.plan.height;
+  h.environment = job.plan.environment;
+  h.environment_meshes = job.plan.environment_meshes;
+  h.descriptions = job.plan.descriptions;
+  h.physics = job.plan.physics;
+  if (h.physics.mode == "filter") h.physics.mode = "report";  // a hand-over tests its pair
+  const int own_count = h.search.count;
+  h.search = job.plan.search;
+  h.search.count = count.value_or(own_count);
+}
+
 json batch_item(const BatchJob& job, const ManifestEntry& entry, std::size_t index) {
   const fs::path out = fs::path(job.output) / (std::to_string(index) + ".json");
   json line = {

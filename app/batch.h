@@ -6,6 +6,7 @@
 #include "jobs.h"
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,12 @@ struct BatchJob {
   bool handovers = false;
   std::string output;  // the folder
 };
+
+/// Makes `job` hand each mesh over between `robots` ("A[:HAND],B[:HAND]"; at `bases` when given) with its
+/// plan's inputs, as `batch --robots` does: a hand-over tests its pair (--physics filter reports), and each
+/// robot plans `count` grasps (none: the hand-over's own default).
+void hand_over_each(BatchJob& job, const std::string& robots, const std::string& bases,
+                    std::optional<int> count);
 
 /// Plans entry `index` into `<output>/<index>.json` (the command's JSON plus `mesh` and `units`; written to a
 /// temporary name and renamed), unless that file exists. Returns its status line: {index, mesh, status (ok,

@@ -54,6 +54,12 @@ struct Scene {
   }
 };
 
+// What both benchmarks run on, so that the hand-over and its single-hand baseline are measured alike: the
+// bottle (0) or the glass (1), on one thread (1) or one per core (0).
+void objects_and_threads(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"glass", "threads"})->Args({0, 0})->Args({1, 0})->Args({0, 1})->Args({1, 1});
+}
+
 // The hand-over as `graspkit handover OBJECT --robots ur5e,ur5e` plans it, the threads started once (the
 // second argument: 1 thread, or 0: one per core).
 void BM_TableI_handover(benchmark::State& state) {
@@ -80,14 +86,7 @@ void BM_TableI_handover(benchmark::State& state) {
   state.counters["paper_over_graspkit"] =
       benchmark::Counter(kPaperTotalSeconds[which], benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_TableI_handover)
-    ->ArgNames({"glass", "threads"})
-    ->Args({0, 0})
-    ->Args({1, 0})
-    ->Args({0, 1})
-    ->Args({1, 1})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+BENCHMARK(BM_TableI_handover)->Apply(objects_and_threads)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Baseline: one Barrett plan of the whole object, no arm, as many threads.
 void BM_Baseline_single_hand_plan(benchmark::State& state) {
@@ -102,11 +101,7 @@ void BM_Baseline_single_hand_plan(benchmark::State& state) {
     benchmark::DoNotOptimize(grasp::plan_grasps(scene.first.hand, target, {}, options).grasps.data());
 }
 BENCHMARK(BM_Baseline_single_hand_plan)
-    ->ArgNames({"glass", "threads"})
-    ->Args({0, 0})
-    ->Args({1, 0})
-    ->Args({0, 1})
-    ->Args({1, 1})
+    ->Apply(objects_and_threads)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -69,34 +69,11 @@ void complete_job(BatchOptions& o, const CLI::App& command, std::size_t shards) 
     job.plan.search.threads = int(std::max<std::size_t>(1, cores / std::min(shards, cores)));
   }
   if (o.robots.empty()) return;
-  job.handovers = true;
-  HandoverJob& h = job.handover;
-  h.robots = o.robots;
-  h.bases = o.bases;
-  h.height = job.plan.height;
-  h.environment = job.plan.environment;
-  h.descriptions = job.plan.descriptions;
-  h.physics = job.plan.physics;
-  if (h.physics.mode == "filter") h.physics.mode = "report";  // a hand-over tests its pair
-  const int count = h.search.count;
-  h.search = job.plan.search;
-  if (command.count("--count") == 0) h.search.count = count;  // handover's own default
+  hand_over_each(job, o.robots, o.bases,
+                 command.count("--count") ? std::optional<int>(job.plan.search.count) : std::nullopt);
 }
 
 }  // namespace
-
-BatchJob parse_batch_job(const std::vector<std::string>& args) {
-  CLI::App app{"batch"};
-  BatchOptions o;
-  add_job_options(app, o);
-  try {
-    app.parse(std::vector<std::string>(args.rbegin(), args.rend()));  // CLI11 takes them last first
-  } catch (const CLI::ParseError& e) {
-    throw Error(std::string("batch options: ") + e.what());
-  }
-  complete_job(o, app, 1);
-  return o.job;
-}
 
 void add_batch_command(CLI::App& app) {
   auto options = std::make_shared<BatchOptions>();

@@ -449,17 +449,7 @@ void bind_batch(py::module_& m) {
         if (!robots.is_none()) {  // a hand-over per mesh, as `graspkit batch --robots A,B`
           const auto pair = robots.cast<std::vector<std::string>>();
           if (pair.size() != 2) throw Error("robots: give two, e.g. (\"ur5e\", \"human\")");
-          job.handovers = true;
-          app::HandoverJob& h = job.handover;
-          h.robots = pair[0] + "," + pair[1];
-          h.height = height;
-          h.environment = job.plan.environment;
-          h.environment_meshes = job.plan.environment_meshes;
-          h.descriptions = job.plan.descriptions;
-          h.physics = job.plan.physics;
-          if (h.physics.mode == "filter") h.physics.mode = "report";  // a hand-over tests its pair
-          h.search = job.plan.search;
-          h.search.count = count.value_or(app::HandoverJob().search.count);
+          app::hand_over_each(job, pair[0] + "," + pair[1], "", count);
         }
         json line;
         {
