@@ -4,7 +4,6 @@
 #include <graspkit/geometry/mesh_repair.h>
 
 #include <cstdio>
-#include <iostream>
 #include <sstream>
 
 namespace graspkit::app {
