@@ -10,8 +10,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <map>
 #include <numeric>
+#include <optional>
 #include <queue>
+#include <tuple>
+#include <unordered_map>
 
 namespace graspkit::decomposition {
 
@@ -21,6 +26,10 @@ using geometry::Vec3;
 namespace {
 
 constexpr double kInward = 0.3;  // the slab's depth, a fraction of the bound: the rest is the patch's to bend
+constexpr double kLeafSize = 8;  // the width of the grid's cells that part the surface into leaves, in bounds
+// How closely the search measures a part, a fraction of the bound (each part found is measured to 2% of
+// it at the end).
+constexpr double kSearchTolerance = 0.1;
 
 // A triangle of the bound's subdivision: its corners, and its centroid's distance to the reference.
 struct Patch {
@@ -31,12 +40,46 @@ struct Patch {
   bool operator<(const Patch& other) const { return upper() < other.upper(); }
 };
 
+// A hull face by its corners in a fixed order: the faces a merged hull keeps from the two it joins keep
+// the bounds measured for them.
+using FaceKey = std::array<double, 9>;
+FaceKey face_key(const Vec3& a, const Vec3& b, const Vec3& c) {
+  std::array<const Vec3*, 3> corners = {&a, &b, &c};
+  std::sort(corners.begin(), corners.end(), [](const Vec3* x, const Vec3* y) {
+    return std::lexicographical_compare(x->data(), x->data() + 3, y->data(), y->data() + 3);
+  });
+  FaceKey key;
+  for (std::size_t k = 0; k < 3; ++k)
+    for (int i = 0; i < 3; ++i) key[3 * k + std::size_t(i)] = (*corners[k])[i];
+  return key;
+}
+struct FaceKeyHash {
+  std::size_t operator()(const FaceKey& key) const {
+    std::size_t h = 0;
+    for (double x : key) h = h * 1000003u ^ std::hash<double>()(x);
+    return h;
+  }
+};
+using FaceBounds = std::unordered_map<FaceKey, double, FaceKeyHash>;
+
+// surface_deviation, starting from the bounds `known` for the faces it has (then not measured again), and
+// leaving each face's bound in `bounds`.
+SurfaceDeviation measure_deviation(const TriangleMesh& surface, const geometry::SurfaceQueries& reference,
+                                   double tolerance, double enough, double give_up,
+                                   const std::vector<const FaceBounds*>& known, FaceBounds* bounds);
+
 // A patch of the solid's surface with its slab's hull and how far that hull strays from the surface.
 struct Piece {
   std::vector<std::int32_t> triangles;
   TriangleMesh hull;
   SurfaceDeviation deviation;
+  geometry::BoundingBox box;  // of the hull
+  FaceBounds face_bounds;     // of the hull's faces, as measured
 };
+
+bool near(const geometry::BoundingBox& a, const geometry::BoundingBox& b, double gap) {
+  return ((a.min.array() - gap) <= b.max.array()).all() && ((b.min.array() - gap) <= a.max.array()).all();
+}
 
 class Decomposer {
  public:
@@ -51,9 +94,13 @@ class Decomposer {
     for (Vec3& n : inward_) n = n.norm() > 0 ? Vec3(kInward * bound * n.normalized()) : Vec3::Zero();
   }
 
+  const geometry::SurfaceQueries& surface() const { return surface_; }
+  double bound() const { return bound_; }
+
   // The patches of `triangles` that share no vertex (a plane can leave a handle's two ends apart), each
-  // hulled.
-  std::vector<Piece> hulled(const std::vector<std::int32_t>& triangles, double tolerance) const {
+  // hulled and measured up to `give_up`.
+  std::vector<Piece> hulled(const std::vector<std::int32_t>& triangles, double tolerance,
+                            double give_up = std::numeric_limits<double>::infinity()) const {
     geometry::detail::DisjointSets connected(solid_.vertices.size());
     for (std::int32_t t : triangles) {
       const auto& v = solid_.triangles[t];
@@ -72,14 +119,22 @@ class Decomposer {
       for (std::int32_t t : p.triangles)
         for (int v : solid_.triangles[t])
           points.push_back(solid_.vertices[v]), points.push_back(solid_.vertices[v] + inward_[v]);
-      std::sort(points.begin(), points.end(), [](const Vec3& a, const Vec3& b) {
-        return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
-      });
-      points.erase(std::unique(points.begin(), points.end()), points.end());
-      p.hull = geometry::convex_hull_3d(points);
+      hull_and_deviation(p, std::move(points), tolerance, give_up, {});
       if (p.hull.empty()) throw Error("a patch of the surface spans no volume");
-      p.deviation = surface_deviation(p.hull, surface_, tolerance, bound_);
     }
+    return out;
+  }
+
+  // The two pieces as one: the hull of their hulls, measured only up to `give_up`.
+  Piece merged(const Piece& a, const Piece& b, double give_up) const {
+    std::vector<Vec3> points = a.hull.vertices;
+    points.insert(points.end(), b.hull.vertices.begin(), b.hull.vertices.end());
+    Piece out;
+    hull_and_deviation(out, std::move(points), kSearchTolerance * bound_, give_up,
+                       {&a.face_bounds, &b.face_bounds});
+    if (out.hull.empty()) return out;
+    out.triangles = a.triangles;
+    out.triangles.insert(out.triangles.end(), b.triangles.begin(), b.triangles.end());
     return out;
   }
 
@@ -136,15 +191,26 @@ class Decomposer {
       std::vector<Piece> out;
       double score = 0;
       for (const auto& side : sides)
-        for (Piece& p : hulled(side, 0.1 * piece.deviation.upper))
+        for (Piece& p : hulled(side, std::max(0.1 * piece.deviation.upper, kSearchTolerance * bound_)))
           score = std::max(score, p.deviation.upper), out.push_back(std::move(p));
       if (score < best_score) best_score = score, best = std::move(out);
     }
-    for (Piece& p : best) p.deviation = surface_deviation(p.hull, surface_, 0.02 * bound_, bound_);
     return best;
   }
 
  private:
+  void hull_and_deviation(Piece& p, std::vector<Vec3> points, double tolerance, double give_up,
+                          const std::vector<const FaceBounds*>& known) const {
+    std::sort(points.begin(), points.end(), [](const Vec3& a, const Vec3& b) {
+      return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+    });
+    points.erase(std::unique(points.begin(), points.end()), points.end());
+    p.hull = geometry::convex_hull_3d(points);
+    if (p.hull.empty()) return;
+    p.box = geometry::bounding_box(p.hull);
+    p.deviation = measure_deviation(p.hull, surface_, tolerance, bound_, give_up, known, &p.face_bounds);
+  }
+
   Vec3 area_normal(std::int32_t t) const {
     const auto& v = solid_.triangles[t];
     return 0.5 * (solid_.vertices[v[1]] - solid_.vertices[v[0]])
@@ -158,7 +224,7 @@ class Decomposer {
   const TriangleMesh& solid_;
   const geometry::SurfaceQueries& surface_;
   double bound_;
-  std::vector<Vec3> inward_;  // per vertex: half the bound against its normal
+  std::vector<Vec3> inward_;  // per vertex: the slab's depth against its normal
 };
 
 // The largest distance of `corners` from the plane of the reference's triangle `t` when each projects into
@@ -187,10 +253,222 @@ double within_triangle(const geometry::SurfaceQueries& reference, int t, const s
   return farthest;
 }
 
+// 1. Leaves: the surface parted by a grid of cells kLeafSize bounds wide and by the axis its normals face most
+// (so a thin wall's two sides fall in different leaves, and a box's faces too), each leaf cut further
+// until its slab lies within the bound (or no plane parts it).
+std::vector<Piece> leaves(const Decomposer& decomposer, const TriangleMesh& solid,
+                          const std::vector<std::int32_t>& triangles) {
+  const double bound = decomposer.bound(), cell = kLeafSize * bound;
+  std::map<std::array<long, 4>, std::vector<std::int32_t>> cells;
+  for (std::int32_t t : triangles) {
+    const auto& v = solid.triangles[std::size_t(t)];
+    const Vec3 &a = solid.vertices[v[0]], &b = solid.vertices[v[1]], &c = solid.vertices[v[2]];
+    const Vec3 centroid = (a + b + c) / 3, normal = (b - a).cross(c - a);
+    int axis = 0;
+    normal.cwiseAbs().maxCoeff(&axis);
+    cells[{long(std::floor(centroid.x() / cell)), long(std::floor(centroid.y() / cell)),
+           long(std::floor(centroid.z() / cell)), 2 * axis + (normal[axis] > 0)}]
+        .push_back(t);
+  }
+  std::vector<Piece> open, done;
+  for (const auto& [key, in_cell] : cells)
+    for (Piece& p : decomposer.hulled(in_cell, kSearchTolerance * bound)) open.push_back(std::move(p));
+  while (!open.empty()) {
+    Piece piece = std::move(open.back());
+    open.pop_back();
+    std::vector<Piece> sides;
+    if (piece.deviation.upper > bound) sides = decomposer.cut(piece);
+    if (sides.empty()) {
+      done.push_back(std::move(piece));
+      continue;
+    }
+    for (Piece& side : sides) open.push_back(std::move(side));
+  }
+  return done;
+}
+
+// The triangle straight across the material from each triangle, within `reach` (-1 where none): the other
+// side of a thin wall.
+std::vector<std::int32_t> across_the_material(const geometry::SurfaceQueries& surface, double reach) {
+  const TriangleMesh& mesh = surface.mesh();
+  std::vector<std::int32_t> out(mesh.triangles.size(), -1);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& v = mesh.triangles[t];
+    const Vec3 centroid = (mesh.vertices[v[0]] + mesh.vertices[v[1]] + mesh.vertices[v[2]]) / 3;
+    const Vec3& n = surface.normal(int(t));
+    if (n.isZero()) continue;
+    if (const auto hit = surface.first_hit(centroid - 1e-6 * reach * n, -n, reach))
+      if (hit->triangle != int(t)) out[t] = hit->triangle;
+  }
+  return out;
+}
+
+// The leaves next to each leaf: sharing a vertex, or straight across the material (the two sides of a thin
+// wall, so that a part can hold it whole through its thickness: wider than either side's shell could be,
+// and solid where a finger pushes).
+std::vector<std::vector<int>> leaf_neighbours(const Decomposer& decomposer,
+                                              const std::vector<Piece>& leaves) {
+  const TriangleMesh& mesh = decomposer.surface().mesh();
+  std::vector<int> leaf_of(mesh.triangles.size(), -1);
+  std::vector<std::vector<int>> at_vertex(mesh.vertices.size()), out(leaves.size());
+  for (std::size_t l = 0; l < leaves.size(); ++l)
+    for (std::int32_t t : leaves[l].triangles) {
+      leaf_of[std::size_t(t)] = int(l);
+      for (int v : mesh.triangles[std::size_t(t)]) at_vertex[std::size_t(v)].push_back(int(l));
+    }
+  for (const auto& here : at_vertex)
+    for (int a : here)
+      for (int b : here) out[std::size_t(a)].push_back(b);
+  const std::vector<std::int32_t> across = across_the_material(decomposer.surface(), 2 * decomposer.bound());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    if (const std::int32_t u = across[t]; u >= 0 && leaf_of[t] >= 0 && leaf_of[std::size_t(u)] >= 0) {
+      out[std::size_t(leaf_of[t])].push_back(leaf_of[std::size_t(u)]);
+      out[std::size_t(leaf_of[std::size_t(u)])].push_back(leaf_of[t]);
+    }
+  for (std::size_t l = 0; l < leaves.size(); ++l) {
+    auto& n = out[l];
+    std::sort(n.begin(), n.end());
+    n.erase(std::unique(n.begin(), n.end()), n.end());
+    n.erase(std::remove(n.begin(), n.end(), int(l)), n.end());
+  }
+  return out;
+}
+
+// 2. Parts grown from the leaves, one after the other: from a seed leaf, each leaf next to the part joins
+// it, the nearest to the seed first, when the part's hull stays within the bound with it. The next seed is
+// a leaf left over next to the part just grown, so the parts follow each other around a ring the way a
+// saw would cut it, each as large as the bound allows.
+std::vector<Piece> grow_parts(const Decomposer& decomposer, const std::vector<Piece>& leaves) {
+  const double bound = decomposer.bound();
+  const std::vector<std::vector<int>> next = leaf_neighbours(decomposer, leaves);
+  std::vector<char> taken(leaves.size(), 0);
+  std::vector<Piece> parts;
+  std::vector<int> last;  // the leaves of the part grown last
+  std::size_t first_left = 0;
+  for (std::size_t left = leaves.size(); left > 0;) {
+    int seed = -1;
+    for (int m : last)
+      for (int n : next[std::size_t(m)])
+        if (!taken[std::size_t(n)] && (seed < 0 || n < seed)) seed = n;
+    if (seed < 0) {
+      while (taken[first_left]) ++first_left;
+      seed = int(first_left);
+    }
+    const Vec3 origin = leaves[std::size_t(seed)].box.center();
+    const auto farther = [&](int a, int b) {
+      return std::make_pair((leaves[std::size_t(a)].box.center() - origin).squaredNorm(), a) >
+             std::make_pair((leaves[std::size_t(b)].box.center() - origin).squaredNorm(), b);
+    };
+    Piece part = leaves[std::size_t(seed)];
+    std::vector<int> members = {seed}, frontier;
+    std::vector<char> seen(leaves.size(), 0);
+    seen[std::size_t(seed)] = 1;
+    const auto reach_from = [&](int l) {
+      for (int n : next[std::size_t(l)])
+        if (!seen[std::size_t(n)] && !taken[std::size_t(n)]) {
+          seen[std::size_t(n)] = 1;
+          frontier.push_back(n);
+          std::push_heap(frontier.begin(), frontier.end(), farther);
+        }
+    };
+    reach_from(seed);
+    while (!frontier.empty()) {
+      std::pop_heap(frontier.begin(), frontier.end(), farther);
+      const int l = frontier.back();
+      frontier.pop_back();
+      Piece grown = decomposer.merged(part, leaves[std::size_t(l)], bound);
+      if (grown.hull.empty() || grown.deviation.upper > bound) continue;
+      part = std::move(grown);
+      members.push_back(l);
+      reach_from(l);
+    }
+    for (int m : members) taken[std::size_t(m)] = 1;
+    left -= members.size();
+    parts.push_back(std::move(part));
+    last = std::move(members);
+  }
+  return parts;
+}
+
+// 3. Neighbouring parts (hulls within the bound of each other) merged, the least-straying merge first,
+// while the merged hull stays within `limit` and there are more than `max_parts`. Merges are measured
+// lazily: each is queued at a guess of its cost (the larger of its parts' deviations), measured when it
+// reaches the front only as far as the next merge's cost, and queued again at the distance that found when
+// it stopped there.
+void merge_parts(const Decomposer& decomposer, std::vector<Piece>& parts, double limit,
+                 std::size_t max_parts) {
+  const double bound = decomposer.bound();
+  std::vector<std::optional<Piece>> pieces(parts.size());
+  for (std::size_t i = 0; i < parts.size(); ++i) pieces[i] = std::move(parts[i]);
+  struct Merge {
+    double cost;
+    int a, b;
+    std::optional<Piece> piece;  // once measured in full
+  };
+  const auto later = [](const Merge& x, const Merge& y) {  // a heap on this order pops the cheapest first
+    return std::tie(x.cost, x.a, x.b) > std::tie(y.cost, y.a, y.b);
+  };
+  std::vector<Merge> queue;
+  const auto push = [&](Merge m) {
+    queue.push_back(std::move(m));
+    std::push_heap(queue.begin(), queue.end(), later);
+  };
+  const auto propose = [&](int a, int b) {
+    const Piece &pa = *pieces[std::size_t(a)], &pb = *pieces[std::size_t(b)];
+    if (near(pa.box, pb.box, bound))
+      push({std::max(pa.deviation.found, pb.deviation.found), std::min(a, b), std::max(a, b), std::nullopt});
+  };
+  for (std::size_t a = 0; a < pieces.size(); ++a)
+    for (std::size_t b = a + 1; b < pieces.size(); ++b) propose(int(a), int(b));
+  std::size_t alive = pieces.size();
+  while (!queue.empty() && alive > max_parts) {
+    std::pop_heap(queue.begin(), queue.end(), later);
+    Merge m = std::move(queue.back());
+    queue.pop_back();
+    if (!pieces[std::size_t(m.a)] || !pieces[std::size_t(m.b)]) continue;  // one of them merged since
+    if (!m.piece) {
+      const double next = queue.empty() ? limit : std::min(limit, queue.front().cost);
+      Piece merged = decomposer.merged(*pieces[std::size_t(m.a)], *pieces[std::size_t(m.b)], next);
+      if (merged.hull.empty()) continue;
+      if (merged.deviation.upper <= limit)
+        push({merged.deviation.found, m.a, m.b, std::move(merged)});
+      else if (merged.deviation.found > next && merged.deviation.found <= limit)  // stopped at `next`
+        push({merged.deviation.found, m.a, m.b, std::nullopt});
+      continue;
+    }
+    pieces[std::size_t(m.a)].reset();
+    pieces[std::size_t(m.b)].reset();
+    pieces.push_back(std::move(*m.piece));
+    --alive;
+    for (int other = 0; other + 1 < int(pieces.size()); ++other)
+      if (pieces[std::size_t(other)]) propose(other, int(pieces.size()) - 1);
+  }
+  parts.clear();
+  for (auto& p : pieces)
+    if (p) parts.push_back(std::move(*p));
+}
+
 }  // namespace
 
-SurfaceDeviation surface_deviation(const TriangleMesh& surface, const geometry::SurfaceQueries& reference,
-                                   double tolerance, double enough) {
+namespace {
+
+// Each face's bound: the largest of its patches left open.
+FaceBounds bounds_left(const TriangleMesh& surface, std::priority_queue<Patch> open) {
+  std::vector<double> face_bound(surface.triangles.size(), 0.0);
+  for (; !open.empty(); open.pop())
+    face_bound[std::size_t(open.top().triangle)] =
+        std::max(face_bound[std::size_t(open.top().triangle)], open.top().upper());
+  FaceBounds out;
+  for (std::size_t t = 0; t < surface.triangles.size(); ++t) {
+    const auto& v = surface.triangles[t];
+    out[face_key(surface.vertices[v[0]], surface.vertices[v[1]], surface.vertices[v[2]])] = face_bound[t];
+  }
+  return out;
+}
+
+SurfaceDeviation measure_deviation(const TriangleMesh& surface, const geometry::SurfaceQueries& reference,
+                                   double tolerance, double enough, double give_up,
+                                   const std::vector<const FaceBounds*>& known, FaceBounds* bounds) {
   SurfaceDeviation out;
   double lower = -1;
   std::priority_queue<Patch> open;
@@ -203,37 +481,70 @@ SurfaceDeviation surface_deviation(const TriangleMesh& surface, const geometry::
     hint = nearest.triangle;
     p.distance = nearest.distance;
     // A patch whose corners project into the nearest triangle lies within their largest distance from its
-    // plane: a hull face on a flat stretch of the surface is done at once.
-    Vec3 deepest = centroid;
-    if (const double flat = within_triangle(reference, nearest.triangle, {a, b, c}, deepest); flat >= 0)
-      p.distance = std::max(p.distance, flat), p.radius = 0;
-    if (p.distance > lower) {
-      lower = p.distance;
-      out.deepest = deepest;
-      out.nearest = nearest.point;
+    // plane: a hull face on a flat stretch of the surface is done at once. That is a bound, not a distance
+    // found (another triangle may be nearer to a corner), so it tightens the patch's bound only.
+    const auto found = [&](const Vec3& point, const geometry::ClosestPoint& there) {
+      if (there.distance <= lower) return;
+      lower = there.distance;
+      out.deepest = point;
+      out.nearest = there.point;
       out.normal = (b - a).cross(c - a).normalized();
+    };
+    found(centroid, nearest);
+    Vec3 farthest_corner;
+    if (const double flat = within_triangle(reference, nearest.triangle, {a, b, c}, farthest_corner);
+        flat >= 0) {
+      p.radius = std::min(p.radius, std::max(0.0, flat - p.distance));
+      if (flat > lower) found(farthest_corner, reference.closest(farthest_corner, hint));
     }
     open.push(p);
   };
   for (std::size_t t = 0; t < surface.triangles.size(); ++t) {
     const auto& v = surface.triangles[t];
-    push(surface.vertices[v[0]], surface.vertices[v[1]], surface.vertices[v[2]], int(t));
+    const Vec3 &a = surface.vertices[v[0]], &b = surface.vertices[v[1]], &c = surface.vertices[v[2]];
+    const auto bounded = [&] {
+      if (known.empty()) return false;
+      const FaceKey key = face_key(a, b, c);
+      for (const FaceBounds* faces : known)
+        if (const auto bound = faces->find(key); bound != faces->end()) {
+          open.push(Patch{a, b, c, int(t), 0, bound->second});  // bounded before, not measured: no lower
+          return true;
+        }
+      return false;
+    };
+    if (!bounded()) push(a, b, c, int(t));
   }
   constexpr std::size_t kMaxPatches = 50000;  // then the bound is the largest left: looser, still a bound
   std::size_t patches = open.size();
   while (!open.empty()) {
     const Patch p = open.top();
-    if (p.upper() <= std::max(enough, lower + tolerance + 0.1 * lower) || patches > kMaxPatches) break;
+    // Within `enough` the bound is worth proving; beyond it, precision relative to the distance will do.
+    const double slack = lower > enough ? tolerance + 0.1 * lower : tolerance;
+    if (p.upper() <= std::max(enough, lower + slack) || patches > kMaxPatches || lower > give_up) break;
     open.pop();
-    const Vec3 ab = (p.a + p.b) / 2, bc = (p.b + p.c) / 2, ca = (p.c + p.a) / 2;
-    push(p.a, ab, ca, p.triangle);
-    push(ab, p.b, bc, p.triangle);
-    push(ca, bc, p.c, p.triangle);
-    push(ab, bc, ca, p.triangle);
-    patches += 4;
+    // Halved across its longest side: a sliver (a hull face along a whole wall) becomes no thinner, so its
+    // pieces shrink as fast as a fat triangle's.
+    const double ab = (p.b - p.a).squaredNorm(), bc = (p.c - p.b).squaredNorm(),
+                 ca = (p.a - p.c).squaredNorm();
+    const auto [u, v, w] = ab >= bc && ab >= ca ? std::tie(p.a, p.b, p.c)
+                           : bc >= ca           ? std::tie(p.b, p.c, p.a)
+                                                : std::tie(p.c, p.a, p.b);
+    const Vec3 middle = (u + v) / 2;
+    push(u, middle, w, p.triangle);
+    push(middle, v, w, p.triangle);
+    patches += 2;
   }
-  out.upper = open.empty() ? std::max(lower, 0.0) : std::max(open.top().upper(), lower);
+  out.found = std::max(lower, 0.0);
+  out.upper = open.empty() ? out.found : std::max(open.top().upper(), lower);
+  if (bounds) *bounds = bounds_left(surface, std::move(open));
   return out;
+}
+
+}  // namespace
+
+SurfaceDeviation surface_deviation(const TriangleMesh& surface, const geometry::SurfaceQueries& reference,
+                                   double tolerance, double enough, double give_up) {
+  return measure_deviation(surface, reference, tolerance, enough, give_up, {}, nullptr);
 }
 
 ConvexDecomposition convex_decomposition(const TriangleMesh& solid,
@@ -247,35 +558,29 @@ ConvexDecomposition convex_decomposition(const TriangleMesh& solid,
   out.bound =
       options.max_concavity > 0 ? options.max_concavity : 0.01 * geometry::bounding_box(solid).diagonal();
   const Decomposer decomposer(solid, surface, out.bound);
-
-  // The patch that strays farthest is cut first, so a part limit stops on the best parts it allows.
-  const auto strays_less = [](const Piece& a, const Piece& b) {
-    return a.deviation.upper < b.deviation.upper;
-  };
-  std::vector<std::int32_t> all(solid.triangles.size());
+  // A connected piece of the surface whose hull lies within the bound is a part (a box, a ball); the rest
+  // is grown from leaves.
+  std::vector<std::int32_t> all(solid.triangles.size()), rest;
   std::iota(all.begin(), all.end(), 0);
-  std::vector<Piece> open = decomposer.hulled(all, 0.02 * out.bound), done;
-  std::make_heap(open.begin(), open.end(), strays_less);
-  while (!open.empty()) {
-    std::pop_heap(open.begin(), open.end(), strays_less);
-    Piece piece = std::move(open.back());
-    open.pop_back();
-    const std::size_t parts = open.size() + done.size() + 1;
-    std::vector<Piece> sides;
-    if (piece.deviation.upper > out.bound && parts < std::size_t(options.max_parts))
-      sides = decomposer.cut(piece);
-    if (sides.empty() || parts - 1 + sides.size() > std::size_t(options.max_parts)) {
-      done.push_back(std::move(piece));  // within the bound, at the limit, or no plane parts it
-      continue;
-    }
-    for (Piece& side : sides) {
-      open.push_back(std::move(side));
-      std::push_heap(open.begin(), open.end(), strays_less);
-    }
+  std::vector<Piece> parts;
+  for (Piece& component : decomposer.hulled(all, kSearchTolerance * out.bound, out.bound)) {
+    if (component.deviation.upper <= out.bound)
+      parts.push_back(std::move(component));
+    else
+      rest.insert(rest.end(), component.triangles.begin(), component.triangles.end());
   }
-  for (Piece& piece : done) {
-    out.max_concavity = std::max(out.max_concavity, piece.deviation.upper);
-    out.parts.push_back({std::move(piece.hull), piece.deviation.upper, std::move(piece.triangles)});
+  for (Piece& part : grow_parts(decomposer, leaves(decomposer, solid, rest)))
+    parts.push_back(std::move(part));
+  const std::size_t max_parts = std::size_t(options.max_parts);
+  merge_parts(decomposer, parts, out.bound, max_parts);  // what growing one after the other left apart
+  if (parts.size() > max_parts)  // then the least-straying merges, whatever they stray
+    merge_parts(decomposer, parts, std::numeric_limits<double>::infinity(), max_parts);
+  for (Piece& part : parts) {
+    // Measured again, to 2% of the bound, from the bounds the search proved.
+    part.deviation = measure_deviation(part.hull, surface, 0.02 * out.bound, out.bound,
+                                       std::numeric_limits<double>::infinity(), {&part.face_bounds}, nullptr);
+    out.max_concavity = std::max(out.max_concavity, part.deviation.upper);
+    out.parts.push_back({std::move(part.hull), part.deviation.upper, std::move(part.triangles)});
   }
   return out;
 }

@@ -2,17 +2,21 @@
 // part's surface within a concavity bound of the solid's surface, for a physics engine that collides convex
 // pieces.
 //
-// A part is the hull of a patch of the surface and of the same patch moved inwards by half the bound: a slab
-// that follows the surface. Patches start as the whole surface and are split, by a plane through the point of
-// their hull farthest from the surface (chosen among a few: across the hull there, along the patch's
-// principal axes, by the least that its sides' hulls stray), until every hull lies within the bound. A solid
-// decomposition cannot meet such a bound: a cut through thick material puts the cut face inside the solid,
-// half the thickness from any surface. So a hollow mug stays hollow and a solid bottle becomes a shell: what
-// a hand touches, as a simulator collides it; the object's mass and inertia come from the solid itself.
+// A part is the hull of a patch of the surface and of the same patch moved inwards by a third of the bound:
+// a slab that follows the surface, or, where a wall is thin, the wall whole through its thickness. The
+// surface is first parted into small leaves (a grid's cells, each cut by planes until its slab lies within
+// the bound); parts then grow from them one after the other, each taking every neighbouring leaf (sharing a
+// vertex, or across the wall) that keeps its hull within the bound, so a ring is cut the way a saw would,
+// each part as wide as the bound allows; parts that can still be joined are, and above the part limit the
+// least-straying joins are made whatever they stray. A solid decomposition cannot meet such a bound: a cut
+// through thick material puts the cut face inside the solid, half the thickness from any surface. So a
+// hollow mug stays hollow and a solid bottle becomes a shell: what a hand touches, as a simulator collides
+// it; the object's mass and inertia come from the solid itself.
 #pragma once
 
 #include "../geometry/triangle_mesh.h"
 
+#include <limits>
 #include <vector>
 
 namespace graspkit::geometry {
@@ -52,6 +56,7 @@ struct SurfaceDeviation {
       geometry::Vec3::Zero();  // the farthest point found: at least upper − tolerance away
   geometry::Vec3 normal = geometry::Vec3::UnitZ();  // of the triangle of `surface` it lies in
   geometry::Vec3 nearest = geometry::Vec3::Zero();  // the point of `reference` nearest to it
+  double found = 0;                                 // the distance of the farthest point found
 };
 
 /// The largest distance from a point of `surface` to `reference`'s surface, as an upper bound: each triangle
@@ -59,8 +64,10 @@ struct SurfaceDeviation {
 /// so a triangle's points are within its circumradius of its centroid's distance). The bound is within
 /// `tolerance` of the farthest point found, plus 10% of its distance (far from the reference less precision
 /// is asked), or at most `enough` when that is all the caller needs to know.
+/// Once a point farther than `give_up` is found it stops: `upper` then only says the deviation exceeds it.
 SurfaceDeviation surface_deviation(const geometry::TriangleMesh& surface,
                                    const geometry::SurfaceQueries& reference, double tolerance,
-                                   double enough = 0);
+                                   double enough = 0,
+                                   double give_up = std::numeric_limits<double>::infinity());
 
 }  // namespace graspkit::decomposition

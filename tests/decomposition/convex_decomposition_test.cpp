@@ -125,6 +125,31 @@ TEST(ConvexDecomposition, AGlassStaysHollow) {
   for (const auto& part : d.parts) EXPECT_GT(height_above(part.hull, inside_cavity), 0);
 }
 
+TEST(ConvexDecomposition, AThinWallIsHeldWholeThroughItsThickness) {
+  // The wall (1.5 mm) is thinner than the bound (1% of the diagonal, 1.39 mm) allows a part to be: a part can
+  // hold both its sides, as wide as the chord over the inner side allows (31°, 12 around the cup). Shells of
+  // either side alone would need twice as many, their slabs' depth taken from the bound.
+  const TriangleMesh cup = thin_cup(96);
+  const ConvexDecomposition d = convex_decomposition(cup);
+  EXPECT_LE(d.max_concavity, d.bound);
+  EXPECT_LE(d.parts.size(), 24u);
+  expect_valid(cup, d);
+  EXPECT_LE(sampled_concavity(cup, d, 2000), d.max_concavity * (1 + 1e-9));
+  int whole = 0;  // parts holding the wall's outer side and its inner side
+  for (const auto& part : d.parts) {
+    bool outer = false, inner = false;
+    for (std::int32_t t : part.triangles) {
+      const auto& v = cup.triangles[std::size_t(t)];
+      const Vec3 c = (cup.vertices[v[0]] + cup.vertices[v[1]] + cup.vertices[v[2]]) / 3;
+      const Vec3 n = (cup.vertices[v[1]] - cup.vertices[v[0]]).cross(cup.vertices[v[2]] - cup.vertices[v[0]]);
+      const double radial = n.normalized().dot(Vec3(c.x(), c.y(), 0).normalized());
+      outer |= radial > 0.9, inner |= radial < -0.9;
+    }
+    whole += outer && inner;
+  }
+  EXPECT_GE(whole, 10);
+}
+
 TEST(ConvexDecomposition, TheScannedMugsPartsHoldItAndTheirConcavityIsAnUpperBound) {
   geometry::RepairReport report;
   const TriangleMesh mug =

@@ -92,6 +92,10 @@ TriangleMesh glass(int segments, int rings) {
   return revolve(profile, segments);
 }
 
+TriangleMesh thin_cup(int segments) {
+  return revolve({{0.04, 0.0}, {0.04, 0.08}, {0.0385, 0.08}, {0.0385, 0.002}}, segments);
+}
+
 std::string binary_stl(const TriangleMesh& mesh, const std::string& header_start) {
   std::string bytes(80, '\0');
   bytes.replace(0, std::min<std::size_t>(80, header_start.size()), header_start.substr(0, 80));

@@ -24,6 +24,9 @@ TriangleMesh torus(double major, double minor, int rings, int segments);
 /// 4·segments·rings triangles.
 TriangleMesh glass(int segments, int rings);
 
+/// A cup with a thin wall: outer radius 40 mm, wall 1.5 mm, 80 mm tall, its floor 2 mm thick.
+TriangleMesh thin_cup(int segments);
+
 /// The paper's bottle of 80 facets (Table I): 8 segments around, 5 rings, 0.26 m tall.
 TriangleMesh paper_bottle();
 
