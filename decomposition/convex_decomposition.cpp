@@ -253,8 +253,8 @@ double within_triangle(const geometry::SurfaceQueries& reference, int t, const s
   return farthest;
 }
 
-// 1. Leaves: the surface parted by a grid of cells kLeafSize bounds wide and by the axis its normals face most
-// (so a thin wall's two sides fall in different leaves, and a box's faces too), each leaf cut further
+// 1. Leaves: the surface parted by a grid of cells kLeafSize bounds wide and by the axis its normals face
+// most (so a thin wall's two sides fall in different leaves, and a box's faces too), each leaf cut further
 // until its slab lies within the bound (or no plane parts it).
 std::vector<Piece> leaves(const Decomposer& decomposer, const TriangleMesh& solid,
                           const std::vector<std::int32_t>& triangles) {
