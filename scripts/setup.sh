@@ -20,7 +20,7 @@ if [ ${#needed[@]} -gt 0 ]; then
 fi
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DGRASPKIT_WERROR=ON  # the flags of scripts/test.sh: one build
-cmake --build build -j"$(nproc)"
+cmake --build build -j"$(nproc)" --target graspkit_cli  # what the main job needs; the test command builds the rest
 # The main job: grasps of a scanned bleach bottle on a table with the Barrett hand, and a page to look at them.
 build/cli/graspkit plan tests/data/ycb_021_bleach_cleanser.obj --hand barrett --env tests/data/table.off --count 10 \
   --scene build/plan.html
