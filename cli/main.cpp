@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
     return e.value;
   } catch (const graspkit::Error& e) {
     // Bad input: the message names the file and the problem.
-    std::fprintf(stderr, "graspkit: error: %s\n", e.what());
+    std::fprintf(stderr, "graspkit: error: %s\n", graspkit::cli::naming_the_input(e.what()).c_str());
     return 2;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "graspkit: error: out of memory\n");

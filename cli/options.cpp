@@ -1,10 +1,23 @@
 #include "options.h"
 
 #include <iostream>
+#include <regex>
+#include <vector>
 
 namespace graspkit::cli {
 
+namespace {
+
+// The mesh inputs of every command; only the command that runs has a path.
+std::vector<const app::MeshInput*>& mesh_inputs() {
+  static std::vector<const app::MeshInput*> inputs;
+  return inputs;
+}
+
+}  // namespace
+
 void add_mesh_input(CLI::App& command, app::MeshInput& input, const std::string& what) {
+  mesh_inputs().push_back(&input);
   command.add_option("mesh", input.path, what + " (OBJ, OFF, PLY, STL, or any format assimp reads)")
       ->required();
   command.add_option("--units", input.units, "length unit of the file; results are in metres")
@@ -84,6 +97,15 @@ void print_result(const json& result, bool as_json, const std::string& text) {
     std::cout << result.dump(2) << "\n";
   else
     std::cout << text;
+}
+
+std::string naming_the_input(const std::string& message) {
+  // A file's name as messages write it: a path, or a word with an extension (hand.json, mug.obj:).
+  static const std::regex names_a_file(R"([/\\]|[A-Za-z0-9_-]\.[A-Za-z][A-Za-z0-9]{1,4}\b)");
+  if (std::regex_search(message, names_a_file)) return message;
+  for (const app::MeshInput* input : mesh_inputs())
+    if (!input->path.empty()) return input->path + ": " + message;
+  return message;
 }
 
 }  // namespace graspkit::cli

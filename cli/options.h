@@ -23,6 +23,9 @@ void add_description_options(CLI::App& command, DescriptionInput& input);
 void add_search_options(CLI::App& command, SearchInput& input, const std::string& count_help);
 /// --physics, --density, --mjcf; `filter`: whether --physics filter is offered (a hand-over reports only).
 void add_physics_options(CLI::App& command, PhysicsInput& input, bool filter);
+/// An error message as the user reads it: prefixed with the mesh file's path when it names no file (the
+/// geometry below the commands knows meshes, not where they came from).
+std::string naming_the_input(const std::string& message);
 /// Prints `result` as JSON (`json`) or through `text`.
 void print_result(const json& result, bool json, const std::string& text);
 

@@ -84,6 +84,8 @@ RawMesh import(const std::string& path) {
 [[noreturn]] void child(const std::string& path, int fd) {
   // What assimp or the C library print while they fail (glibc's "free(): invalid pointer" on a bad 3MF) is
   // not the user's to read: the parent says what went wrong, in one line naming the file.
+  // glibc writes its fatal messages to the terminal, not to stderr, unless told otherwise.
+  ::setenv("LIBC_FATAL_STDERR_", "1", 1);
   const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
   if (null >= 0) ::dup2(null, STDOUT_FILENO), ::dup2(null, STDERR_FILENO);
   Header header;

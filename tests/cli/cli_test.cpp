@@ -480,6 +480,17 @@ TEST(Cli, BadInputIsOneLineOnStderrAndStatusOneToThree) {
   }
 }
 
+TEST(Cli, AMeshTheGeometryRefusesIsNamedInTheMessage) {
+  // Two triangles that share an edge the same way round: read, then refused by the cut (which knows meshes,
+  // not files); the one line names the file.
+  const std::string dir = temp_dir("cli-refused-mesh");
+  std::ofstream(dir + "/flipped.off") << "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 0 1 3\n";
+  const CliRun r = run_cli("split " + dir + "/flipped.off --axis 0 -o " + dir + "/parts --json");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err.rfind("graspkit: error: " + dir + "/flipped.off: ", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
 TEST(Cli, UsageErrorsExitNonZero) {
   EXPECT_NE(run_cli("").status, 0);
   EXPECT_NE(run_cli("inspect").status, 0);
