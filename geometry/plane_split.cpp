@@ -2,6 +2,7 @@
 
 #include "../common/error.h"
 #include "detail/cut_cap.h"
+#include "detail/mesh_topology.h"
 
 #include <CGAL/Mpzf.h>
 
@@ -278,11 +279,9 @@ bool split_band(const TriangleMesh& mesh, const Plane& plane, const std::vector<
   return faces_in_plane;
 }
 
-}  // namespace
-
-SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
-  if (!plane.normal.allFinite() || !plane.point.allFinite() || plane.normal.squaredNorm() == 0)
-    throw Error("the cut plane needs a finite point and a non-zero normal");
+// The split of the whole mesh with one cap per side; `loops_meet` says whether its loops crossed, touched or
+// overlapped.
+SplitResult split_at_once(const TriangleMesh& mesh, const Plane& plane, bool& loops_meet) {
   const std::vector<Vec3>& position = mesh.vertices;
   const std::size_t nv = position.size();
   std::vector<std::int8_t> side(nv);
@@ -343,10 +342,13 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
 
   const detail::Cap cap = detail::triangulate_cap(above.out.mesh.vertices, above.border(), plane, int(axis));
   above.close(cap, 0, false, first_band[1]);
-  if (faces_in_plane)  // the two sides' borders differ by the faces in the plane: a cap each
-    below.close(detail::triangulate_cap(below.out.mesh.vertices, below.border(), plane, int(axis)), 0, false,
-                first_band[0]);
-  else  // the same cap, turned over, in the other side's numbering: only the cut's tail differs
+  loops_meet = cap.loops_meet;
+  if (faces_in_plane) {  // the two sides' borders differ by the faces in the plane: a cap each
+    const detail::Cap own =
+        detail::triangulate_cap(below.out.mesh.vertices, below.border(), plane, int(axis));
+    loops_meet = loops_meet || own.loops_meet;
+    below.close(own, 0, false, first_band[0]);
+  } else  // the same cap, turned over, in the other side's numbering: only the cut's tail differs
     below.close(cap, below.first_on_plane - above.first_on_plane, true, first_band[0]);
   for (int k = 0; k < 2; ++k) {
     SideBuilder& s = k ? above : below;
@@ -358,6 +360,67 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
       s.drop_unused_cut_vertices(first_band[k]);
   }
   return result;
+}
+
+// Each connected shell of `mesh` on its own (its vertices and triangles, in their order).
+std::vector<std::pair<TriangleMesh, std::vector<std::int32_t>>> shells(const TriangleMesh& mesh) {
+  detail::DisjointSets connected(mesh.vertices.size());
+  for (const Triangle& t : mesh.triangles) {
+    connected.unite(std::size_t(t[0]), std::size_t(t[1]));
+    connected.unite(std::size_t(t[0]), std::size_t(t[2]));
+  }
+  std::vector<int> shell_of(mesh.vertices.size(), -1);
+  std::vector<std::int32_t> local(mesh.vertices.size(), -1);
+  std::vector<std::pair<TriangleMesh, std::vector<std::int32_t>>> out;  // a shell, its triangles' sources
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const Triangle& t = mesh.triangles[f];
+    int& s = shell_of[connected.find(std::size_t(t[0]))];
+    if (s < 0) s = int(out.size()), out.emplace_back();
+    auto& [shell, source] = out[std::size_t(s)];
+    Triangle own;
+    for (int k = 0; k < 3; ++k) {
+      std::int32_t& v = local[std::size_t(t[k])];
+      if (v < 0) v = std::int32_t(shell.vertices.size()), shell.vertices.push_back(mesh.vertices[t[k]]);
+      own[k] = v;
+    }
+    shell.triangles.push_back(own);
+    source.push_back(std::int32_t(f));
+  }
+  return out;
+}
+
+void append(SplitSide& to, const SplitSide& from, const std::vector<std::int32_t>& source) {
+  const auto shift = std::int32_t(to.mesh.vertices.size());
+  to.mesh.vertices.insert(to.mesh.vertices.end(), from.mesh.vertices.begin(), from.mesh.vertices.end());
+  for (const Triangle& t : from.mesh.triangles)
+    to.mesh.triangles.push_back({t[0] + shift, t[1] + shift, t[2] + shift});
+  for (std::int32_t s : from.source_triangle)
+    to.source_triangle.push_back(s < 0 ? -1 : source[std::size_t(s)]);
+  to.cap_triangles += from.cap_triangles;
+}
+
+}  // namespace
+
+SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
+  if (!plane.normal.allFinite() || !plane.point.allFinite() || plane.normal.squaredNorm() == 0)
+    throw Error("the cut plane needs a finite point and a non-zero normal");
+  bool loops_meet = false;
+  SplitResult whole = split_at_once(mesh, plane, loops_meet);
+  if (!loops_meet) return whole;
+  // Loops that meet may be separate shells that overlap (a handle through a wall): each shell's section is
+  // capped on its own, so a side is the shells' pieces, each closed and edge-manifold, rather than one cap
+  // covering the overlap twice. A shell whose own loops cross keeps the winding-number cap.
+  const auto pieces = shells(mesh);
+  if (pieces.size() < 2) return whole;
+  SplitResult out;
+  for (const auto& [shell, source] : pieces) {
+    bool meet = false;
+    const SplitResult part = split_at_once(shell, plane, meet);
+    append(out.below, part.below, source);
+    append(out.above, part.above, source);
+    out.cut_vertices += part.cut_vertices;
+  }
+  return out;
 }
 
 }  // namespace graspkit::geometry

@@ -45,8 +45,10 @@ struct SplitResult {
 /// as often as the solid winds around it, and added to both sides with opposite orientations: every directed
 /// edge of a side meets its opposite as often as it occurs, and each side's signed volume is the
 /// winding-number volume of the solid on its side. Crossings of the loops become new cut vertices (exact,
-/// rounded once); cut vertices at one point of the plane are welded. A plane that misses the mesh leaves one
-/// side empty.
+/// rounded once); cut vertices at one point of the plane are welded. Where the loops meet and the mesh is
+/// several shells (separate components), each shell is cut and capped on its own and a side holds their
+/// pieces: an edge-manifold input gives edge-manifold sides; the winding-number cap remains for a shell whose
+/// own loops cross. A plane that misses the mesh leaves one side empty.
 ///
 /// Throws graspkit::Error when the cut's boundary does not close (the mesh is not closed).
 SplitResult split(const TriangleMesh& mesh, const Plane& plane);

@@ -220,6 +220,7 @@ Cap triangulate_cap(const std::vector<Vec3>& vertices, const std::vector<Directe
   // Dropping the dominant coordinate projects onto the plane without arithmetic, so without rounding.
   if (simple_cap(vertices, border, (axis + 1) % 3, (axis + 2) % 3, cap)) return cap;
   cap.triangles.clear();
+  cap.loops_meet = true;
   try {
     exact_cap(vertices, border, plane, axis, cap);
   } catch (const std::exception& e) {  // CGAL's own failures: not expected with exact constructions

@@ -24,6 +24,8 @@ struct Cap {
   std::vector<std::pair<DirectedEdge, std::vector<std::int32_t>>> subdivided;
   /// Cut vertices at the same point of the plane as another: (vertex, the one the cap uses for both).
   std::vector<std::pair<std::int32_t, std::int32_t>> merged;
+  /// Whether the loops cross, touch or overlap (the section was triangulated with exact constructions).
+  bool loops_meet = false;
 };
 
 /// `border` holds the directed edges (a, b) of the side's open border, an edge repeated as often as it bounds

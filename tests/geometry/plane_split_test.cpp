@@ -232,9 +232,36 @@ void expect_overlapping_split(const TriangleMesh& a, const TriangleMesh& b, cons
   EXPECT_NEAR(volume(r.below.mesh) + volume(r.above.mesh), scale, 1e-14 * scale);
 }
 
+// Every edge in exactly two triangles, once each way: closed and edge-manifold, each cap once.
+::testing::AssertionResult edge_manifold(const TriangleMesh& m) {
+  std::map<std::pair<std::int32_t, std::int32_t>, int> uses;
+  for (const auto& t : m.triangles)
+    for (int k = 0; k < 3; ++k) ++uses[{t[k], t[(k + 1) % 3]}];
+  for (const auto& [edge, n] : uses)
+    if (n != 1 || uses.count({edge.second, edge.first}) == 0 || uses.at({edge.second, edge.first}) != 1)
+      return ::testing::AssertionFailure() << "edge " << edge.first << "-" << edge.second << " used " << n;
+  return ::testing::AssertionSuccess();
+}
+
+TEST(Split, SeparateShellsThatOverlapAreCappedEachOnItsOwn) {
+  // A cylinder pushed through a cube's wall (a mug's handle), two shells of one mesh: each side is each
+  // shell's piece, each with its own cap, so the sides are edge-manifold, not caps doubled where the
+  // sections overlap; the volumes are the shells' own.
+  const TriangleMesh cube = unit_cube(), handle = translated(cylinder(0.2, 1, 24), {1.0, 0.5, 0.2});
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> gauss;
+  for (int i = 0; i < 8; ++i) {
+    const Plane plane{{0.95, 0.5, 0.6}, {gauss(rng), gauss(rng), gauss(rng)}};
+    const auto r = split(merged(cube, handle), plane);
+    EXPECT_TRUE(edge_manifold(r.below.mesh));
+    EXPECT_TRUE(edge_manifold(r.above.mesh));
+    expect_overlapping_split(cube, handle, plane);
+  }
+}
+
 TEST(Split, NestedShellsAreCappedTwiceWhereTheyOverlap) {
   // A bar inside a cube, both outward: the section x = 0.75 is the cube's square with the bar's inside it,
-  // winding number 2 there.
+  // covered twice there (each shell's cap once).
   const TriangleMesh cube = unit_cube(), bar = translated(box(1, 0.5, 0.5), {0.5, 0.25, 0.25});
   const auto r = split(merged(cube, bar), {{0.75, 0, 0}, {1, 0, 0}});
   EXPECT_TRUE(edges_balanced(r.below.mesh));
@@ -264,7 +291,7 @@ TEST(Split, CrossingSectionsOfOverlappingSolids) {
 }
 
 TEST(Split, CoincidentShellsAndCutsOfParts) {
-  // The same cube twice: every cut vertex has a twin at the same point, welded into one; the cap is doubled.
+  // The same cube twice: two shells, each cut and capped on its own, the caps at the same place.
   const auto twice = split(merged(unit_cube(), unit_cube()), {{0.5, 0.5, 0.5}, {1, 0.2, 0.1}});
   EXPECT_TRUE(edges_balanced(twice.below.mesh));
   EXPECT_NEAR(volume(twice.below.mesh), 1.0, 1e-15);
