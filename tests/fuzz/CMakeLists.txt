@@ -7,6 +7,7 @@ set(fuzzed_sources
   geometry/mass_properties.cpp
   geometry/plane_split.cpp
   geometry/detail/cut_cap.cpp
+  geometry/detail/mesh_topology.cpp
   geometry/convex_hull_6d.cpp
   geometry/detail/hyperplane_6d.cpp
   io/units.cpp
