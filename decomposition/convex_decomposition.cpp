@@ -101,20 +101,11 @@ class Decomposer {
   // hulled and measured up to `give_up`.
   std::vector<Piece> hulled(const std::vector<std::int32_t>& triangles, double tolerance,
                             double give_up = std::numeric_limits<double>::infinity()) const {
-    geometry::detail::DisjointSets connected(solid_.vertices.size());
-    for (std::int32_t t : triangles) {
-      const auto& v = solid_.triangles[t];
-      connected.unite(std::size_t(v[0]), std::size_t(v[1]));
-      connected.unite(std::size_t(v[0]), std::size_t(v[2]));
-    }
-    std::vector<int> piece_of(solid_.vertices.size(), -1);
     std::vector<Piece> out;
-    for (std::int32_t t : triangles) {
-      int& p = piece_of[connected.find(std::size_t(solid_.triangles[t][0]))];
-      if (p < 0) p = int(out.size()), out.emplace_back();
-      out[p].triangles.push_back(t);
-    }
-    for (Piece& p : out) {
+    for (auto& group :
+         geometry::detail::vertex_connected_groups(solid_.triangles, triangles, solid_.vertices.size())) {
+      Piece& p = out.emplace_back();
+      p.triangles = std::move(group);
       std::vector<Vec3> points;
       for (std::int32_t t : p.triangles)
         for (int v : solid_.triangles[t])
@@ -447,10 +438,6 @@ void merge_parts(const Decomposer& decomposer, std::vector<Piece>& parts, double
   for (auto& p : pieces)
     if (p) parts.push_back(std::move(*p));
 }
-
-}  // namespace
-
-namespace {
 
 // Each face's bound: the largest of its patches left open.
 FaceBounds bounds_left(const TriangleMesh& surface, std::priority_queue<Patch> open) {

@@ -2,8 +2,8 @@
 // part's surface within a concavity bound of the solid's surface, for a physics engine that collides convex
 // pieces.
 //
-// A part is the hull of a patch of the surface and of the same patch moved inwards by a third of the bound:
-// a slab that follows the surface, or, where a wall is thin, the wall whole through its thickness. The
+// A part is the hull of a patch of the surface and of the same patch moved inwards by 0.3 of the bound: a
+// slab that follows the surface, or, where a wall is thin, the wall whole through its thickness. The
 // surface is first parted into small leaves (a grid's cells, each cut by planes until its slab lies within
 // the bound); parts then grow from them one after the other, each taking every neighbouring leaf (sharing a
 // vertex, or across the wall) that keeps its hull within the bound, so a ring is cut the way a saw would,

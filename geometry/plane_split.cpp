@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -362,29 +363,26 @@ SplitResult split_at_once(const TriangleMesh& mesh, const Plane& plane, bool& lo
   return result;
 }
 
-// Each connected shell of `mesh` on its own (its vertices and triangles, in their order).
+// Each connected shell of `mesh` on its own, with the input triangle each of its triangles is.
 std::vector<std::pair<TriangleMesh, std::vector<std::int32_t>>> shells(const TriangleMesh& mesh) {
-  detail::DisjointSets connected(mesh.vertices.size());
-  for (const Triangle& t : mesh.triangles) {
-    connected.unite(std::size_t(t[0]), std::size_t(t[1]));
-    connected.unite(std::size_t(t[0]), std::size_t(t[2]));
-  }
-  std::vector<int> shell_of(mesh.vertices.size(), -1);
+  std::vector<std::int32_t> all(mesh.triangles.size());
+  std::iota(all.begin(), all.end(), 0);
   std::vector<std::int32_t> local(mesh.vertices.size(), -1);
-  std::vector<std::pair<TriangleMesh, std::vector<std::int32_t>>> out;  // a shell, its triangles' sources
-  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-    const Triangle& t = mesh.triangles[f];
-    int& s = shell_of[connected.find(std::size_t(t[0]))];
-    if (s < 0) s = int(out.size()), out.emplace_back();
-    auto& [shell, source] = out[std::size_t(s)];
-    Triangle own;
-    for (int k = 0; k < 3; ++k) {
-      std::int32_t& v = local[std::size_t(t[k])];
-      if (v < 0) v = std::int32_t(shell.vertices.size()), shell.vertices.push_back(mesh.vertices[t[k]]);
-      own[k] = v;
+  std::vector<std::pair<TriangleMesh, std::vector<std::int32_t>>> out;
+  for (auto& group : detail::vertex_connected_groups(mesh.triangles, all, mesh.vertices.size())) {
+    auto& [shell, source] = out.emplace_back();
+    for (std::int32_t f : group) {
+      Triangle own;
+      for (int k = 0; k < 3; ++k) {
+        std::int32_t& v = local[std::size_t(mesh.triangles[std::size_t(f)][k])];
+        if (v < 0)
+          v = std::int32_t(shell.vertices.size()),
+          shell.vertices.push_back(mesh.vertices[mesh.triangles[std::size_t(f)][k]]);
+        own[k] = v;
+      }
+      shell.triangles.push_back(own);
     }
-    shell.triangles.push_back(own);
-    source.push_back(std::int32_t(f));
+    source = std::move(group);
   }
   return out;
 }

@@ -92,4 +92,23 @@ VertexStars vertex_stars(const std::vector<Triangle>& triangles, std::size_t ver
   return out;
 }
 
+std::vector<std::vector<std::int32_t>> vertex_connected_groups(const std::vector<Triangle>& triangles,
+                                                               const std::vector<std::int32_t>& subset,
+                                                               std::size_t vertex_count) {
+  DisjointSets connected(vertex_count);
+  for (std::int32_t f : subset) {
+    const Triangle& t = triangles[std::size_t(f)];
+    connected.unite(std::size_t(t[0]), std::size_t(t[1]));
+    connected.unite(std::size_t(t[0]), std::size_t(t[2]));
+  }
+  std::vector<int> group_of(vertex_count, -1);
+  std::vector<std::vector<std::int32_t>> out;
+  for (std::int32_t f : subset) {
+    int& g = group_of[connected.find(std::size_t(triangles[std::size_t(f)][0]))];
+    if (g < 0) g = int(out.size()), out.emplace_back();
+    out[std::size_t(g)].push_back(f);
+  }
+  return out;
+}
+
 }  // namespace graspkit::geometry::detail

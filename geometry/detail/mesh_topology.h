@@ -5,6 +5,7 @@
 #include "../triangle_mesh.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace graspkit::geometry::detail {
@@ -27,6 +28,12 @@ struct VertexStars {
 };
 
 VertexStars vertex_stars(const std::vector<Triangle>& triangles, std::size_t vertex_count);
+
+/// The triangles `subset` (indices into `triangles`) grouped by the components they form through shared
+/// vertices: each group in the subset's order, the groups in the order of their first triangle.
+std::vector<std::vector<std::int32_t>> vertex_connected_groups(const std::vector<Triangle>& triangles,
+                                                               const std::vector<std::int32_t>& subset,
+                                                               std::size_t vertex_count);
 
 /// Disjoint sets over 0..n-1 with path halving and union by size.
 class DisjointSets {
