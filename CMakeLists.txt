@@ -89,6 +89,7 @@ set(GRASPKIT_PUBLIC_HEADERS
   decomposition/convex_decomposition.h
   grasp/wrench/wrench_space.h
   grasp/wrench/contact_sets.h
+  geometry/sphere_tree.h
   geometry/surface_queries.h
   grasp/kinematics/kinematic_tree.h
   grasp/hands/hand_model.h
@@ -134,6 +135,7 @@ set(GRASPKIT_SOURCES
   decomposition/convex_decomposition.cpp
   grasp/wrench/wrench_space.cpp
   grasp/wrench/contact_sets.cpp
+  geometry/sphere_tree.cpp
   geometry/surface_queries.cpp
   geometry/detail/triangle_bvh.cpp
   grasp/kinematics/kinematic_tree.cpp

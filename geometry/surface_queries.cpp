@@ -105,6 +105,16 @@ std::optional<double> SurfaceQueries::sphere_cast(const Vec3& center, double rad
   return t;
 }
 
+std::optional<std::pair<int, double>> SurfaceQueries::tree_cast(const std::vector<SphereNode>& tree,
+                                                                const Eigen::Isometry3d& pose,
+                                                                const Vec3& direction, double max_t) const {
+  const double length = direction.norm();
+  if (!(length > 0) || !direction.allFinite() || !(max_t >= 0)) return std::nullopt;
+  const auto [leaf, t] = impl_->bvh.tree_cast(tree, pose, direction / length, max_t);
+  if (leaf < 0) return std::nullopt;
+  return std::make_pair(leaf, t);
+}
+
 ClosestPoint SurfaceQueries::closest(const Vec3& p, int hint) const { return impl_->bvh.closest(p, hint); }
 
 double SurfaceQueries::clearance_bound(const Vec3& center, double radius, double slack, int& hint,

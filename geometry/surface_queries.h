@@ -3,7 +3,10 @@
 // hierarchy (detail/triangle_bvh.h); the inside test is CGAL's, exact.
 #pragma once
 
+#include "sphere_tree.h"
 #include "triangle_mesh.h"
+
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -50,6 +53,12 @@ class SurfaceQueries {
   /// it touches already, empty if it stays clear up to max_t.
   std::optional<double> sphere_cast(const Vec3& center, double radius, const Vec3& direction,
                                     double max_t) const;
+  /// The same for a tree of balls placed by `pose` (a link's proxies translating with it), exactly and at
+  /// once: the leaf that touches first and how far the tree moved (0: one touches already), empty if every
+  /// ball stays clear up to max_t. The tree and the surface are opened together near the first touch only.
+  std::optional<std::pair<int, double>> tree_cast(const std::vector<SphereNode>& tree,
+                                                  const Eigen::Isometry3d& pose, const Vec3& direction,
+                                                  double max_t) const;
   /// The nearest surface point; `hint`, a triangle near p (say, the answer for a point close by), speeds it
   /// up.
   ClosestPoint closest(const Vec3& p, int hint = -1) const;

@@ -84,6 +84,28 @@ double box_distance2(const Vec3& p, const Eigen::Vector3d& lo, const Eigen::Vect
   return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).squaredNorm();
 }
 
+// Slab test of the box [lo, hi] grown by `radius` against the ray origin + t·unit (`inverse` its
+// componentwise inverse), 0 ≤ t ≤ limit: the entry distance, infinity when it misses. The grown box holds
+// the box's Minkowski sum with the ball, so this is no later than the ball's first touch of anything inside.
+double box_entry(const Eigen::Vector3d& box_lo, const Eigen::Vector3d& box_hi, double radius,
+                 const Vec3& origin, const Vec3& inverse, double limit) {
+  double t0 = 0, t1 = limit;
+  for (int k = 0; k < 3; ++k) {
+    const double lo = box_lo[k] - radius, hi = box_hi[k] + radius;
+    double a = (lo - origin[k]) * inverse[k], b = (hi - origin[k]) * inverse[k];
+    if (a > b) std::swap(a, b);
+    if (!(a <= t1 && b >= t0)) {
+      if (std::isnan(a) || std::isnan(b)) {  // a zero direction component on the slab's boundary plane
+        if (origin[k] < lo || origin[k] > hi) return std::numeric_limits<double>::infinity();
+        continue;
+      }
+      return std::numeric_limits<double>::infinity();
+    }
+    t0 = std::max(t0, a), t1 = std::min(t1, b);
+  }
+  return t0;
+}
+
 }  // namespace
 
 void TriangleBvh::build(const TriangleMesh& mesh) {
@@ -259,24 +281,8 @@ bool TriangleBvh::any_within(const Vec3& p, double radius) const {
 std::pair<int, double> TriangleBvh::first_hit(const Vec3& origin, const Vec3& unit, double max_t,
                                               double radius) const {
   const Vec3 inverse = unit.cwiseInverse();
-  // Slab test of a box (grown by the radius) against the ray; returns the entry distance (infinity when
-  // missed or beyond `limit`).
   const auto enter = [&](const Node& node, double limit) {
-    double t0 = 0, t1 = limit;
-    for (int k = 0; k < 3; ++k) {
-      const double lo = node.lo[k] - radius, hi = node.hi[k] + radius;
-      double a = (lo - origin[k]) * inverse[k], b = (hi - origin[k]) * inverse[k];
-      if (a > b) std::swap(a, b);
-      if (!(a <= t1 && b >= t0)) {
-        if (std::isnan(a) || std::isnan(b)) {  // a zero direction component on the slab's boundary plane
-          if (origin[k] < lo || origin[k] > hi) return std::numeric_limits<double>::infinity();
-          continue;
-        }
-        return std::numeric_limits<double>::infinity();
-      }
-      t0 = std::max(t0, a), t1 = std::min(t1, b);
-    }
-    return t0;
+    return box_entry(node.lo, node.hi, radius, origin, inverse, limit);
   };
   int best = -1;
   // A missed box enters at infinity: the ray's length must stay finite for that to exclude it.
@@ -318,6 +324,58 @@ std::pair<int, double> TriangleBvh::first_hit(const Vec3& origin, const Vec3& un
     const std::pair<int, double> second{left_first ? node.right : index + 1, left_first ? far_t : near_t};
     if (second.second <= best_t) stack[top++] = second;
     if (first.second <= best_t) stack[top++] = first;
+  }
+  return {best, best < 0 ? 0.0 : best_t};
+}
+
+std::pair<int, double> TriangleBvh::tree_cast(const std::vector<SphereNode>& tree,
+                                              const Eigen::Isometry3d& pose, const Vec3& unit,
+                                              double max_t) const {
+  int best = -1;
+  double best_t = std::min(max_t, std::numeric_limits<double>::max());
+  if (tree.empty() || triangles_.empty()) return {best, 0.0};
+  // Best first over pairs (ball node, box node), each keyed by when the ball could first reach the box: the
+  // pairs near the first touch are opened, the rest are never looked at.
+  struct Pair {
+    double t;
+    int ball, box;
+    bool operator<(const Pair& other) const { return t > other.t; }  // the earliest on top
+  };
+  std::vector<Pair> heap;
+  const Vec3 inverse = unit.cwiseInverse();
+  const auto centre = [&](int ball) { return Vec3(pose * tree[ball].sphere.center); };
+  const auto push = [&](int ball, int box) {
+    const double t =
+        box_entry(nodes_[box].lo, nodes_[box].hi, tree[ball].sphere.radius, centre(ball), inverse, best_t);
+    if (!(t <= best_t)) return;
+    heap.push_back({t, ball, box});
+    std::push_heap(heap.begin(), heap.end());
+  };
+  push(0, 0);
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end());
+    const Pair p = heap.back();
+    heap.pop_back();
+    if (p.t > best_t) break;
+    const SphereNode& ball = tree[p.ball];
+    const Node& box = nodes_[p.box];
+    if (ball.leaf() && box.count) {
+      const Vec3 c = centre(p.ball);
+      for (int k = box.first; k < box.first + box.count; ++k) {
+        const Corners& tri = triangles_[k];
+        const double t = sweep_ball(c, unit, ball.sphere.radius, tri.a, tri.b, tri.c, best_t);
+        if (t <= best_t) best_t = t, best = p.ball;
+      }
+      continue;
+    }
+    // Open the larger of the two (a leaf box: the ball; a leaf ball: the box).
+    if (box.count || (!ball.leaf() && ball.sphere.radius > 0.5 * (box.hi - box.lo).norm())) {
+      push(ball.children[0], p.box);
+      push(ball.children[1], p.box);
+    } else {
+      push(p.ball, p.box + 1);
+      push(p.ball, box.right);
+    }
   }
   return {best, best < 0 ? 0.0 : best_t};
 }

@@ -30,6 +30,10 @@ class TriangleBvh {
   /// start).
   std::pair<int, double> first_hit(const Vec3& origin, const Vec3& unit, double max_t,
                                    double radius = 0) const;
+  /// The first touch of a tree of balls placed by `pose` and moving along `unit`, 0 ≤ t ≤ max_t: the touching
+  /// leaf (-1 if none) and t (SurfaceQueries::tree_cast).
+  std::pair<int, double> tree_cast(const std::vector<SphereNode>& tree, const Eigen::Isometry3d& pose,
+                                   const Vec3& unit, double max_t) const;
 
  private:
   struct Node {

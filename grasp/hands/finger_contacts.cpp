@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 
 namespace graspkit::grasp {
 namespace {
@@ -216,6 +217,72 @@ Advance advance(const HandModel& hand, const Motion& motion, double t0, double t
   return out;
 }
 
+// Rates of every joint per unit of the driving joint `drive` (the mimics are linear).
+std::vector<double> drive_rates(const HandModel& hand, const Posture& posture, int drive,
+                                const std::vector<double>& values) {
+  std::vector<double> zero = values, one = values;
+  zero[drive] = 0;
+  one[drive] = 1;
+  hand.apply_mimics(posture, zero);
+  hand.apply_mimics(posture, one);
+  std::vector<double> rates(values.size(), 0.0);
+  for (std::size_t k = 0; k < values.size(); ++k) rates[k] = one[k] - zero[k];
+  return rates;
+}
+
+// The links' velocities per unit of the drive when every joint that moves them slides (a prismatic jaw): each
+// link then translates along a fixed line, the same in every configuration of the motion. Empty when a
+// moving joint turns, or a link stands still.
+std::optional<std::vector<Vec3>> sliding_velocities(const HandModel& hand, const std::vector<int>& links,
+                                                    const std::vector<double>& rates,
+                                                    const std::vector<Pose>& poses) {
+  std::vector<Vec3> velocity(hand.links.size(), Vec3::Zero());
+  for (int l : links)
+    for (int j : hand.chain_to(l)) {
+      if (rates[j] == 0) continue;
+      const Joint& joint = hand.joints[j];
+      if (joint.type != JointType::prismatic) return std::nullopt;
+      velocity[l] += rates[j] * (poses[joint.parent].linear() * joint.origin.linear() * joint.axis);
+    }
+  for (int l : links)
+    if (!(velocity[l].norm() > 0)) return std::nullopt;  // advance() knows links that stand still
+  return velocity;
+}
+
+// The first touch of links that translate (`velocity` per unit of t, none zero) from t0 towards t1, exact to
+// rounding: each link's sphere tree cast along its line. The same outcomes as advance(); the touching sphere
+// is spheres[0].
+Advance slide(const HandModel& hand, const std::vector<int>& links, const std::vector<Vec3>& velocity,
+              const std::vector<Pose>& poses, double t0, double t1, const CollisionWorld& world,
+              std::vector<MovingSphere>& spheres) {
+  const double span = std::abs(t1 - t0), direction = t1 >= t0 ? 1.0 : -1.0;
+  double object = std::numeric_limits<double>::infinity(), obstacle = object;  // in units of t
+  int link = -1, leaf = -1;
+  for (int l : links) {
+    const double speed = velocity[l].norm();
+    const CollisionWorld::TreeSweep sweep = world.sweep_tree(
+        hand.links[l].tree, poses[l], direction * velocity[l] / speed, std::min(span, object) * speed);
+    if (sweep.object / speed < object) object = sweep.object / speed, link = l, leaf = sweep.leaf;
+    obstacle = std::min(obstacle, sweep.obstacle / speed);
+  }
+  Advance out;
+  const double first = std::min(object, obstacle);
+  if (first == 0)  // touching from the start: blocked when a sphere is in deeper than the tolerances allow
+    for (int l : links)
+      if (!world.admits_tree(hand.links[l].tree, poses[l])) {
+        out.blocked = true;
+        return out;
+      }
+  out.t = out.previous = t0 + direction * std::min(first, span);
+  if (obstacle < object) {
+    out.obstructed = true;
+  } else if (link >= 0) {
+    spheres.assign(1, MovingSphere{link, leaf, hand.links[link].tree[leaf].sphere, true});
+    out.touching = 0;
+  }
+  return out;
+}
+
 // The closing of one finger with t the drive value: the drive from `values`, the joints that follow it at
 // `rates`.
 Motion finger_motion(const HandModel& hand, const Pose& palm, const std::vector<int>& links, int drive,
@@ -309,6 +376,30 @@ void refine(const HandModel& hand, const Pose& palm, const std::vector<int>& cha
   values = r.values(outside);
 }
 
+// Calls found(centre, gap) for each leaf of a posed sphere tree whose gap to the object is at most `band`
+// (world centre, its gap); found returns the band for the rest (the nearest so far, to find the nearest).
+// Nodes go by a lower bound of their gap, leaves by the exact one. Returns the last band.
+template <class Found>
+double within_gap(const std::vector<SphereNode>& tree, const Pose& pose, const CollisionWorld& world,
+                  double band, Found found) {
+  std::vector<int> stack;
+  if (!tree.empty()) stack.push_back(0);
+  int hint = -1;
+  while (!stack.empty()) {
+    const SphereNode& node = tree[stack.back()];
+    stack.pop_back();
+    const Vec3 centre = pose * node.sphere.center;
+    if (world.object->clearance_bound(centre, node.sphere.radius, 0.25, hint, band) > band) continue;
+    if (!node.leaf()) {
+      stack.insert(stack.end(), {node.children[0], node.children[1]});
+      continue;
+    }
+    const double gap = world.object->closest(centre, hint).distance - node.sphere.radius;
+    if (gap <= band) band = found(centre, gap);
+  }
+  return band;
+}
+
 // The contacts of a link lying against the object: the closest surface points of its proxies within kPadBand
 // of it, thinned to the few that span them most (farthest-point order from the first touch). Appended after
 // the first touch; the first touch itself becomes a pad contact when any other joins it.
@@ -316,17 +407,10 @@ void add_pad_contacts(const HandModel& hand, const Pose& link_pose, int link, in
                       const CollisionWorld& world, std::vector<FingerContact>& contacts) {
   const Link& l = hand.links[link];
   std::vector<Vec3> centres;
-  std::vector<int> stack{0};
-  while (!stack.empty()) {
-    const SphereNode& node = l.tree[stack.back()];
-    stack.pop_back();
-    const Vec3 centre = link_pose * node.sphere.center;
-    if (world.object->closest(centre).distance - node.sphere.radius > kPadBand) continue;
-    if (node.leaf())
-      centres.push_back(centre);
-    else
-      stack.insert(stack.end(), {node.children[0], node.children[1]});
-  }
+  within_gap(l.tree, link_pose, world, kPadBand, [&](const Vec3& centre, double) {
+    centres.push_back(centre);
+    return kPadBand;
+  });
   std::vector<FingerContact> candidates;
   for (const Vec3& c : centres) candidates.push_back(contact_of(world, c, finger, link));
   std::vector<Vec3> chosen{contacts.back().contact.position};
@@ -356,14 +440,7 @@ ClosingResult close_links(const HandModel& hand, const Posture& posture, int fin
                           const CollisionWorld& world, int& touching_link) {
   const Finger& finger = hand.fingers[finger_index];
   ClosingResult result;
-  // Rates of every joint per unit of the driving joint (the mimics are linear).
-  std::vector<double> zero = values, one = values;
-  zero[finger.joint] = 0;
-  one[finger.joint] = 1;
-  hand.apply_mimics(posture, zero);
-  hand.apply_mimics(posture, one);
-  std::vector<double> rates(values.size(), 0.0);
-  for (std::size_t k = 0; k < values.size(); ++k) rates[k] = one[k] - zero[k];
+  const std::vector<double> rates = drive_rates(hand, posture, finger.joint, values);
 
   // The drive stops where it, or a joint that follows it, reaches a limit.
   const double direction = finger.closed >= values[finger.joint] ? 1.0 : -1.0;
@@ -376,8 +453,14 @@ ClosingResult close_links(const HandModel& hand, const Posture& posture, int fin
   const double end = values[finger.joint] + direction * std::max(room, 0.0);
 
   std::vector<MovingSphere> spheres;
-  const Advance closing = advance(hand, finger_motion(hand, palm, links, finger.joint, rates, values),
-                                  values[finger.joint], end, world, spheres);
+  // Jaws that slide touch where a cast along their line says, exactly; other fingers advance to the touch
+  // and eq. 7 refines it.
+  const std::vector<Pose> start = hand.link_poses(palm, values);
+  const std::optional<std::vector<Vec3>> sliding = sliding_velocities(hand, links, rates, start);
+  const Advance closing = sliding
+                              ? slide(hand, links, *sliding, start, values[finger.joint], end, world, spheres)
+                              : advance(hand, finger_motion(hand, palm, links, finger.joint, rates, values),
+                                        values[finger.joint], end, world, spheres);
   drive_joints(values, rates, closing.t - values[finger.joint], values);
   if (closing.blocked || closing.obstructed) {
     result.outcome = closing.blocked ? FingerOutcome::blocked : FingerOutcome::obstructed;
@@ -385,7 +468,8 @@ ClosingResult close_links(const HandModel& hand, const Posture& posture, int fin
   }
   if (closing.touching < 0) return result;  // missed
   const MovingSphere s = spheres[closing.touching];
-  refine(hand, palm, hand.chain_to(s.link), rates, finger.joint, closing.previous, end, s, values, world);
+  if (!sliding)
+    refine(hand, palm, hand.chain_to(s.link), rates, finger.joint, closing.previous, end, s, values, world);
   result.outcome = FingerOutcome::touched;
   const Pose touching = hand.link_poses(palm, values)[s.link];
   result.contacts.push_back(contact_of(world, touching * s.local.center, finger_index, s.link));
@@ -418,21 +502,11 @@ ClosingResult close_finger(const HandModel& hand, const Posture& posture, int fi
     double best = kJawTouch;
     Vec3 centre = Vec3::Zero();
     int touching = -1;
-    for (int l : finger.branches[b]) {
-      if (hand.links[l].tree.empty()) continue;
-      std::vector<int> stack{0};  // down the link's sphere tree, past nodes farther than the touch tolerance
-      while (!stack.empty()) {
-        const SphereNode& node = hand.links[l].tree[stack.back()];
-        stack.pop_back();
-        const Vec3 c = poses[l] * node.sphere.center;
-        const double gap = world.object->closest(c).distance - node.sphere.radius;
-        if (gap > best) continue;
-        if (!node.leaf())
-          stack.insert(stack.end(), {node.children[0], node.children[1]});
-        else
-          best = gap, centre = c, touching = l;
-      }
-    }
+    for (int l : finger.branches[b])
+      best = within_gap(hand.links[l].tree, poses[l], world, best, [&](const Vec3& c, double gap) {
+        centre = c, touching = l;
+        return gap;
+      });
     if (touching < 0) continue;
     result.contacts.push_back(contact_of(world, centre, finger_index, touching));
     if (hand.pads) add_pad_contacts(hand, poses[touching], touching, finger_index, world, result.contacts);
@@ -473,7 +547,35 @@ std::optional<Pose> centre_jaws(const HandModel& hand, const Posture& posture, i
       return std::nullopt;
     return std::abs(v[finger.joint] - values[finger.joint]);
   };
-  // The jaws' tips: their proxies farthest along the approach, and how fast they close.
+  // Jaws that slide along one line: the palm moved by δ along it lengthens one jaw's way to the object by δ
+  // and shortens the other's, so one closing of each places the centre; of the way the first jaw gains only
+  // a cast of δ need look for anything new (past it, that jaw's closing from the palm saw all).
+  const std::vector<Pose> start = hand.link_poses(palm, values);
+  const std::vector<double> rates = drive_rates(hand, posture, finger.joint, values);
+  const auto v0 = sliding_velocities(hand, finger.branches[0], rates, start);
+  const auto v1 = sliding_velocities(hand, finger.branches[1], rates, start);
+  if (v0 && v1) {
+    const double closing = finger.closed >= values[finger.joint] ? 1.0 : -1.0;
+    const Vec3 c0 = closing * (*v0)[finger.branches[0].front()],
+               c1 = closing * (*v1)[finger.branches[1].front()];
+    const Vec3 u = -c0.normalized();  // from jaw 1 to jaw 0, along which jaw 1 closes
+    if (u.dot(c1.normalized()) > 1 - 1e-12) {
+      const auto t0 = travel(0, u, 0), t1 = travel(0, u, 1);
+      if (!t0 || !t1) return std::nullopt;
+      // Jaw 0's way grows by δ, jaw 1's shrinks by δ: t0 + δ/|c0| = t1 − δ/|c1|.
+      const double delta = (*t1 - *t0) / (1 / c0.norm() + 1 / c1.norm());
+      const int back = delta > 0 ? 0 : 1;
+      const Vec3 way = back == 0 ? Vec3(-u) : u;
+      bool clear = true;
+      for (int l : finger.branches[back]) {
+        const CollisionWorld::TreeSweep sweep = world.sweep_tree(
+            hand.links[l].tree, Eigen::Translation3d(delta * u) * start[l], way, std::abs(delta));
+        clear = clear && !(std::min(sweep.object, sweep.obstacle) < std::abs(delta));
+      }
+      if (clear) return Pose(Eigen::Translation3d(delta * u) * palm);
+    }
+  }
+  // Otherwise (jaws that turn) a root search. The jaws' tips: their proxies' mean, and how fast they close.
   const auto tip = [&](const std::vector<double>& v, int branch) {
     const std::vector<Pose> poses = hand.link_poses(palm, v);
     Vec3 sum = Vec3::Zero();

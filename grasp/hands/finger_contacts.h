@@ -5,9 +5,11 @@
 // (eq. 8 for the human finger) on the line P1P2 that facet cuts from the closing plane. Here the first touch
 // is found rigorously by conservative advancement — every step is no longer than the clearance over the
 // fastest a link point can move — so no facet and no link is passed through; eq. 7 is then solved with NLopt
-// on the touching facet's line for the joint angle. Links are capsules (fingertips are their end caps), so a
-// contact is the closest surface point to the touching sphere and its normal the direction from that point to
-// the centre. The gripper3 fingertips are placed by the rays and the circle of SPEC §5.
+// on the touching facet's line for the joint angle. Jaws that slide (prismatic joints) move their links along
+// fixed lines: their first touch is a cast of each link's sphere tree against the mesh, exact and at once.
+// Links are capsules (fingertips are their end caps), so a contact is the closest surface point to the
+// touching sphere and its normal the direction from that point to the centre. The gripper3 fingertips are
+// placed by the rays and the circle of SPEC §5.
 #pragma once
 
 #include "../kinematics/hand_collision.h"
@@ -46,7 +48,8 @@ ClosingResult close_finger(const HandModel& hand, const Posture& posture, int fi
 
 /// A parallel gripper (a finger whose drive moves two jaws, the second by mimic joints): the palm moved along
 /// the line between the jaws so that both close onto the object at the same drive value, as a gripper centres
-/// itself on what it holds (to 1e-8 m). The palm itself for other fingers; empty when a jaw misses or is
+/// itself on what it holds (jaws that slide on one line: exactly, from one closing of each; jaws that turn:
+/// to 1e-8 m, by a root search). The palm itself for other fingers; empty when a jaw misses or is
 /// stopped, or no shift within half the opening makes them meet.
 std::optional<Pose> centre_jaws(const HandModel& hand, const Posture& posture, int finger, const Pose& palm,
                                 const std::vector<double>& values, const CollisionWorld& world);

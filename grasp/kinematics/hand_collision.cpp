@@ -89,10 +89,11 @@ bool CollisionWorld::inside_obstacle(const Vec3& p) const {
   return false;
 }
 
-double CollisionWorld::obstacle_sweep(const Sphere& s, const Vec3& unit, double max_t) const {
+namespace {
+
+// How far the sphere moves along `unit` before it touches one of the obstacles' spheres (max_t if none).
+double spheres_sweep(const Obstacles& obstacles, const Sphere& s, const Vec3& unit, double max_t) {
   double t = max_t;
-  for (const geometry::SurfaceQueries* mesh : obstacles.meshes)
-    t = std::min(t, mesh->sphere_cast(s.center, s.radius, unit, t).value_or(t));
   each_sphere(
       obstacles, s.center,
       [&](const Sphere& bound) {
@@ -103,6 +104,59 @@ double CollisionWorld::obstacle_sweep(const Sphere& s, const Vec3& unit, double 
         return true;
       });
   return t;
+}
+
+}  // namespace
+
+double CollisionWorld::obstacle_sweep(const Sphere& s, const Vec3& unit, double max_t) const {
+  double t = max_t;
+  for (const geometry::SurfaceQueries* mesh : obstacles.meshes)
+    t = std::min(t, mesh->sphere_cast(s.center, s.radius, unit, t).value_or(t));
+  return spheres_sweep(obstacles, s, unit, t);
+}
+
+CollisionWorld::TreeSweep CollisionWorld::sweep_tree(const std::vector<SphereNode>& tree, const Pose& pose,
+                                                     const Vec3& unit, double max_t) const {
+  TreeSweep out;
+  if (tree.empty()) return out;
+  if (const auto hit = object->tree_cast(tree, pose, unit, max_t))
+    out.object = hit->second, out.leaf = hit->first;
+  // The obstacles matter only before the object.
+  double limit = std::min(max_t, out.object);
+  for (const geometry::SurfaceQueries* mesh : obstacles.meshes)
+    if (const auto hit = mesh->tree_cast(tree, pose, unit, limit))
+      if (hit->second < out.obstacle) out.obstacle = limit = hit->second;
+  if (obstacles.spheres.empty()) return out;
+  // Down the tree, past nodes whose sphere stays clear of the obstacle spheres for longer than the earliest
+  // touch so far.
+  std::vector<int> stack{0};
+  while (!stack.empty()) {
+    const SphereNode& node = tree[stack.back()];
+    stack.pop_back();
+    const double t = spheres_sweep(obstacles, {pose * node.sphere.center, node.sphere.radius}, unit, limit);
+    if (!(t < limit)) continue;
+    if (node.leaf()) {
+      out.obstacle = limit = t;
+      continue;
+    }
+    stack.insert(stack.end(), {node.children[0], node.children[1]});
+  }
+  return out;
+}
+
+bool CollisionWorld::admits_tree(const std::vector<SphereNode>& tree, const Pose& pose) const {
+  std::vector<int> stack;
+  if (!tree.empty()) stack.push_back(0);
+  while (!stack.empty()) {
+    const SphereNode& node = tree[stack.back()];
+    stack.pop_back();
+    // A node whose sphere is admitted holds only admitted leaves: each test shrinks the sphere by a
+    // tolerance.
+    if (admits({pose * node.sphere.center, node.sphere.radius})) continue;
+    if (node.leaf()) return false;
+    stack.insert(stack.end(), {node.children[0], node.children[1]});
+  }
+  return true;
 }
 
 bool CollisionWorld::admits(const Sphere& s, bool meshes) const {

@@ -42,6 +42,18 @@ struct CollisionWorld {
   bool inside_obstacle(const Vec3& p) const;
   /// How far the sphere moves along `unit` before it touches an obstacle (max_t if it stays clear).
   double obstacle_sweep(const Sphere& s, const Vec3& unit, double max_t) const;
+  /// How far a link's sphere tree, placed by `pose`, moves along the unit `direction` before a leaf touches
+  /// the object (`object`, by leaf `leaf`) and before one touches an obstacle (`obstacle`, counted only when
+  /// it comes first); infinity for what stays clear up to max_t. Exact: a jaw that slides touches there.
+  struct TreeSweep {
+    double object = std::numeric_limits<double>::infinity();
+    int leaf = -1;
+    double obstacle = std::numeric_limits<double>::infinity();
+  };
+  TreeSweep sweep_tree(const std::vector<SphereNode>& tree, const Pose& pose, const Vec3& unit,
+                       double max_t) const;
+  /// Whether every leaf of a posed sphere tree respects both tolerances (admits()).
+  bool admits_tree(const std::vector<SphereNode>& tree, const Pose& pose) const;
   /// Whether the sphere respects both tolerances (`meshes`: the obstacle meshes too, not only their spheres).
   bool admits(const Sphere& s, bool meshes = true) const;
 };

@@ -11,29 +11,6 @@
 namespace graspkit::grasp {
 namespace {
 
-// Median split along the longest extent of the centres; returns the node index.
-int build_sphere_tree(std::vector<Sphere>& spheres, int begin, int end, std::vector<SphereNode>& tree) {
-  Eigen::AlignedBox3d box;
-  for (int i = begin; i < end; ++i) box.extend(spheres[i].center);
-  const int node = int(tree.size());
-  tree.emplace_back();
-  Sphere bound{end - begin == 1 ? spheres[begin].center : box.center(), 0.0};
-  for (int i = begin; i < end; ++i)
-    bound.radius = std::max(bound.radius, (spheres[i].center - bound.center).norm() + spheres[i].radius);
-  tree[node].sphere = bound;
-  if (end - begin == 1) return node;
-  int axis = 0;
-  box.sizes().maxCoeff(&axis);
-  const int middle = (begin + end) / 2;
-  std::nth_element(spheres.begin() + begin, spheres.begin() + middle, spheres.begin() + end,
-                   [axis](const Sphere& a, const Sphere& b) { return a.center[axis] < b.center[axis]; });
-  const int left = build_sphere_tree(spheres, begin, middle, tree);
-  const int right = build_sphere_tree(spheres, middle, end, tree);
-  tree[node].children[0] = left;
-  tree[node].children[1] = right;
-  return node;
-}
-
 // A joint's child link, from its parent's pose and the joint's value.
 void place_child(const Joint& joint, double value, std::vector<Pose>& poses) {
   Pose motion = Pose::Identity();
@@ -56,7 +33,6 @@ constexpr int kMaxSpheresPerCapsule = 100000;
 
 // Spheres along the axis, of radius r + b (b = min(0.5 mm, r/4)) and at most 2·√((r + b)² − r²) apart: their
 // union contains the capsule and stands out of it by at most b.
-
 void cover_with_spheres(Link& link) {
   link.spheres.clear();
   for (const Capsule& c : link.capsules) {
@@ -73,12 +49,6 @@ void cover_with_spheres(Link& link) {
       link.spheres.push_back({steps ? Vec3(c.a + (double(k) / steps) * (c.b - c.a)) : c.a, grown});
   }
   link.tree = sphere_tree(link.spheres);
-}
-
-std::vector<SphereNode> sphere_tree(std::vector<Sphere>& spheres) {
-  std::vector<SphereNode> tree;
-  if (!spheres.empty()) build_sphere_tree(spheres, 0, int(spheres.size()), tree);
-  return tree;
 }
 
 int KinematicTree::link_index(const std::string& name) const {

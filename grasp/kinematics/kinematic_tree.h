@@ -5,6 +5,7 @@
 // frame).
 #pragma once
 
+#include "../../geometry/sphere_tree.h"
 #include "../../geometry/triangle_mesh.h"
 
 #include <Eigen/Geometry>
@@ -23,23 +24,10 @@ struct Capsule {
   double radius = 0;
 };
 
-struct Sphere {
-  Vec3 center = Vec3::Zero();
-  double radius = 0;
-};
-
-/// The distance between two spheres' surfaces (negative: they overlap by that much).
-inline double gap(const Sphere& a, const Sphere& b) {
-  return (a.center - b.center).norm() - a.radius - b.radius;
-}
-
-/// A node of a link's sphere tree: a leaf is one of the link's spheres, an inner node's sphere contains every
-/// leaf below it.
-struct SphereNode {
-  Sphere sphere;
-  int children[2] = {-1, -1};  // node indices; -1: a leaf
-  bool leaf() const { return children[0] < 0; }
-};
+using geometry::gap;
+using geometry::Sphere;
+using geometry::sphere_tree;
+using geometry::SphereNode;
 
 struct Link {
   std::string name;
@@ -49,11 +37,6 @@ struct Link {
   std::vector<SphereNode> tree;  // over `spheres`, root first: far from the object one sphere stands for many
   const Sphere& bound() const { return tree.front().sphere; }  // contains all of `spheres` (needs some)
 };
-
-/// A tree over `spheres` (reordered so that each node's leaves are consecutive), root first: the median split
-/// along the longest extent of the centres; each inner node's sphere contains its leaves, a leaf is one
-/// sphere.
-std::vector<SphereNode> sphere_tree(std::vector<Sphere>& spheres);
 
 /// Covers the link's capsules with spheres that stand out of them by at most min(0.5 mm, radius / 4), and
 /// builds their tree. Call it again after changing the capsules.

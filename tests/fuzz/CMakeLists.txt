@@ -16,6 +16,7 @@ set(fuzzed_sources
   io/detail/assimp_reader.cpp
   grasp/wrench/wrench_space.cpp
   grasp/wrench/contact_sets.cpp
+  geometry/sphere_tree.cpp
   grasp/kinematics/kinematic_tree.cpp
   grasp/descriptions/detail/description_json.cpp
   grasp/hands/hand_model.cpp

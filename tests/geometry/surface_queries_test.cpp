@@ -94,6 +94,38 @@ TEST(SurfaceQueries, SphereCastsTouchFacesEdgesAndCorners) {
   EXPECT_GT(hits, 50);
 }
 
+// A tree of balls cast at a torus touches where the least of its balls' own casts says, by that ball; an
+// independent computation, ball by ball.
+TEST(SurfaceQueries, TreeCastsAgreeWithCastingEveryBall) {
+  const geometry::SurfaceQueries torus(testing::torus(0.1, 0.03, 24, 32));
+  std::mt19937 random(11);
+  std::normal_distribution<double> g;
+  int hits = 0;
+  for (int i = 0; i < 200; ++i) {
+    std::vector<geometry::Sphere> balls;
+    for (int k = 0; k < 1 + i % 40; ++k)
+      balls.push_back({0.02 * Vec3(g(random), g(random), g(random)), 0.001 + 0.005 * std::abs(g(random))});
+    const std::vector<geometry::SphereNode> tree = geometry::sphere_tree(balls);
+    const Eigen::Isometry3d pose =
+        Eigen::Translation3d(0.2 * Vec3(g(random), g(random), g(random))) *
+        Eigen::AngleAxisd(g(random), Vec3(g(random), g(random), g(random)).normalized());
+    const Vec3 unit = (0.1 * Vec3(g(random), g(random), g(random)) - pose.translation()).normalized();
+    double least = std::numeric_limits<double>::infinity();
+    for (const geometry::Sphere& b : balls)
+      least = std::min(least, torus.sphere_cast(pose * b.center, b.radius, unit, 0.5).value_or(least));
+    const auto cast = torus.tree_cast(tree, pose, unit, 0.5);
+    ASSERT_EQ(cast.has_value(), std::isfinite(least)) << i;
+    if (!cast) continue;
+    ++hits;
+    ASSERT_EQ(cast->second, least) << i;
+    const geometry::SphereNode& leaf = tree[cast->first];
+    ASSERT_TRUE(leaf.leaf());
+    ASSERT_EQ(torus.sphere_cast(pose * leaf.sphere.center, leaf.sphere.radius, unit, 0.5).value(), least)
+        << i;
+  }
+  EXPECT_GT(hits, 50);
+}
+
 // The clearance bound of a ball: never above the clearance, within the slack of it, exact once the ball
 // touches or overlaps the surface; from near and from far, with and without a hint.
 TEST(SurfaceQueries, ClearanceBoundsAreLowerBoundsWithinTheSlack) {

@@ -1,13 +1,17 @@
 // Finger contacts: each finger of an articulated hand closes until a link touches, and its contact is then on
-// the surface with the normal of a sphere's surface; a finger with nothing in reach closes to its limit; the
-// gripper3 placement puts its three fingertips on a cylinder, P1 and P2 on one side and P3 across.
+// the surface with the normal of a sphere's surface; a finger with nothing in reach closes to its limit;
+// sliding jaws centre on a box off their middle; the gripper3 placement puts its three fingertips on a
+// cylinder, P1 and P2 on one side and P3 across.
 #include <graspkit/geometry/surface_queries.h>
 #include <graspkit/grasp/descriptions/hand_loading.h>
 #include <graspkit/grasp/hands/finger_contacts.h>
 
 #include "support/mesh_generators.h"
+#include "support/test_paths.h"
 
 #include <gtest/gtest.h>
+
+#include <set>
 
 namespace graspkit {
 namespace {
@@ -51,6 +55,46 @@ TEST(FingerContacts, FingersCloseOntoASphereInFrontOfThePalm) {
   std::vector<double> values = hand.open_configuration(posture);
   EXPECT_EQ(grasp::close_finger(hand, posture, 0, Pose::Identity(), values, world).outcome,
             grasp::FingerOutcome::missed);
+}
+
+// The fixture's jaws slide along y, 0.1 m apart when open; a 3 cm box 7 mm off their middle. Centring moves
+// the palm along y only, by about the offset (the jaws' proxies are not mirror images), and both jaws then
+// touch the box's faces at one drive value, to rounding.
+TEST(FingerContacts, SlidingJawsCentreOnABoxOffTheirMiddle) {
+  const grasp::HandModel hand = grasp::load_hand(testing::data_path("urdf/jaw_gripper.urdf"));
+  const grasp::Posture& posture = hand.postures.front();
+  const double offset = 0.007;
+  const geometry::SurfaceQueries box(
+      testing::translated(testing::box(0.01, 0.03, 0.03), Vec3(-0.005, offset - 0.015, 0.055)));
+  grasp::CollisionWorld world;
+  world.object = &box;
+  const std::vector<double> open = hand.open_configuration(posture);
+  const std::optional<Pose> centred = grasp::centre_jaws(hand, posture, 0, Pose::Identity(), open, world);
+  ASSERT_TRUE(centred.has_value());
+  EXPECT_EQ(centred->translation().x(), 0);
+  EXPECT_EQ(centred->translation().z(), 0);
+  EXPECT_NEAR(centred->translation().y(), offset, 1e-3);
+  EXPECT_TRUE(centred->linear().isIdentity(0));
+  std::vector<double> values = open;
+  const grasp::ClosingResult r = grasp::close_finger(hand, posture, 0, *centred, values, world);
+  ASSERT_EQ(r.outcome, grasp::FingerOutcome::touched);
+  std::set<int> links;
+  for (const grasp::FingerContact& c : r.contacts) {
+    links.insert(c.link);
+    EXPECT_LE(box.closest(c.contact.position).distance, 1e-12);
+    EXPECT_NEAR(std::abs(c.contact.position.y() - offset), 0.015, 1e-12) << "on the faces across the jaws";
+  }
+  EXPECT_EQ(links, (std::set<int>{hand.link_index("left_jaw"), hand.link_index("right_jaw")}));
+  // Every proxy of both jaws outside the box, within a micrometre at the touch.
+  const std::vector<Pose> poses = hand.link_poses(*centred, values);
+  for (const char* jaw : {"left_jaw", "right_jaw"}) {
+    const int l = hand.link_index(jaw);
+    double least = 1;
+    for (const grasp::Sphere& s : hand.links[l].spheres)
+      least = std::min(least, box.closest(poses[l] * s.center).distance - s.radius);
+    EXPECT_GE(least, -1e-12) << jaw;
+    EXPECT_LE(least, 1e-12) << jaw;
+  }
 }
 
 TEST(FingerContacts, Gripper3PlacesItsTipsAcrossACylinder) {
