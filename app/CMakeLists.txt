@@ -16,6 +16,7 @@ add_library(graspkit_app STATIC
   handover.cpp
   batch.cpp
   export.cpp
+  quality_report.cpp
 )
 target_link_libraries(graspkit_app PUBLIC graspkit::graspkit nlohmann_json::nlohmann_json PRIVATE PkgConfig::HDF5)
 target_compile_options(graspkit_app PRIVATE ${GRASPKIT_WARNINGS})

@@ -1,5 +1,6 @@
 // Force closure and ε of random grasps (contacts on a sphere and a box), graspkit beside qhull ("Qt", the
-// library GraspIt, Simox, OpenRAVE and Dex-Net call) on the same wrench sets. Targets: 20x qhull at 3
+// library GraspIt, Simox, OpenRAVE and Dex-Net call) on the same wrench sets, with and without the hull's
+// volume. Targets: 30x qhull for ε at 3
 // contacts x 8 edges (<= 50 us), 10x at 5 x 8.
 #include <graspkit/grasp/wrench/wrench_space.h>
 
@@ -49,6 +50,19 @@ void BM_Quality_graspkit(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Quality_graspkit)->Arg(3)->Arg(5)->Unit(benchmark::kMicrosecond);
+
+// ε and force closure without the volume: only the part of the hull that decides the origin (what the
+// planner asks of every candidate).
+void BM_Epsilon_graspkit(benchmark::State& state) {
+  const auto& set = grasps(int(state.range(0)));
+  graspkit::grasp::WrenchSpaceEvaluator evaluator;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Grasp& g = set[i++ % set.size()];
+    benchmark::DoNotOptimize(evaluator.evaluate(g.contacts, g.options, false));
+  }
+}
+BENCHMARK(BM_Epsilon_graspkit)->Arg(3)->Arg(5)->Unit(benchmark::kMicrosecond);
 
 void BM_Quality_qhull(benchmark::State& state) {
   const auto& set = grasps(int(state.range(0)));

@@ -1,4 +1,5 @@
 #include <graspkit/app/mesh_report.h>
+#include <graspkit/app/quality_report.h>
 #include "commands.h"
 
 #include <graspkit/common/error.h>
@@ -6,7 +7,6 @@
 #include <graspkit/grasp/wrench/contact_sets.h>
 #include <graspkit/grasp/wrench/wrench_space.h>
 
-#include <chrono>
 #include <fstream>
 #include <iterator>
 #include <memory>
@@ -63,23 +63,16 @@ void run_quality(const QualityOptions& options) {
   json results = json::array();
   std::ostringstream text;
   for (std::size_t i = 0; i < document.sets.size(); ++i) {
-    const grasp::ContactSet& set = document.sets[i];
-    grasp::GraspQuality q;
-    double us = 0;
+    json q;
     try {  // the values: positive torque scale, non-zero normals, ...
-      const auto start = std::chrono::steady_clock::now();
-      q = evaluator.evaluate(set.contacts, set.options);
-      us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+      q = app::quality_json(document.sets[i], evaluator);
     } catch (const Error& e) {
       throw Error(options.file + ": grasp " + std::to_string(i) + ": " + e.what());
     }
-    results.push_back({{"status", grasp::to_string(q.status)},
-                       {"force_closure", q.force_closure},
-                       {"epsilon", q.epsilon},
-                       {"volume", q.volume},
-                       {"time_us", us}});
-    text << i << ": " << grasp::to_string(q.status) << ", epsilon " << q.epsilon << ", volume " << q.volume
-         << ", " << us << " us\n";
+    text << i << ": " << q["status"].get<std::string>() << ", epsilon " << q["epsilon"].get<double>()
+         << ", volume " << q["volume"].get<double>() << ", " << q["time_us"].get<double>() << " us (volume "
+         << q["volume_time_us"].get<double>() << " us)\n";
+    results.push_back(std::move(q));
   }
   print_result(document.is_list ? results : results[0], options.json, text.str());
 }

@@ -6,6 +6,7 @@
 #include <graspkit/app/hand_report.h>
 #include <graspkit/app/jobs.h>
 #include <graspkit/app/mesh_report.h>
+#include <graspkit/app/quality_report.h>
 #include <graspkit/app/repair.h>
 
 #include <graspkit/common/error.h>
@@ -19,8 +20,6 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
-
-#include <chrono>
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -291,17 +290,7 @@ void bind_quality(py::module_& m) {
         if (!torque_scale.is_none()) set["torque_scale"] = torque_scale.cast<double>();
         const grasp::ContactSet parsed = grasp::parse_contact_sets(set.dump(), {}, false).sets.front();
         grasp::WrenchSpaceEvaluator evaluator;
-        const auto start = std::chrono::steady_clock::now();
-        const grasp::GraspQuality q = evaluator.evaluate(parsed.contacts, parsed.options);
-        const double us =
-            std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
-        py::dict out;
-        out["status"] = grasp::to_string(q.status);
-        out["force_closure"] = q.force_closure;
-        out["epsilon"] = q.epsilon;
-        out["volume"] = q.volume;
-        out["time_us"] = us;
-        return out;
+        return to_python(app::quality_json(parsed, evaluator));
       },
       "positions"_a, "normals"_a, "mu"_a = 0.5, "cone_edges"_a = 8, "center"_a = py::none(),
       "torque_scale"_a = py::none(),

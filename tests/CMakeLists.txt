@@ -64,7 +64,7 @@ if(TARGET graspkit_app)
   # The application layer's functions, called as the command line and Python call them.
   graspkit_test_suite(app_tests app/mesh_report_test.cpp app/planning_inputs_test.cpp app/grasp_report_test.cpp
     app/hand_report_test.cpp app/physics_report_test.cpp app/repair_test.cpp app/plan_test.cpp app/handover_test.cpp
-    app/batch_test.cpp app/export_test.cpp)
+    app/batch_test.cpp app/export_test.cpp app/quality_report_test.cpp)
   target_link_libraries(app_tests PRIVATE graspkit_app PkgConfig::HDF5)
 endif()
 if(TARGET graspkit_cli)
