@@ -1,7 +1,6 @@
 // Force closure and ε of random grasps (contacts on a sphere and a box), graspkit beside qhull ("Qt", the
 // library GraspIt, Simox, OpenRAVE and Dex-Net call) on the same wrench sets, with and without the hull's
-// volume. Targets: 30x qhull for ε at 3
-// contacts x 8 edges (<= 50 us), 10x at 5 x 8.
+// volume. Targets: 30x qhull for ε at 3 contacts x 8 edges (<= 50 us), 10x at 5 x 8.
 #include <graspkit/grasp/wrench/wrench_space.h>
 
 #include "support/qhull_reference.h"
