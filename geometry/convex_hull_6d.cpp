@@ -179,9 +179,11 @@ struct ConvexHull6::Impl {
 
   bool initial_simplex(std::array<int, 7>& simplex);
   void find_horizon(int start, int apex);
-  void add_point(int facet_index);
+  // Adds `apex`, which lies above facet `start`: the facets it sees go, a cone from it over their horizon
+  // comes. The outside sets of the facets that go pass to the new ones (none are kept when steered).
+  void add_point(int start, int apex);
   void expand_all();
-  void expand_towards_origin();
+  bool expand_towards_origin();
   int point_above(const Facet& f) const;
   HullStatus run(bool around_origin);
   HullStatus compute(const std::vector<Point6>& input, bool exact_predicates, bool around_origin);
@@ -245,8 +247,7 @@ void ConvexHull6::Impl::find_horizon(int start, int apex) {
   }
 }
 
-void ConvexHull6::Impl::add_point(int start) {
-  const int apex = facets[start].furthest;
+void ConvexHull6::Impl::add_point(int start, int apex) {
   owner[apex] = -1;
   find_horizon(start, apex);
   pool.clear();
@@ -318,22 +319,31 @@ void ConvexHull6::Impl::add_point(int start) {
 
 void ConvexHull6::Impl::expand_all() {
   for (std::size_t f = 0; f < facets.size() && consistent; ++f)
-    if (facets[f].alive && facets[f].outside >= 0) add_point(int(f));
+    if (facets[f].alive && facets[f].outside >= 0) add_point(int(f), facets[f].furthest);
 }
 
-// A point still to be processed that lies strictly above f (so f is not yet a facet of the hull), or -1.
+// The point highest above f of those strictly above it (so f is not yet a facet of the hull), or -1: the
+// support point along f's normal, what the steered hull adds next.
 int ConvexHull6::Impl::point_above(const Facet& f) const {
-  if (f.outside >= 0) return f.outside;
-  for (int q = 0; q < int(points.size()); ++q)
-    if (owner[q] >= 0 && side(f, points[q]) > 0) return q;
-  return -1;
+  int best = -1;
+  double highest = 0;
+  for (int q = 0; q < int(points.size()); ++q) {
+    if (side(f, points[q]) <= 0) continue;
+    const double h = approximate_height(f, points[q]);
+    if (best < 0 || h > highest) best = q, highest = h;
+  }
+  return best;
 }
 
-// Quickhull steered to the origin (the idea of Zheng's 2013 quality algorithm): the facet nearest the origin
-// is refined first, and the hull is left unfinished once that facet is certain to be one of the hull's, no
-// point lying above it. Whatever is built later lies outside the current polytope, so the origin's depth can
-// only grow: the nearest facet's distance is the depth already, and the origin inside or outside is decided.
-void ConvexHull6::Impl::expand_towards_origin() {
+// Quickhull steered to the origin (the idea of Zheng's 2013 quality algorithm, and of EPA's): the facet
+// nearest the origin is refined first, by the point highest above it, and the hull is left unfinished once
+// that facet is certain to be one of the hull's, no point lying above it. Whatever is built later lies
+// outside the current polytope, so the origin's depth can only grow: the nearest facet's distance is the
+// depth already, and the origin inside or outside is decided. Points are not kept in outside sets (each
+// facet asks all of them, a few dozen dot products), so a step costs only its new facets. False when it
+// could not decide (the exact predicate puts the origin on or above a facet that the rounded distances put
+// farther): then the whole hull is needed.
+bool ConvexHull6::Impl::expand_towards_origin() {
   struct Entry {
     double key;
     int facet;
@@ -373,34 +383,28 @@ void ConvexHull6::Impl::expand_towards_origin() {
       // ε <= max over the points of u·p for every unit u: along this facet's normal it may already be low
       // enough.
       const Point6 u = (f.sign * f.plane.normal).normalized();
-      double support = -std::numeric_limits<double>::infinity();
-      for (const Point6& p : points) support = std::max(support, u.dot(p));
-      if (support <= give_up_at - 1e-12 * std::abs(give_up_at)) {
+      if (u.dot(points[q]) <= give_up_at - 1e-12 * std::abs(give_up_at)) {
         gave_up = true;
         complete = false;
-        return;
+        return true;
       }
     }
     if (q < 0) {
       // A facet of the hull, and the nearest: decided, unless the exact predicate sees the origin on or above
-      // some other live facet that the rounded distances put farther (then finish the hull, to be safe).
-      if (above[e.facet] || origin_above == 0) {
-        complete = false;
-        decided = {!above[e.facet], e.key, e.facet};
-        return;
-      }
-      break;
+      // some other live facet that the rounded distances put farther.
+      if (!above[e.facet] && origin_above != 0) return false;
+      complete = false;
+      decided = {!above[e.facet], e.key, e.facet};
+      return true;
     }
-    // Process the facet whose outside set holds that point; e.facet comes back if it survives.
     const std::size_t before = facets.size();  // facets only grow: the new ones are [before, size)
-    add_point(owner[q]);
-    if (!consistent) return;
-    for (int g : visible)  // the facets the step removed
+    add_point(e.facet, q);
+    if (!consistent) return true;
+    for (int g : visible)  // the facets the step removed, e.facet among them
       if (above[g]) above[g] = 0, --origin_above;
     for (std::size_t g = before; g < facets.size(); ++g) enqueue(int(g));
-    if (facets[e.facet].alive) queue.push(e);
   }
-  expand_all();  // not decided early: the whole hull
+  return true;
 }
 
 HullStatus ConvexHull6::Impl::compute(const std::vector<Point6>& input, bool exact_predicates,
@@ -455,14 +459,15 @@ HullStatus ConvexHull6::Impl::run(bool around_origin) {
       if (j != i) facets[i].neighbor[k++] = j;
   next.assign(points.size(), -1);
   owner.assign(points.size(), -1);
-  std::vector<int> first_seven(7);
-  std::iota(first_seven.begin(), first_seven.end(), 0);
-  for (int q = 0; q < int(points.size()); ++q)
-    if (std::find(simplex.begin(), simplex.end(), q) == simplex.end()) assign(q, first_seven);
-  if (around_origin)
-    expand_towards_origin();
-  else
+  if (around_origin) {
+    if (!expand_towards_origin() && consistent) return run(false);  // undecided: the whole hull
+  } else {
+    std::vector<int> first_seven(7);
+    std::iota(first_seven.begin(), first_seven.end(), 0);
+    for (int q = 0; q < int(points.size()); ++q)
+      if (std::find(simplex.begin(), simplex.end(), q) == simplex.end()) assign(q, first_seven);
     expand_all();
+  }
   for (std::size_t f = 0; f < facets.size(); ++f)
     if (facets[f].alive) alive.push_back(int(f));
   status = HullStatus::full;
