@@ -476,6 +476,66 @@ ImportedTree import_tree(const urdf::ModelInterface& model, const std::string& r
   return t;
 }
 
+// --- the palm of a URDF that names none: where the chains branch into fingers ---
+
+bool moving(const urdf::Joint& j) { return j.type != urdf::Joint::FIXED; }
+
+// Whether a finger lies in the subtree of `link`: a link with collision geometry that a joint moves.
+bool holds_a_finger(const urdf::Link& link, bool moved) {
+  if (moved && !link.collision_array.empty()) return true;
+  for (std::size_t k = 0; k < link.child_joints.size() && k < link.child_links.size(); ++k)
+    if (link.child_joints[k] && link.child_links[k] &&
+        holds_a_finger(*link.child_links[k], moved || moving(*link.child_joints[k])))
+      return true;
+  return false;
+}
+
+// From the root down while a single child holds fingers, to the first link from which two or more do, then up
+// to the first link of the rigid body it is part of (a Shadow hand's palm below its forearm and wrist); the
+// root when the fingers never branch or only fixed joints lie above them.
+const urdf::Link& inferred_palm(const urdf::ModelInterface& model) {
+  const urdf::Link& root = *model.getRoot();
+  for (const urdf::Link* at = &root;;) {
+    std::vector<const urdf::Link*> branches;
+    for (std::size_t k = 0; k < at->child_joints.size() && k < at->child_links.size(); ++k)
+      if (at->child_joints[k] && at->child_links[k] &&
+          holds_a_finger(*at->child_links[k], moving(*at->child_joints[k])))
+        branches.push_back(at->child_links[k].get());
+    if (branches.empty()) return root;
+    if (branches.size() == 1) {
+      at = branches.front();
+      continue;
+    }
+    while (at->parent_joint && !moving(*at->parent_joint) && at->getParent()) at = at->getParent().get();
+    return *at;
+  }
+}
+
+// The links between the root and an inferred palm (a forearm, a wrist) stay where they are at zero, fixed to
+// the palm: the hand collides by them, and their joints do not move in a grasp.
+void attach_ancestors(const urdf::Link& palm, GeometryReader& reader, ImportedTree& t,
+                      const std::string& file) {
+  Pose palm_from_link = Pose::Identity();
+  for (const urdf::Link* at = &palm; at->getParent(); at = at->getParent().get()) {
+    const urdf::Joint& up = *at->parent_joint;
+    palm_from_link =
+        palm_from_link * pose_of(up.parent_to_joint_origin_transform, file + ": joint " + up.name).inverse();
+    const urdf::Link& above = *at->getParent();
+    Link l;
+    l.name = above.name;
+    t.tree.links.push_back(std::move(l));
+    t.shapes.push_back(link_shapes(above, reader, file, t.warnings));
+    Joint j;
+    j.name = up.name;
+    j.type = JointType::fixed;
+    j.parent = 0;
+    j.child = int(t.tree.links.size()) - 1;
+    j.origin = palm_from_link;
+    t.tree.joints.push_back(j);
+    t.mimic_of.emplace_back();
+  }
+}
+
 json read_sidecar(const fs::path& urdf_file, const std::string& given, std::string& used) {
   fs::path sidecar = given;
   if (given.empty()) {
@@ -584,11 +644,43 @@ class HandInference {
       throw Error("no finger: no chain from the palm to a leaf has a moving joint and collision geometry");
   }
 
-  // A spread: a revolute joint about the approach axis.
+  // A spread: a revolute joint about the approach axis (a Barrett's), or one that joints in other fingers
+  // follow while every finger it moves has a bending joint of its own (the Schunk SVH's finger spread, about
+  // a tilted axis: the spreads of two other fingers mimic it). A joint that others follow in fingers with no
+  // joint of their own closes them together: a parallel gripper's jaw, a linkage's drive.
   bool spreads(int k) const {
     const Joint& j = tree_.joints[k];
+    if (j.type != JointType::revolute) return false;
     const Vec3 axis = (poses_[j.parent] * j.origin).linear() * j.axis;
-    return j.type == JointType::revolute && std::abs(axis.dot(z_)) > 0.8;
+    if (std::abs(axis.dot(z_)) > 0.8) return true;
+    bool followed_elsewhere = false, moves_any = false;
+    for (const Chain& c : chains_) {
+      bool has_k = false, has_follower = false, own_joint = false;
+      for (int i : c.joints) {
+        has_k = has_k || i == k;
+        has_follower = has_follower || (i != k && tree_.follows(i, k));
+        own_joint = own_joint || (i != k && independent(i));
+      }
+      if (!has_k && !has_follower) continue;
+      if (!own_joint) return false;
+      moves_any = true;
+      followed_elsewhere = followed_elsewhere || (has_follower && !has_k);
+    }
+    return moves_any && followed_elsewhere;
+  }
+
+  // Whether a later revolute joint of chain c turns about the same axis as joint k (at zero).
+  bool flexing(const Chain& c, int k) const {
+    const auto axis = [&](int i) {
+      const Joint& j = tree_.joints[i];
+      return Vec3((poses_[j.parent] * j.origin).linear() * j.axis);
+    };
+    if (tree_.joints[k].type != JointType::revolute) return false;
+    const auto at = std::find(c.joints.begin(), c.joints.end(), k);
+    for (auto i = at; i != c.joints.end(); ++i)
+      if (*i != k && tree_.joints[*i].type == JointType::revolute && std::abs(axis(*i).dot(axis(k))) > 0.95)
+        return true;
+    return false;
   }
 
   // How much a joint's first motion from zero moves a chain's tip towards or away from the approach axis.
@@ -613,6 +705,10 @@ class HandInference {
     for (const Chain& c : chains_) {
       // The drive: the bending joint that moves the tip most towards the axis (a thumb's flexion, not its
       // rotation); bending joints after it close the tip by breakaway, those before it stay at zero.
+      // A finger that flexes (a joint whose axis a later joint of the chain shares: knuckles in a row) is
+      // driven by a flexing joint; one that turns it sideways (a Shadow hand's abduction) stays at zero.
+      bool flexes = false;
+      for (int k : c.joints) flexes = flexes || (independent(k) && !spreads(k) && flexing(c, k));
       int drive = -1;
       double fastest = 0;
       for (int k : c.joints) {
@@ -620,8 +716,8 @@ class HandInference {
         if (spreads(k)) {
           if (std::find(spread_joints_.begin(), spread_joints_.end(), k) == spread_joints_.end())
             spread_joints_.push_back(k);
-        } else if (const double rate = axis_rate(c, k); rate > 1.5 * fastest) {
-          drive = k, fastest = rate;
+        } else if (!flexes || flexing(c, k)) {
+          if (const double rate = axis_rate(c, k); rate > 1.5 * fastest) drive = k, fastest = rate;
         }
       }
       for (int k : c.joints) {
@@ -837,9 +933,12 @@ HandModel load_urdf_hand(const std::string& spec, const HandOptions& options) {
   const std::string where = sidecar_file.empty() ? file : sidecar_file;
   return naming_the_file(file, sidecar_file, [&] {
     GeometryReader reader(s.file.parent_path(), options.package_paths, file);
-    const std::string palm =
+    // A palm named by the sidecar or the spec is the hand (what is above it, an arm, is not); else inferred.
+    const std::string named =
         sidecar.contains("palm") ? detail::text(sidecar["palm"], where + ": palm") : s.link;
-    ImportedTree t = import_tree(*model, palm, reader, nullptr, file);
+    const urdf::Link* inferred = named.empty() ? &inferred_palm(*model) : nullptr;
+    ImportedTree t = import_tree(*model, inferred ? inferred->name : named, reader, nullptr, file);
+    if (inferred) attach_ancestors(*inferred, reader, t, file);
     if (sidecar.contains("couplings")) apply_couplings(sidecar["couplings"], t.tree, where);
 
     // Proxies: fingers finer than the palm (their faces make the contacts).

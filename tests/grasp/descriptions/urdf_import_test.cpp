@@ -214,6 +214,82 @@ TEST(Urdf, AMissingVisualMeshIsDrawnAsTheCollisionGeometry) {
       Error);
 }
 
+// A humanlike hand as a new user's URDF has it: the fingers hang below a forearm and a two-joint wrist, each
+// finger has a sideways joint before its knuckles, and one finger's spread, about a tilted axis, is mimicked
+// by its neighbour's.
+std::string forearm_hand_urdf() {
+  const auto box = [](const char* size, const char* z) {
+    return std::string("<collision><origin xyz=\"0 0 ") + z + "\"/><geometry><box size=\"" + size +
+           "\"/></geometry></collision>";
+  };
+  const auto revolute = [](const std::string& name, const std::string& parent, const std::string& child,
+                           const std::string& xyz, const std::string& axis, const std::string& extra = "") {
+    return "<joint name=\"" + name + "\" type=\"revolute\"><parent link=\"" + parent + "\"/><child link=\"" +
+           child + "\"/><origin xyz=\"" + xyz + "\"/><axis xyz=\"" + axis +
+           "\"/><limit lower=\"-0.3\" upper=\"1.5\" effort=\"1\" velocity=\"1\"/>" + extra + "</joint>";
+  };
+  std::string u = "<robot name=\"forearm_hand\"><link name=\"world\"/>";
+  u += "<link name=\"forearm\">" + box("0.06 0.06 0.2", "-0.1") + "</link><link name=\"wrist\"/>";
+  u += "<link name=\"palm\">" + box("0.08 0.02 0.09", "0.045") + "</link>";
+  u += R"(<joint name="mount" type="fixed"><parent link="world"/><child link="forearm"/></joint>)";
+  u += "<joint name=\"WRJ1\" type=\"revolute\"><parent link=\"forearm\"/><child link=\"wrist\"/>"
+       "<origin xyz=\"0 0 0.01\" rpy=\"0 0 0.3\"/><axis xyz=\"0 1 0\"/>"
+       "<limit lower=\"-0.5\" upper=\"0.5\" effort=\"1\" velocity=\"1\"/></joint>";
+  u += revolute("WRJ2", "wrist", "palm", "0 0 0.02", "1 0 0");
+  const char* xs[] = {"-0.025", "0", "0.025"};
+  for (int i = 0; i < 3; ++i) {
+    const std::string f = "f" + std::to_string(i), base = f + "_base", proximal = f + "_proximal";
+    u += "<link name=\"" + base + "\"/><link name=\"" + proximal + "\">" + box("0.015 0.015 0.04", "0.02") +
+         "</link><link name=\"" + f + "_distal\">" + box("0.015 0.015 0.03", "0.015") + "</link>";
+    // Finger 0's spread about a tilted axis, finger 1's mimicking it; finger 2 turns sideways on its own.
+    const std::string sideways = i == 0 ? "spread" : i == 1 ? "f1_spread" : "f2_abduction";
+    u += revolute(sideways, "palm", base, std::string(xs[i]) + " 0 0.09", i == 2 ? "0 1 0" : "0 0.8 0.6",
+                  i == 1 ? "<mimic joint=\"spread\" multiplier=\"-0.5\"/>" : "");
+    u += revolute(f + "_j3", base, proximal, "0 0 0", "1 0 0");
+    u += revolute(f + "_j2", proximal, f + "_distal", "0 0 0.04", "1 0 0");
+  }
+  u += "<link name=\"thumb\">" + box("0.015 0.015 0.05", "0.025") + "</link>";
+  u += revolute("thumb_j1", "palm", "thumb", "0 -0.03 0.03", "1 0 0");
+  return u + "</robot>";
+}
+
+TEST(Urdf, APalmBelowAWristIsWhereTheFingersBranch) {
+  const std::string path = write(testing::temp_dir("urdf-forearm"), "hand.urdf", forearm_hand_urdf());
+  const grasp::HandModel hand = grasp::load_hand(path);
+  EXPECT_EQ(hand.links[0].name, "palm");
+  // The forearm keeps its collision geometry, fixed where it is at zero: the wrist's joints do not move.
+  const int forearm = [&] {
+    for (std::size_t l = 0; l < hand.links.size(); ++l)
+      if (hand.links[l].name == "forearm") return int(l);
+    return -1;
+  }();
+  ASSERT_GE(forearm, 0);
+  EXPECT_FALSE(hand.links[forearm].spheres.empty());
+  for (const char* wrist : {"WRJ1", "WRJ2"}) {
+    const int k = hand.joint_index(wrist);
+    ASSERT_GE(k, 0) << wrist;
+    EXPECT_EQ(hand.joints[k].type, grasp::JointType::fixed) << wrist;
+  }
+  std::vector<double> zero(hand.joints.size(), 0.0);
+  const std::vector<Pose> poses = hand.link_poses(Pose::Identity(), zero);
+  const Pose wrist = Eigen::Translation3d(0, 0, 0.01) * Eigen::AngleAxisd(0.3, Vec3::UnitZ()) *
+                     Eigen::Translation3d(0, 0, 0.02);
+  EXPECT_LT((poses[forearm].matrix() - wrist.inverse().matrix()).norm(), 1e-12);
+  // Fingers are driven by their first knuckle (which the next shares an axis with), not by the joint that
+  // turns them sideways; the spread that a neighbour mimics is a posture, not a finger.
+  std::set<std::string> drives;
+  for (const grasp::Finger& f : hand.fingers) drives.insert(hand.joints[f.joint].name);
+  EXPECT_EQ(drives, (std::set<std::string>{"f0_j3", "f1_j3", "f2_j3", "thumb_j1"}));
+  ASSERT_GE(hand.postures.size(), 2u);
+  const int spread = hand.joint_index("spread");
+  bool spread_varies = false;
+  for (const grasp::Posture& p : hand.postures)
+    for (const auto& [k, value] : p.values) spread_varies = spread_varies || (k == spread && value != 0);
+  EXPECT_TRUE(spread_varies);
+  // Named, a palm is the hand: what is above it stays out.
+  EXPECT_EQ(grasp::load_hand(path + "#palm").links.size(), hand.links.size() - 3);
+}
+
 TEST(Urdf, SubtreesAndSidecars) {
   const std::string dir = testing::temp_dir("urdf-sidecar");
   std::ifstream in(kGripper);
