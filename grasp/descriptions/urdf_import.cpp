@@ -605,7 +605,8 @@ class HandInference {
               {"rpy", {approach.rpy[2], approach.rpy[1], approach.rpy[0]}}}},
             {"postures", postures_json()},
             {"standoffs",
-             {0.02 * approach.length, 0.1 * approach.length, 0.25 * approach.length, 0.45 * approach.length}},
+             {0.02 * approach.length, 0.1 * approach.length, 0.25 * approach.length, 0.45 * approach.length,
+              0.7 * approach.length}},
             {"pads", true},
             {"fingers_must_touch", false}};
   }

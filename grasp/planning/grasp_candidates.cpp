@@ -120,7 +120,9 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
   const std::vector<double>& fractions = displacements.empty() ? hand.displacements : displacements;
   std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const double phase = unit(random);  // the seed turns the whole rotation comb
+  // The inertial directions' turns start on an inertial axis (a jaw closes across the thinnest width, fingers
+  // lie along an axis); the seed turns the combs of the directions an arm adds, which have no such axis.
+  const double phase = unit(random);
   const Eigen::Matrix3d& axes = target.frame.axes;
   // gripper3 also aims at points of the surface (area-weighted, seeded): thin parts off the principal axes, a
   // handle or a rim, get lines through them.
@@ -134,10 +136,11 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
     int axis;
     double shift = 0;  // of the turn comb, in steps
     bool leading = false;
+    bool axis_aligned = false;  // one of the six inertial directions
   };
   std::vector<Direction> directions;
   for (int k = 0; k < 3; ++k)
-    for (double sign : {1.0, -1.0}) directions.push_back({sign * axes.col(k), k});
+    for (double sign : {1.0, -1.0}) directions.push_back({sign * axes.col(k), k, 0, false, true});
   for (int shift = 0; shift < kExtraPhases; ++shift)
     for (const Vec3& d : extra_directions) {
       int along = 0;
@@ -166,7 +169,9 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
     for (const Vec3& origin : origins)
       for (int r = 0; r < rotations_; ++r)
         frames_.push_back(
-            {origin, approach, reference, 2 * M_PI * (r + phase + directions[index].shift) / rotations_});
+            {origin, approach, reference,
+             2 * M_PI * (r + directions[index].shift + (directions[index].axis_aligned ? 0 : phase)) /
+                 rotations_});
   }
 }
 

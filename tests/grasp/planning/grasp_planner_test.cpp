@@ -183,8 +183,10 @@ TEST(GraspPlanner, DeterministicForASeed) {
     EXPECT_EQ(a.result.grasps[i].quality.epsilon, b.result.grasps[i].quality.epsilon);
     EXPECT_TRUE(a.result.grasps[i].hand_pose.isApprox(b.result.grasps[i].hand_pose, 0));
   }
-  EXPECT_FALSE(c.result.grasps.front().hand_pose.isApprox(a.result.grasps.front().hand_pose, 1e-12))
-      << "another seed samples other frames";
+  bool differs = c.result.grasps.size() != a.result.grasps.size();
+  for (std::size_t i = 0; i < std::min(a.result.grasps.size(), c.result.grasps.size()); ++i)
+    differs = differs || !c.result.grasps[i].hand_pose.isApprox(a.result.grasps[i].hand_pose, 1e-12);
+  EXPECT_TRUE(differs) << "another seed samples other frames";
 }
 
 // The patience stop: fewer candidates than the whole sampling, the same answer for the same seed, and every
