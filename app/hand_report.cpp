@@ -24,6 +24,33 @@ std::size_t collision_spheres(const grasp::HandModel& hand) {
   return proxies;
 }
 
+// The widest distance between two fingertips (the centres of the last links' proxies; a jaw's branches each
+// have one) with every finger open, over the postures: what the hand can enclose across (a three-fingertip
+// gripper: its widest opening). A scale for "does this object fit", not a guarantee.
+double span(const grasp::HandModel& hand) {
+  if (hand.contact_model == grasp::ContactModel::gripper3) return hand.gripper3.max_opening;
+  double widest = 0;
+  for (const grasp::Posture& posture : hand.postures) {
+    const std::vector<grasp::Pose> poses =
+        hand.link_poses(grasp::Pose::Identity(), hand.open_configuration(posture));
+    std::vector<geometry::Vec3> tips;
+    for (const grasp::Finger& f : hand.fingers)
+      for (const std::vector<int>& branch :
+           f.branches.empty() ? std::vector<std::vector<int>>{f.links} : f.branches)
+        for (auto l = branch.rbegin(); l != branch.rend(); ++l) {
+          const std::vector<grasp::Sphere>& spheres = hand.links[*l].spheres;
+          if (spheres.empty()) continue;
+          geometry::Vec3 centre = geometry::Vec3::Zero();
+          for (const grasp::Sphere& s : spheres) centre += poses[*l] * s.center / double(spheres.size());
+          tips.push_back(centre);
+          break;
+        }
+    for (std::size_t i = 0; i < tips.size(); ++i)
+      for (std::size_t j = i + 1; j < tips.size(); ++j) widest = std::max(widest, (tips[i] - tips[j]).norm());
+  }
+  return widest;
+}
+
 }  // namespace
 
 // What `hand --json` prints: links, joints, fingers, postures and the approach as loaded and inferred.
@@ -73,6 +100,7 @@ json hand_report(const grasp::HandModel& hand) {
               {"postures", postures},
               {"standoffs", hand.standoffs},
               {"pads", hand.pads},
+              {"span", span(hand)},
               {"collision_spheres", proxies}};
   if (!hand.warnings.empty()) out["warnings"] = hand.warnings;
   return out;

@@ -73,6 +73,13 @@ if(TARGET graspkit_cli)
   add_dependencies(cli_tests graspkit_cli)
 endif()
 
+# The grasp suite at its CI size (bench/grasp_suite.py): each hand finds force closure on every object that fits.
+if(TARGET graspkit_cli AND GRASPKIT_PYTHON)
+  add_test(NAME grasp_suite COMMAND ${GRASPKIT_PYTHON} ${PROJECT_SOURCE_DIR}/bench/grasp_suite.py
+                                    $<TARGET_FILE:graspkit_cli> --small --require 1.0)
+  set_tests_properties(grasp_suite PROPERTIES TIMEOUT 600)
+endif()
+
 # The installed package works for a consumer: install into a scratch prefix, build and run the examples against it.
 if(NOT GRASPKIT_SANITIZE)
   add_test(NAME package_consumer
