@@ -34,8 +34,8 @@ TEST(GraspCandidates, NumberingFramesAndDeterminism) {
     EXPECT_NEAR(std::abs(f.approach.dot(target.frame.axes.col(d / 2))), 1.0, 1e-12);
     EXPECT_EQ(space.direction_and_turn(space.frame_index(d, 0, 3)), std::make_pair(d, 3));
   }
-  // The turns start on the next inertial axis (a jaw closes across the object's thinnest width); the seed moves
-  // the displaced origins.
+  // The turns start on the next inertial axis (a jaw closes across the object's thinnest width); the seed
+  // moves the displaced origins.
   for (int d = 0; d < 6; ++d) {
     const grasp::GraspFrame& f = space.frame(space.frame_index(d, 0, 0));
     EXPECT_NEAR(std::abs(f.pose(f.origin).linear().col(0).dot(target.frame.axes.col((d / 2 + 1) % 3))), 1.0,
