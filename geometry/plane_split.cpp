@@ -281,7 +281,7 @@ bool split_band(const TriangleMesh& mesh, const Plane& plane, const std::vector<
 }
 
 // The split of the whole mesh with one cap per side; `loops_meet` says whether its loops crossed, touched or
-// overlapped.
+// overlapped, or covered a region more than once.
 SplitResult split_at_once(const TriangleMesh& mesh, const Plane& plane, bool& loops_meet) {
   const std::vector<Vec3>& position = mesh.vertices;
   const std::size_t nv = position.size();
@@ -343,11 +343,11 @@ SplitResult split_at_once(const TriangleMesh& mesh, const Plane& plane, bool& lo
 
   const detail::Cap cap = detail::triangulate_cap(above.out.mesh.vertices, above.border(), plane, int(axis));
   above.close(cap, 0, false, first_band[1]);
-  loops_meet = cap.loops_meet;
+  loops_meet = cap.loops_meet || cap.covered_twice;
   if (faces_in_plane) {  // the two sides' borders differ by the faces in the plane: a cap each
     const detail::Cap own =
         detail::triangulate_cap(below.out.mesh.vertices, below.border(), plane, int(axis));
-    loops_meet = loops_meet || own.loops_meet;
+    loops_meet = loops_meet || own.loops_meet || own.covered_twice;
     below.close(own, 0, false, first_band[0]);
   } else  // the same cap, turned over, in the other side's numbering: only the cut's tail differs
     below.close(cap, below.first_on_plane - above.first_on_plane, true, first_band[0]);
@@ -405,9 +405,10 @@ SplitResult split(const TriangleMesh& mesh, const Plane& plane) {
   bool loops_meet = false;
   SplitResult whole = split_at_once(mesh, plane, loops_meet);
   if (!loops_meet) return whole;
-  // Loops that meet may be separate shells that overlap (a handle through a wall): each shell's section is
-  // capped on its own, so a side is the shells' pieces, each closed and edge-manifold, rather than one cap
-  // covering the overlap twice. A shell whose own loops cross keeps the winding-number cap.
+  // Loops that meet, or nest to cover a region twice, may be separate shells that overlap (a handle through a
+  // wall): each shell's section is capped on its own, so a side is the shells' pieces, each closed and
+  // edge-manifold, rather than one cap covering the overlap twice. A shell whose own loops cross keeps the
+  // winding-number cap.
   const auto pieces = shells(mesh);
   if (pieces.size() < 2) return whole;
   SplitResult out;

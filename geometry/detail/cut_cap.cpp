@@ -52,7 +52,8 @@ using EdgeCount = std::unordered_map<std::uint64_t, int>;
 // one to the face on its right lowers the winding number by the border's net count along p→q. Each face of
 // winding number w goes into the cap |w| times, turned against the border (which the side's faces run along).
 template <class Cdt>
-void wind(Cdt& cdt, const EdgeCount& count, std::vector<Triangle>& triangles) {
+void wind(Cdt& cdt, const EdgeCount& count, Cap& cap) {
+  std::vector<Triangle>& triangles = cap.triangles;
   const auto times = [&](std::int32_t p, std::int32_t q) {
     const auto it = count.find(key(p, q));
     return it == count.end() ? 0 : it->second;
@@ -80,6 +81,7 @@ void wind(Cdt& cdt, const EdgeCount& count, std::vector<Triangle>& triangles) {
   }
   for (auto f : cdt.finite_face_handles()) {
     const std::int32_t p = f->vertex(0)->info().id, q = f->vertex(1)->info().id, r = f->vertex(2)->info().id;
+    cap.covered_twice = cap.covered_twice || f->info() > 1 || f->info() < 0;
     for (int k = 0; k < std::abs(f->info()); ++k)
       triangles.push_back(f->info() > 0 ? Triangle{p, r, q} : Triangle{p, q, r});
   }
@@ -129,7 +131,7 @@ bool simple_cap(const std::vector<Vec3>& vertices, const std::vector<DirectedEdg
     ++constrained;
   }
   if (constrained != pairs) return false;
-  wind(cdt, count, cap.triangles);
+  wind(cdt, count, cap);
   return true;
 }
 
@@ -208,7 +210,7 @@ void exact_cap(const std::vector<Vec3>& vertices, const std::vector<DirectedEdge
     for (std::size_t k = 0; k + 1 < path.size(); ++k) count[key(path[k], path[k + 1])] += c.times;
     if (path.size() > 2) cap.subdivided.push_back({{c.a, c.b}, {path.begin() + 1, path.end() - 1}});
   }
-  wind(cdt, count, cap.triangles);
+  wind(cdt, count, cap);
 }
 
 }  // namespace

@@ -26,6 +26,9 @@ struct Cap {
   std::vector<std::pair<std::int32_t, std::int32_t>> merged;
   /// Whether the loops cross, touch or overlap (the section was triangulated with exact constructions).
   bool loops_meet = false;
+  /// Whether some region is covered other than once (a winding number beyond 1, or negative): loops nested
+  /// without meeting, of shells one inside the other (a handle's section inside a wall's).
+  bool covered_twice = false;
 };
 
 /// `border` holds the directed edges (a, b) of the side's open border, an edge repeated as often as it bounds

@@ -261,10 +261,13 @@ TEST(Split, SeparateShellsThatOverlapAreCappedEachOnItsOwn) {
 
 TEST(Split, NestedShellsAreCappedTwiceWhereTheyOverlap) {
   // A bar inside a cube, both outward: the section x = 0.75 is the cube's square with the bar's inside it,
-  // covered twice there (each shell's cap once).
+  // covered twice there (each shell's cap once, so the sides stay edge-manifold although the loops never
+  // meet).
   const TriangleMesh cube = unit_cube(), bar = translated(box(1, 0.5, 0.5), {0.5, 0.25, 0.25});
   const auto r = split(merged(cube, bar), {{0.75, 0, 0}, {1, 0, 0}});
   EXPECT_TRUE(edges_balanced(r.below.mesh));
+  EXPECT_TRUE(edge_manifold(r.below.mesh));
+  EXPECT_TRUE(edge_manifold(r.above.mesh));
   EXPECT_EQ(volume(r.below.mesh), 0.75 + 0.25 * 0.25);
   EXPECT_EQ(volume(r.above.mesh), 0.25 + 0.75 * 0.25);
   expect_overlapping_split(cube, bar, {{0.7, 0.5, 0.5}, {1, 0.3, 0.2}});
