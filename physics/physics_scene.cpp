@@ -196,7 +196,12 @@ class HandWriter {
   }
 
  private:
-  std::string name(const std::string& n) const { return placed_.prefix + n; }
+  // The scene's own names (MuJoCo's world body, the object's body and free joint) are not a hand's: a link
+  // `world` (a URDF's root, fixed above an inferred palm) becomes `world_hand`.
+  std::string name(const std::string& n) const {
+    const std::string prefixed = placed_.prefix + n;
+    return prefixed == "world" || prefixed == "object" ? prefixed + "_hand" : prefixed;
+  }
   const char* geom_class() const { return placed_.soft ? "hand_soft" : "hand"; }
 
   void link_contents(int link, int indent) {

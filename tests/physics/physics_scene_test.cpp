@@ -66,6 +66,25 @@ TEST(PhysicsScene, TheObjectsMassAndInertiaAreTheExactOnes) {
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(scene.model->body_pos[3 * object + k], centre[k], 1e-12);
 }
 
+TEST(PhysicsScene, HandLinksNamedLikeTheScenesOwnBodiesAreRenamed) {
+  // A URDF hand whose root link is `world` (kept, fixed, above an inferred palm) or a link called `object`.
+  grasp::HandModel hand = pad_hand(5);
+  hand.links[0].name = "world";
+  hand.links.back().name = "object";
+  decomposition::ConvexDecomposition parts;
+  const TriangleMesh solid = box(0.02, 0.03, 0.05);
+  parts.parts.push_back({solid, 0, {}});
+  const Compiled scene(
+      physics::physics_scene(physics::object_body(solid, parts, 700),
+                             {PlacedHand{&hand, grasp::Pose::Identity(), pinch(hand).joints, "", false, ""}},
+                             {})
+          .xml);
+  ASSERT_NE(scene.model, nullptr);
+  EXPECT_GE(mj_name2id(scene.model, mjOBJ_BODY, "world_hand"), 0);
+  EXPECT_GE(mj_name2id(scene.model, mjOBJ_BODY, "object_hand"), 0);
+  EXPECT_NEAR(scene.model->body_mass[mj_name2id(scene.model, mjOBJ_BODY, "object")], 700 * 3e-5, 1e-15);
+}
+
 TEST(PhysicsScene, KeyframesHoldThePlanAndTheSqueeze) {
   const grasp::HandModel hand = pad_hand(5);
   grasp::Pose palm = grasp::Pose::Identity();
