@@ -34,6 +34,7 @@ RepairOutcome repair(const geometry::TriangleMesh& mesh, const RepairJob& job) {
   if (job.resolve_self_intersections) {
     out.changed["self_intersecting_pairs_resolved"] = united.self_intersecting_pairs;
     out.changed["triangles_added_by_the_union"] = united.triangles_added;
+    out.changed["union_passes"] = united.passes;
   }
   return out;
 }

@@ -54,14 +54,15 @@ struct UnionReport {
   std::size_t self_intersecting_pairs = 0;       // of the input
   std::size_t triangles_added = 0;               // net, by cutting triangles along each other
   std::size_t self_intersecting_pairs_left = 0;  // 0 on success
+  int passes = 0;  // of cutting and rounding (more than one where rounding made new crossings)
 };
 
 /// One clean solid of the union of a closed, manifold, oriented mesh whose parts overlap (a handle through a
-/// wall, shells never united): every triangle is cut where others cross it, the pieces inside another part
-/// are dropped, and the rest is stitched along the cuts (CGAL's experimental
-/// autorefine_and_remove_self_intersections, exact; each new point is rounded to doubles once). A mesh
-/// without self-intersections comes back unchanged. Throws graspkit::Error when some cannot be resolved
-/// (coplanar overlaps CGAL does not handle) or rounding leaves one.
+/// wall, shells never united): every triangle is cut where others cross it (CGAL's experimental autorefine,
+/// exact, each new point rounded to doubles), the patches that the solid winds around from outside are
+/// dropped, and the rest is stitched along the cuts; where rounding made new crossings the union is cut
+/// again, up to four passes. A mesh without self-intersections comes back unchanged. Throws graspkit::Error
+/// when some cannot be resolved (coplanar overlaps CGAL does not handle) or four passes leave some.
 TriangleMesh resolve_self_intersections(const TriangleMesh& mesh, UnionReport& report);
 
 }  // namespace graspkit::geometry

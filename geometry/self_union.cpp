@@ -62,9 +62,11 @@ std::vector<std::size_t> patches(const TriangleMesh& mesh, std::size_t& count) {
 
 }  // namespace
 
-TriangleMesh resolve_self_intersections(const TriangleMesh& mesh, UnionReport& report) {
-  report.self_intersecting_pairs = count_self_intersections(mesh);
-  if (report.self_intersecting_pairs == 0) return mesh;
+namespace {
+
+// One pass: the union with its new points rounded to doubles, repaired; `left` counts the self-intersecting
+// pairs that rounding made.
+TriangleMesh unite_once(const TriangleMesh& mesh, std::size_t& left) {
   detail::SurfaceMesh sm = detail::to_surface_mesh(mesh);
   try {
     CGAL::Polygon_mesh_processing::experimental::autorefine(sm);
@@ -108,16 +110,33 @@ TriangleMesh resolve_self_intersections(const TriangleMesh& mesh, UnionReport& r
   for (std::size_t f = 0; f < refined.triangles.size(); ++f)
     if (keep[patch[f]]) out.triangles.push_back(refined.triangles[f]);
   remove_unused_vertices(out);
-  report.triangles_added =
-      out.triangles.size() > mesh.triangles.size() ? out.triangles.size() - mesh.triangles.size() : 0;
-  // Where the union touches itself along an edge or at a point, the repair separates the fans; rounding the
-  // new points can still fold a sliver into its neighbour: say so rather than return a union that is not one.
+  // Where the union touches itself along an edge or at a point, the repair separates the fans.
   RepairReport repaired;
   out = repair_mesh(out, {}, repaired);
-  report.self_intersecting_pairs_left = count_self_intersections(out);
+  left = count_self_intersections(out);
+  return out;
+}
+
+}  // namespace
+
+TriangleMesh resolve_self_intersections(const TriangleMesh& mesh, UnionReport& report) {
+  report.self_intersecting_pairs = count_self_intersections(mesh);
+  if (report.self_intersecting_pairs == 0) return mesh;
+  // Rounding the new points can fold a sliver into its neighbour, a crossing the exact cut did not have: the
+  // rounded union is cut again, each pass on what the last one rounded, until none is left (each pass leaves
+  // far fewer: they lie within rounding of the cut curves).
+  constexpr int kPasses = 4;
+  TriangleMesh out = mesh;
+  for (report.passes = 1; report.passes <= kPasses; ++report.passes) {
+    out = unite_once(out, report.self_intersecting_pairs_left);
+    if (report.self_intersecting_pairs_left == 0) break;
+  }
   if (report.self_intersecting_pairs_left != 0)
     throw Error("the union still has " + std::to_string(report.self_intersecting_pairs_left) +
-                " self-intersecting pairs after rounding its new points");
+                " self-intersecting pairs after " + std::to_string(kPasses) +
+                " passes of cutting and rounding its new points");
+  report.triangles_added =
+      out.triangles.size() > mesh.triangles.size() ? out.triangles.size() - mesh.triangles.size() : 0;
   return out;
 }
 
