@@ -121,7 +121,8 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
   std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   // The inertial directions' turns start on an inertial axis (a jaw closes across the thinnest width, fingers
-  // lie along an axis); the seed turns the combs of the directions an arm adds, which have no such axis.
+  // lie along an axis); the seed turns the combs of the directions an arm adds and of the frames through
+  // surface points, which have no such axis.
   const double phase = unit(random);
   const Eigen::Matrix3d& axes = target.frame.axes;
   // gripper3 also aims at points of the surface (area-weighted, seeded): thin parts off the principal axes, a
@@ -163,15 +164,17 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
         origins.push_back(target.center_of_mass + f * jitter * reach * axes.col(j));
       }
     }
+    const std::size_t on_axes = origins.size();
     origins.insert(origins.end(), surface_points.begin(), surface_points.end());
     origins_ = int(origins.size());  // the same count for every direction
     for (std::size_t o = 0; o < origins.size(); ++o) near_origins_.push_back(two_nearest(origins, o));
-    for (const Vec3& origin : origins)
+    for (std::size_t o = 0; o < origins.size(); ++o) {
+      // Aligned: an inertial direction through a point of the axes (a surface aim, a handle, is not).
+      const bool aligned = directions[index].axis_aligned && o < on_axes;
       for (int r = 0; r < rotations_; ++r)
-        frames_.push_back(
-            {origin, approach, reference,
-             2 * M_PI * (r + directions[index].shift + (directions[index].axis_aligned ? 0 : phase)) /
-                 rotations_});
+        frames_.push_back({origins[o], approach, reference,
+                           2 * M_PI * (r + directions[index].shift + (aligned ? 0 : phase)) / rotations_});
+    }
   }
 }
 
