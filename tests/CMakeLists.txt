@@ -28,6 +28,7 @@ graspkit_test_suite(geometry_tests
   geometry/self_union_test.cpp
   geometry/plane_split_test.cpp
   geometry/surface_queries_test.cpp
+  geometry/sphere_tree_test.cpp
   geometry/convex_hull_3d_test.cpp)
 graspkit_test_suite(decomposition_tests decomposition/inertial_decomposition_test.cpp
   decomposition/convex_decomposition_test.cpp)

@@ -532,50 +532,64 @@ ClosingResult close_finger(const HandModel& hand, const Posture& posture, int fi
   return result;
 }
 
-std::optional<Pose> centre_jaws(const HandModel& hand, const Posture& posture, int finger_index,
-                                const Pose& palm, const std::vector<double>& values,
-                                const CollisionWorld& world) {
+namespace {
+
+// How far jaw `branch` of a parallel gripper alone closes, in drive units, with the palm moved by δ along u.
+std::optional<double> jaw_travel(const HandModel& hand, const Posture& posture, int finger_index, int branch,
+                                 const Pose& palm, double delta, const Vec3& u,
+                                 const std::vector<double>& values, const CollisionWorld& world) {
   const Finger& finger = hand.fingers[finger_index];
-  if (finger.branches.size() != 2) return palm;
-  // How far each jaw alone closes, in drive units, with the palm moved by δ along u (from jaw 1 to jaw 0).
-  const auto travel = [&](double delta, const Vec3& u, int branch) -> std::optional<double> {
-    std::vector<double> v = values;
-    int link = -1;
-    const Pose moved = Eigen::Translation3d(delta * u) * palm;
-    if (close_links(hand, posture, finger_index, finger.branches[branch], moved, v, world, link).outcome !=
-        FingerOutcome::touched)
-      return std::nullopt;
-    return std::abs(v[finger.joint] - values[finger.joint]);
-  };
-  // Jaws that slide along one line: the palm moved by δ along it lengthens one jaw's way to the object by δ
-  // and shortens the other's, so one closing of each places the centre; of the way the first jaw gains only
-  // a cast of δ need look for anything new (past it, that jaw's closing from the palm saw all).
+  std::vector<double> v = values;
+  int link = -1;
+  const Pose moved = Eigen::Translation3d(delta * u) * palm;
+  if (close_links(hand, posture, finger_index, finger.branches[branch], moved, v, world, link).outcome !=
+      FingerOutcome::touched)
+    return std::nullopt;
+  return std::abs(v[finger.joint] - values[finger.joint]);
+}
+
+enum class Centring { centred, missed, not_on_one_line };
+
+// Jaws that slide along one line: the palm moved by δ along it lengthens one jaw's way to the object by δ and
+// shortens the other's, so one closing of each places the centre; of the way the first jaw gains only a cast
+// of δ need look for anything new (past it, that jaw's closing from the palm saw all). not_on_one_line also
+// when something stands in that way (the root search decides then).
+Centring centre_sliding_jaws(const HandModel& hand, const Posture& posture, int finger_index,
+                             const Pose& palm, const std::vector<double>& values, const CollisionWorld& world,
+                             Pose& centred) {
+  const Finger& finger = hand.fingers[finger_index];
   const std::vector<Pose> start = hand.link_poses(palm, values);
   const std::vector<double> rates = drive_rates(hand, posture, finger.joint, values);
   const auto v0 = sliding_velocities(hand, finger.branches[0], rates, start);
   const auto v1 = sliding_velocities(hand, finger.branches[1], rates, start);
-  if (v0 && v1) {
-    const double closing = finger.closed >= values[finger.joint] ? 1.0 : -1.0;
-    const Vec3 c0 = closing * (*v0)[finger.branches[0].front()],
-               c1 = closing * (*v1)[finger.branches[1].front()];
-    const Vec3 u = -c0.normalized();  // from jaw 1 to jaw 0, along which jaw 1 closes
-    if (u.dot(c1.normalized()) > 1 - 1e-12) {
-      const auto t0 = travel(0, u, 0), t1 = travel(0, u, 1);
-      if (!t0 || !t1) return std::nullopt;
-      // Jaw 0's way grows by δ, jaw 1's shrinks by δ: t0 + δ/|c0| = t1 − δ/|c1|.
-      const double delta = (*t1 - *t0) / (1 / c0.norm() + 1 / c1.norm());
-      const int back = delta > 0 ? 0 : 1;
-      const Vec3 way = back == 0 ? Vec3(-u) : u;
-      bool clear = true;
-      for (int l : finger.branches[back]) {
-        const CollisionWorld::TreeSweep sweep = world.sweep_tree(
-            hand.links[l].tree, Eigen::Translation3d(delta * u) * start[l], way, std::abs(delta));
-        clear = clear && !(std::min(sweep.object, sweep.obstacle) < std::abs(delta));
-      }
-      if (clear) return Pose(Eigen::Translation3d(delta * u) * palm);
-    }
+  if (!v0 || !v1) return Centring::not_on_one_line;
+  const double closing = finger.closed >= values[finger.joint] ? 1.0 : -1.0;
+  const Vec3 c0 = closing * (*v0)[finger.branches[0].front()],
+             c1 = closing * (*v1)[finger.branches[1].front()];
+  const Vec3 u = -c0.normalized();  // from jaw 1 to jaw 0, along which jaw 1 closes
+  if (!(u.dot(c1.normalized()) > 1 - 1e-12)) return Centring::not_on_one_line;
+  const auto t0 = jaw_travel(hand, posture, finger_index, 0, palm, 0, u, values, world);
+  const auto t1 = jaw_travel(hand, posture, finger_index, 1, palm, 0, u, values, world);
+  if (!t0 || !t1) return Centring::missed;
+  // Jaw 0's way grows by δ, jaw 1's shrinks by δ: t0 + δ/|c0| = t1 − δ/|c1|.
+  const double delta = (*t1 - *t0) / (1 / c0.norm() + 1 / c1.norm());
+  const int back = delta > 0 ? 0 : 1;
+  const Vec3 way = back == 0 ? Vec3(-u) : u;
+  for (int l : finger.branches[back]) {
+    const CollisionWorld::TreeSweep sweep = world.sweep_tree(
+        hand.links[l].tree, Eigen::Translation3d(delta * u) * start[l], way, std::abs(delta));
+    if (std::min(sweep.object, sweep.obstacle) < std::abs(delta)) return Centring::not_on_one_line;
   }
-  // Otherwise (jaws that turn) a root search. The jaws' tips: their proxies' mean, and how fast they close.
+  centred = Eigen::Translation3d(delta * u) * palm;
+  return Centring::centred;
+}
+
+// Jaws that turn: a root search of the shift along the line between the jaws' tips (their proxies' mean) that
+// makes both close at the same drive value, to 1e-8 m.
+std::optional<Pose> centre_turning_jaws(const HandModel& hand, const Posture& posture, int finger_index,
+                                        const Pose& palm, const std::vector<double>& values,
+                                        const CollisionWorld& world) {
+  const Finger& finger = hand.fingers[finger_index];
   const auto tip = [&](const std::vector<double>& v, int branch) {
     const std::vector<Pose> poses = hand.link_poses(palm, v);
     Vec3 sum = Vec3::Zero();
@@ -596,7 +610,8 @@ std::optional<Pose> centre_jaws(const HandModel& hand, const Posture& posture, i
   if (!(speed > 0)) return std::nullopt;
   // g(δ) = travel₀ − travel₁ grows by about 2/speed per metre of δ: secant steps from Newton's first guess.
   const auto g = [&](double delta) -> std::optional<double> {
-    const auto a = travel(delta, u, 0), b = travel(delta, u, 1);
+    const auto a = jaw_travel(hand, posture, finger_index, 0, palm, delta, u, values, world);
+    const auto b = jaw_travel(hand, posture, finger_index, 1, palm, delta, u, values, world);
     if (!a || !b) return std::nullopt;
     return *a - *b;
   };
@@ -615,6 +630,23 @@ std::optional<Pose> centre_jaws(const HandModel& hand, const Posture& posture, i
   }
   if (std::abs(*g0) * speed > 1e-8) return std::nullopt;
   return Pose(Eigen::Translation3d(d0 * u) * palm);
+}
+
+}  // namespace
+
+std::optional<Pose> centre_jaws(const HandModel& hand, const Posture& posture, int finger_index,
+                                const Pose& palm, const std::vector<double>& values,
+                                const CollisionWorld& world) {
+  if (hand.fingers[finger_index].branches.size() != 2) return palm;
+  Pose centred = palm;
+  switch (centre_sliding_jaws(hand, posture, finger_index, palm, values, world, centred)) {
+    case Centring::centred:
+      return centred;
+    case Centring::missed:
+      return std::nullopt;
+    default:
+      return centre_turning_jaws(hand, posture, finger_index, palm, values, world);
+  }
 }
 
 std::optional<double> approach_until_contact(const HandModel& hand, const std::vector<double>& values,
