@@ -9,8 +9,9 @@
 namespace graspkit::grasp {
 namespace {
 
-constexpr int kSurfaceAims = 48;
-constexpr int kDrawsPerAim = 64;  // tries to draw a surface point inside a component's region
+constexpr int kSurfaceAims = 48;     // gripper3's, a few microseconds a candidate
+constexpr int kArticulatedAims = 4;  // an articulated hand's, a closing of every finger a candidate
+constexpr int kDrawsPerAim = 64;     // tries to draw a surface point inside a component's region
 constexpr int kExtraPhases =
     3;  // the extra directions' turn combs, each shifted by a third of a step  // cosine: approaches from
         // beyond a cut within 45° of its normal are not sampled
@@ -29,9 +30,9 @@ void set_frame_and_extent(GraspTarget& t, const geometry::MassProperties& mass,
   }
 }
 
-// Points of the surface, area-weighted and seeded, that admit a contact: gripper3's aims besides the
-// principal axes, so that thin parts off them, a handle or a rim, get closing lines through them.
-std::vector<Vec3> surface_aims(const GraspTarget& target, std::mt19937_64& random) {
+// Points of the surface, area-weighted and seeded, that admit a contact: aims besides the principal axes, so
+// that thin parts off them, a handle, a rim, a plate's brim, get approach lines through them.
+std::vector<Vec3> surface_aims(const GraspTarget& target, int count, std::mt19937_64& random) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const geometry::TriangleMesh& mesh = target.surface->mesh();
   std::vector<double> area(mesh.triangles.size());
@@ -43,7 +44,7 @@ std::vector<Vec3> surface_aims(const GraspTarget& target, std::mt19937_64& rando
   }
   std::discrete_distribution<std::size_t> pick(area.begin(), area.end());
   std::vector<Vec3> points;
-  for (int i = 0, draws = 0; i < kSurfaceAims && draws < kSurfaceAims * kDrawsPerAim; ++draws) {
+  for (int i = 0, draws = 0; i < count && draws < count * kDrawsPerAim; ++draws) {
     const auto& tri = mesh.triangles[pick(random)];
     double u = unit(random), v = unit(random);
     if (u + v > 1) u = 1 - u, v = 1 - v;
@@ -125,9 +126,12 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
   // surface points, which have no such axis.
   const double phase = unit(random);
   const Eigen::Matrix3d& axes = target.frame.axes;
-  // gripper3 also aims at points of the surface (area-weighted, seeded): thin parts off the principal axes, a
-  // handle or a rim, get lines through them.
-  const std::vector<Vec3> surface_points = gripper ? surface_aims(target, random) : std::vector<Vec3>{};
+  // A hand also aims at points of the surface (area-weighted, seeded): thin parts off the principal axes, a
+  // handle, a rim, a plate's brim, get lines through them. An articulated hand on an arm does not: the arm's
+  // own approaches lead its search, and aims there drew a person's hand-over (the mustard bottle between a
+  // UR5e and a person) into 24 tries without a pair where one try found it.
+  const int aims = gripper ? kSurfaceAims : extra_directions.empty() ? kArticulatedAims : 0;
+  const std::vector<Vec3> surface_points = surface_aims(target, aims, random);
   // The six inertial axis directions, then those the caller adds (an arm's easiest approaches), each with the
   // axis it runs along (the one its origins are not displaced on) and the reference its turns start from. The
   // extra directions come kExtraPhases times, their turn combs shifted by a fraction of a step each: an arm
