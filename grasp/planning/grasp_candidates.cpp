@@ -33,6 +33,7 @@ void set_frame_and_extent(GraspTarget& t, const geometry::MassProperties& mass,
 // Points of the surface, area-weighted and seeded, that admit a contact: aims besides the principal axes, so
 // that thin parts off them, a handle, a rim, a plate's brim, get approach lines through them.
 std::vector<Vec3> surface_aims(const GraspTarget& target, int count, std::mt19937_64& random) {
+  if (count <= 0) return {};
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const geometry::TriangleMesh& mesh = target.surface->mesh();
   std::vector<double> area(mesh.triangles.size());
