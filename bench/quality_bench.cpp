@@ -39,28 +39,22 @@ const std::vector<Grasp>& grasps(int contact_count) {
   return set;
 }
 
-void BM_Quality_graspkit(benchmark::State& state) {
+void evaluate_each(benchmark::State& state, bool volume) {
   const auto& set = grasps(int(state.range(0)));
   graspkit::grasp::WrenchSpaceEvaluator evaluator;
   std::size_t i = 0;
   for (auto _ : state) {
     const Grasp& g = set[i++ % set.size()];
-    benchmark::DoNotOptimize(evaluator.evaluate(g.contacts, g.options));
+    benchmark::DoNotOptimize(evaluator.evaluate(g.contacts, g.options, volume));
   }
 }
+
+void BM_Quality_graspkit(benchmark::State& state) { evaluate_each(state, true); }
 BENCHMARK(BM_Quality_graspkit)->Arg(3)->Arg(5)->Unit(benchmark::kMicrosecond);
 
 // ε and force closure without the volume: only the part of the hull that decides the origin (what the
 // planner asks of every candidate).
-void BM_Epsilon_graspkit(benchmark::State& state) {
-  const auto& set = grasps(int(state.range(0)));
-  graspkit::grasp::WrenchSpaceEvaluator evaluator;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Grasp& g = set[i++ % set.size()];
-    benchmark::DoNotOptimize(evaluator.evaluate(g.contacts, g.options, false));
-  }
-}
+void BM_Epsilon_graspkit(benchmark::State& state) { evaluate_each(state, false); }
 BENCHMARK(BM_Epsilon_graspkit)->Arg(3)->Arg(5)->Unit(benchmark::kMicrosecond);
 
 void BM_Quality_qhull(benchmark::State& state) {

@@ -650,10 +650,8 @@ class HandInference {
   // a tilted axis: the spreads of two other fingers mimic it). A joint that others follow in fingers with no
   // joint of their own closes them together: a parallel gripper's jaw, a linkage's drive.
   bool spreads(int k) const {
-    const Joint& j = tree_.joints[k];
-    if (j.type != JointType::revolute) return false;
-    const Vec3 axis = (poses_[j.parent] * j.origin).linear() * j.axis;
-    if (std::abs(axis.dot(z_)) > 0.8) return true;
+    if (tree_.joints[k].type != JointType::revolute) return false;
+    if (std::abs(axis_at_zero(k).dot(z_)) > 0.8) return true;
     bool followed_elsewhere = false, moves_any = false;
     for (const Chain& c : chains_) {
       bool has_k = false, has_follower = false, own_joint = false;
@@ -670,16 +668,20 @@ class HandInference {
     return moves_any && followed_elsewhere;
   }
 
+  // Joint k's axis in the palm frame, every joint at zero.
+  Vec3 axis_at_zero(int k) const {
+    const Joint& j = tree_.joints[k];
+    return (poses_[j.parent] * j.origin).linear() * j.axis;
+  }
+
   // Whether a later revolute joint of chain c turns about the same axis as joint k (at zero).
   bool flexing(const Chain& c, int k) const {
-    const auto axis = [&](int i) {
-      const Joint& j = tree_.joints[i];
-      return Vec3((poses_[j.parent] * j.origin).linear() * j.axis);
-    };
     if (tree_.joints[k].type != JointType::revolute) return false;
+    const Vec3 axis = axis_at_zero(k);
     const auto at = std::find(c.joints.begin(), c.joints.end(), k);
     for (auto i = at; i != c.joints.end(); ++i)
-      if (*i != k && tree_.joints[*i].type == JointType::revolute && std::abs(axis(*i).dot(axis(k))) > 0.95)
+      if (*i != k && tree_.joints[*i].type == JointType::revolute &&
+          std::abs(axis_at_zero(*i).dot(axis)) > 0.95)
         return true;
     return false;
   }

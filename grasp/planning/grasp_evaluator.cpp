@@ -30,19 +30,8 @@ bool GraspEvaluator::links_admitted(const std::vector<Pose>& poses) const {
       if (world_.inside_obstacle(poses[l] * hand_.links[l].spheres.front().center)) return false;
       break;
     }
-  std::vector<int> stack;
-  for (std::size_t l = 0; l < hand_.links.size(); ++l) {
-    if (moved_by_fingers_[l] || hand_.links[l].spheres.empty()) continue;
-    const std::vector<SphereNode>& tree = hand_.links[l].tree;
-    stack.assign(1, 0);
-    while (!stack.empty()) {
-      const SphereNode& node = tree[stack.back()];
-      stack.pop_back();
-      if (world_.admits({poses[l] * node.sphere.center, node.sphere.radius})) continue;
-      if (node.leaf()) return false;
-      stack.insert(stack.end(), {node.children[0], node.children[1]});
-    }
-  }
+  for (std::size_t l = 0; l < hand_.links.size(); ++l)
+    if (!moved_by_fingers_[l] && !world_.admits_tree(hand_.links[l].tree, poses[l])) return false;
   return true;
 }
 
