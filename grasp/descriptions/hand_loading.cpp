@@ -208,6 +208,7 @@ HandModel detail::hand_from_description(const json& j, KinematicTree tree, doubl
   const json fingers = j.value("fingers", json::array());
   if (!fingers.is_array()) throw Error(file + ": fingers must be a list");
   for (const json& f : fingers) hand.fingers.push_back(parse_finger(f, hand, file));
+  if (hand.fingers.empty()) throw Error(file + ": a hand needs at least one finger (\"fingers\": [...])");
 
   if (j.contains("approach")) hand.approach = detail::pose(j["approach"], scale, file + ": approach");
   if (j.contains("mount")) hand.mount = detail::pose(j["mount"], scale, file + ": mount");

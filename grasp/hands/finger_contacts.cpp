@@ -776,8 +776,11 @@ std::optional<Gripper3Placement> place_gripper3(const HandModel& hand, const geo
   placement.values = hand.open_configuration(hand.postures.front());
   for (const Finger& f : hand.fingers) placement.values[f.joint] = half;
   hand.apply_mimics(hand.postures.front(), placement.values);
+  // The pair's tips on the first finger, the single tip on the second (on the first too for a hand file
+  // that declares one finger).
+  const int single = std::min(1, int(hand.fingers.size()) - 1);
   placement.contacts = {
-      {{p1->point, p1->normal}, 0, -1}, {{*p2, n2}, 0, -1}, {{p3->point, p3->normal}, 1, -1}};
+      {{p1->point, p1->normal}, 0, -1}, {{*p2, n2}, 0, -1}, {{p3->point, p3->normal}, single, -1}};
   return placement;
 }
 

@@ -1,7 +1,7 @@
 // Finger contacts: each finger of an articulated hand closes until a link touches, and its contact is then on
 // the surface with the normal of a sphere's surface; a finger with nothing in reach closes to its limit;
 // sliding jaws centre on a box off their middle; the gripper3 placement puts its three fingertips on a
-// cylinder, P1 and P2 on one side and P3 across.
+// cylinder, P1 and P2 on one side and P3 across, and both tips of the pair on a flat face of a slab.
 #include <graspkit/geometry/surface_queries.h>
 #include <graspkit/grasp/descriptions/hand_loading.h>
 #include <graspkit/grasp/hands/finger_contacts.h>
@@ -124,6 +124,32 @@ TEST(FingerContacts, Gripper3PlacesItsTipsAcrossACylinder) {
   EXPECT_NE(placed->contacts[2].finger, placed->contacts[0].finger);
   // A line that misses the object places nothing.
   EXPECT_FALSE(grasp::place_gripper3(hand, cylinder, Vec3(0, 0, 1), approach, closing).has_value());
+}
+
+TEST(FingerContacts, Gripper3PutsThePairOnAFlatFace) {
+  // A 2 cm slab pinched from its side across its thickness: P1 on the top face, P2 there too, 4 cm from it
+  // along the face (on the tangent line itself, where walking chords of the circle only grazes a flat face),
+  // P3 on the bottom face.
+  const grasp::HandModel hand = grasp::load_hand("gripper3");
+  const geometry::SurfaceQueries slab(testing::box(0.1, 0.1, 0.02));
+  const Vec3 origin(0.08, 0.05, 0.01), approach(-1, 0, 0), closing(0, 0, 1);
+  const auto placed = grasp::place_gripper3(hand, slab, origin, approach, closing);
+  ASSERT_TRUE(placed.has_value());
+  ASSERT_EQ(placed->contacts.size(), 3u);
+  for (int k : {0, 1}) {
+    EXPECT_NEAR(placed->contacts[k].contact.position.z(), 0.02, 1e-12);
+    EXPECT_NEAR(placed->contacts[k].contact.normal.z(), 1, 1e-12);
+  }
+  EXPECT_NEAR((placed->contacts[1].contact.position - placed->contacts[0].contact.position).norm(),
+              hand.gripper3.separation, 1e-9);
+  EXPECT_NEAR(placed->contacts[2].contact.position.z(), 0, 1e-12);
+  EXPECT_NEAR(placed->contacts[2].contact.normal.z(), -1, 1e-12);
+  // A hand file that declares one finger: every tip on it.
+  grasp::HandModel one_finger = hand;
+  one_finger.fingers.resize(1);
+  const auto single = grasp::place_gripper3(one_finger, slab, origin, approach, closing);
+  ASSERT_TRUE(single.has_value());
+  for (const grasp::FingerContact& c : single->contacts) EXPECT_EQ(c.finger, 0);
 }
 
 }  // namespace
