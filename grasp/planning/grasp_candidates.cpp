@@ -12,9 +12,7 @@ namespace {
 constexpr int kSurfaceAims = 48;     // gripper3's, a few microseconds a candidate
 constexpr int kArticulatedAims = 4;  // an articulated hand's, a closing of every finger a candidate
 constexpr int kDrawsPerAim = 64;     // tries to draw a surface point inside a component's region
-constexpr int kExtraPhases =
-    3;  // the extra directions' turn combs, each shifted by a third of a step  // cosine: approaches from
-        // beyond a cut within 45° of its normal are not sampled
+constexpr int kExtraPhases = 3;      // the extra directions' turn combs, each shifted by a third of a step
 
 void set_frame_and_extent(GraspTarget& t, const geometry::MassProperties& mass,
                           const geometry::TriangleMesh& mesh) {
@@ -30,9 +28,13 @@ void set_frame_and_extent(GraspTarget& t, const geometry::MassProperties& mass,
   }
 }
 
-// Points of the surface, area-weighted and seeded, that admit a contact: aims besides the principal axes, so
-// that thin parts off them, a handle, a rim, a plate's brim, get approach lines through them.
-std::vector<Vec3> surface_aims(const GraspTarget& target, int count, std::mt19937_64& random) {
+// Points of the surface, area-weighted and seeded, that admit a contact, with their triangles' normals: aims
+// besides the principal axes, so that thin parts off them, a handle, a rim, a plate's brim, get approach
+// lines through them.
+struct SurfacePoint {
+  Vec3 point, normal;
+};
+std::vector<SurfacePoint> surface_aims(const GraspTarget& target, int count, std::mt19937_64& random) {
   if (count <= 0) return {};
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const geometry::TriangleMesh& mesh = target.surface->mesh();
@@ -44,15 +46,16 @@ std::vector<Vec3> surface_aims(const GraspTarget& target, int count, std::mt1993
                   .norm();
   }
   std::discrete_distribution<std::size_t> pick(area.begin(), area.end());
-  std::vector<Vec3> points;
+  std::vector<SurfacePoint> points;
   for (int i = 0, draws = 0; i < count && draws < count * kDrawsPerAim; ++draws) {
-    const auto& tri = mesh.triangles[pick(random)];
+    const std::size_t t = pick(random);
     double u = unit(random), v = unit(random);
     if (u + v > 1) u = 1 - u, v = 1 - v;
-    const Vec3& a = mesh.vertices[tri[0]];
-    const Vec3 p = a + u * (mesh.vertices[tri[1]] - a) + v * (mesh.vertices[tri[2]] - a);
+    const Vec3& a = mesh.vertices[mesh.triangles[t][0]];
+    const Vec3 p =
+        a + u * (mesh.vertices[mesh.triangles[t][1]] - a) + v * (mesh.vertices[mesh.triangles[t][2]] - a);
     if (!target.admits_contact(p)) continue;
-    points.push_back(p);
+    points.push_back({p, target.surface->normal(int(t))});
     ++i;
   }
   return points;
@@ -132,7 +135,7 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
   // own approaches lead its search, and aims there drew a person's hand-over (the mustard bottle between a
   // UR5e and a person) into 24 tries without a pair where one try found it.
   const int aims = gripper ? kSurfaceAims : extra_directions.empty() ? kArticulatedAims : 0;
-  const std::vector<Vec3> surface_points = surface_aims(target, aims, random);
+  const std::vector<SurfacePoint> surface_points = surface_aims(target, aims, random);
   // The six inertial axis directions, then those the caller adds (an arm's easiest approaches), each with the
   // axis it runs along (the one its origins are not displaced on) and the reference its turns start from. The
   // extra directions come kExtraPhases times, their turn combs shifted by a fraction of a step each: an arm
@@ -142,11 +145,18 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
     int axis;
     double shift = 0;  // of the turn comb, in steps
     bool leading = false;
-    bool axis_aligned = false;  // one of the six inertial directions
+    bool axis_aligned = false;   // one of the six inertial directions
+    bool along_surface = false;  // each origin's own approach: see below
   };
   std::vector<Direction> directions;
   for (int k = 0; k < 3; ++k)
     for (double sign : {1.0, -1.0}) directions.push_back({sign * axes.col(k), k, 0, false, true});
+  // A hand on no arm also comes along the surface at each aim, towards the centre of mass, turns starting
+  // across the surface: across a plate's brim from its edge, down a bowl's wall from above its rim, which no
+  // inertial direction does where the aim lies off the axes. A point of the axes comes against the surface
+  // nearest to it.
+  if (!surface_points.empty() && extra_directions.empty())
+    directions.push_back({axes.col(0), 0, 0, false, false, true});
   for (int shift = 0; shift < kExtraPhases; ++shift)
     for (const Vec3& d : extra_directions) {
       int along = 0;
@@ -170,14 +180,32 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
       }
     }
     const std::size_t on_axes = origins.size();
-    origins.insert(origins.end(), surface_points.begin(), surface_points.end());
+    for (const SurfacePoint& aim : surface_points) origins.push_back(aim.point);
     origins_ = int(origins.size());  // the same count for every direction
     for (std::size_t o = 0; o < origins.size(); ++o) near_origins_.push_back(two_nearest(origins, o));
     for (std::size_t o = 0; o < origins.size(); ++o) {
-      // Aligned: an inertial direction through a point of the axes (a surface aim, a handle, is not).
-      const bool aligned = directions[index].axis_aligned && o < on_axes;
+      // Aligned: an inertial direction through a point of the axes (a surface aim, a handle, is not), or an
+      // approach along the surface, whose turns start across it.
+      const bool aligned = (directions[index].axis_aligned && o < on_axes) || directions[index].along_surface;
+      Vec3 frame_approach = approach, frame_reference = reference;
+      if (directions[index].along_surface) {
+        SurfacePoint at;
+        if (o < on_axes) {
+          const geometry::ClosestPoint nearest = target.surface->closest(origins[o]);
+          at = {nearest.point, target.surface->normal(nearest.triangle)};
+        } else {
+          at = surface_points[o - on_axes];
+        }
+        const Vec3 inward = target.center_of_mass - at.point;
+        const Vec3 along = inward - inward.dot(at.normal) * at.normal;
+        frame_approach = along.norm() > 1e-6 * inward.norm() && along.norm() > 0 ? Vec3(along.normalized())
+                                                                                 : Vec3(-at.normal);
+        frame_reference = at.normal.cross(frame_approach).norm() > 1e-6
+                              ? at.normal
+                              : Vec3(axes.col(frame_approach.cross(axes.col(0)).norm() > 0.5 ? 0 : 1));
+      }
       for (int r = 0; r < rotations_; ++r)
-        frames_.push_back({origins[o], approach, reference,
+        frames_.push_back({origins[o], frame_approach, frame_reference,
                            2 * M_PI * (r + directions[index].shift + (aligned ? 0 : phase)) / rotations_});
     }
   }

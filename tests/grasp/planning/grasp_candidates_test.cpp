@@ -24,7 +24,7 @@ TEST(GraspCandidates, NumberingFramesAndDeterminism) {
   const CandidateSpace space(hand, target, 7, 6, {-0.5, 0.5});
   ASSERT_GT(space.size(), 0);
   EXPECT_EQ(space.size(), space.frames() * space.postures() * int(hand.standoffs.size()));
-  EXPECT_EQ(space.directions(), 6);
+  EXPECT_EQ(space.directions(), 7) << "the six inertial directions and one along the surface at each aim";
   EXPECT_EQ(space.rotations(), 6);
   for (int id = 0; id < space.size(); ++id) ASSERT_EQ(space.id(space[id]), id);
   // The six directions are ± each principal axis, and each starts at the centre of mass.
@@ -49,6 +49,33 @@ TEST(GraspCandidates, NumberingFramesAndDeterminism) {
     differs = differs || space.frame(k).origin != other.frame(k).origin;
   }
   EXPECT_TRUE(differs) << "the seed moves the displaced origins";
+}
+
+TEST(GraspCandidates, AlongTheSurfaceAtEachAim) {
+  // A hand on no arm comes along the surface at each aim, towards the centre of mass, its turns starting
+  // across the surface (a pinch across a plate's brim from the plate's edge); on an arm it does not.
+  const geometry::SurfaceQueries object(testing::box(0.2, 0.2, 0.01));
+  const grasp::GraspTarget target = grasp::GraspTarget::of(object);
+  const grasp::HandModel hand = grasp::load_hand("gripper3");
+  const CandidateSpace space(hand, target, 3, 8, {-0.5, 0.5});
+  ASSERT_EQ(space.directions(), 7);
+  const int origins = space.frames() / (space.directions() * space.rotations());
+  int aims = 0;
+  for (int o = 0; o < origins; ++o) {
+    const grasp::GraspFrame& f = space.frame(space.frame_index(6, o, 0));
+    const geometry::ClosestPoint at = object.closest(f.origin);
+    if (at.distance > 1e-12) continue;  // a point of the axes
+    ++aims;
+    const Vec3 normal = object.normal(at.triangle);
+    const Vec3 inward = target.center_of_mass - f.origin;
+    if ((inward - inward.dot(normal) * normal).norm() < 1e-6) continue;
+    EXPECT_NEAR(f.approach.dot(normal), 0, 1e-12);
+    EXPECT_GT(f.approach.dot(inward), 0);
+    EXPECT_NEAR(f.pose(f.origin).linear().col(0).dot(normal), 1, 1e-12) << "turn 0 closes across the surface";
+  }
+  EXPECT_GT(aims, 0);
+  const CandidateSpace on_arm(hand, target, 3, 8, {-0.5, 0.5}, {Vec3(0, 0, -1)});
+  EXPECT_EQ(on_arm.directions(), 6 + 3) << "the inertial six and the arm's direction's three combs";
 }
 
 TEST(GraspCandidates, NeighboursAreNearbyCandidates) {

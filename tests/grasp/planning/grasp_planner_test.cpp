@@ -175,18 +175,15 @@ TEST(GraspPlanner, DeterministicForASeed) {
   const geometry::TriangleMesh mesh = testing::box(0.05, 0.07, 0.12);
   const geometry::SurfaceQueries object(mesh);
   const HandModel hand = grasp::load_hand("gripper3");
-  const Planned a = plan_on(object, hand, {}, 7), b = plan_on(object, hand, {}, 7),
-                c = plan_on(object, hand, {}, 8);
+  // (That another seed samples other frames is GraspCandidates.NumberingFramesAndDeterminism's: on a box the
+  // best grasps come from frames no seed moves, at the centre of mass and along the surface.)
+  const Planned a = plan_on(object, hand, {}, 7), b = plan_on(object, hand, {}, 7);
   ASSERT_FALSE(a.result.grasps.empty());
   ASSERT_EQ(a.result.grasps.size(), b.result.grasps.size());
   for (std::size_t i = 0; i < a.result.grasps.size(); ++i) {
     EXPECT_EQ(a.result.grasps[i].quality.epsilon, b.result.grasps[i].quality.epsilon);
     EXPECT_TRUE(a.result.grasps[i].hand_pose.isApprox(b.result.grasps[i].hand_pose, 0));
   }
-  bool differs = c.result.grasps.size() != a.result.grasps.size();
-  for (std::size_t i = 0; i < std::min(a.result.grasps.size(), c.result.grasps.size()); ++i)
-    differs = differs || !c.result.grasps[i].hand_pose.isApprox(a.result.grasps[i].hand_pose, 1e-12);
-  EXPECT_TRUE(differs) << "another seed samples other frames";
 }
 
 // The patience stop: fewer candidates than the whole sampling, the same answer for the same seed, and every
