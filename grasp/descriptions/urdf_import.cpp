@@ -593,6 +593,8 @@ class HandInference {
     centroid_ /= double(tips_.size());
     z_ = centroid_.norm() > 1e-9 ? Vec3(centroid_.normalized()) : Vec3::UnitZ();
     find_drives();
+    rest_ = zero_;
+    oppose();
   }
 
   json description(const std::string& name) const {
@@ -729,11 +731,96 @@ class HandInference {
         if (std::find(later.begin(), later.end(), k) == later.end()) later.push_back(k);
       }
       if (drive < 0) drive = followed_drive(c);
+      chain_drives_.push_back(drive);
       if (drive >= 0 && std::find(drives_.begin(), drives_.end(), drive) == drives_.end())
         drives_.push_back(drive);
     }
     if (drives_.empty()) throw Error("no finger: no chain from the palm has a joint that bends it");
     std::sort(drives_.begin(), drives_.end());
+  }
+
+  struct TipStop {
+    Vec3 at, closing;  // the tip, and its unit motion as the drive closes (towards `towards`)
+  };
+  // Where chain c's tip goes as its drive sweeps its range (five stops), the other joints at `values`.
+  std::vector<TipStop> tip_sweep(std::size_t c, std::vector<double> values, const Vec3& towards) const {
+    const int d = chain_drives_[c];
+    const Joint& j = tree_.joints[d];
+    const std::vector<int> links = chain_links(chains_[c]);
+    std::vector<Vec3> at;
+    for (int i = 0; i <= 4; ++i) {
+      values[d] = j.lower + (j.upper - j.lower) * i / 4;
+      tree_.apply_mimics(values);
+      at.push_back(fingertip(tree_, links, values));
+    }
+    Vec3 sweep = at.back() - at.front();
+    if (sweep.dot(towards - at[2]) < 0) sweep = -sweep;
+    std::vector<TipStop> out;
+    for (int i = 0; i <= 4; ++i) {
+      Vec3 motion = at[std::min(i + 1, 4)] - at[std::max(i - 1, 0)];
+      if (motion.dot(sweep) < 0) motion = -motion;
+      out.push_back({at[i], motion.norm() > 1e-12 ? Vec3(motion.normalized()) : Vec3::Zero()});
+    }
+    return out;
+  }
+
+  // Opposition: the joints of a chain before its drive (a thumb's rotation and abduction) stay at zero
+  // unless other values let its tip, closing, meet another finger's tip closing the opposite way under half
+  // as far as it does at zero: the thumb meets the fingertips, as a human thumb does (fingers side by side,
+  // closing the same way, do not count). A Shadow hand's thumb lies in the palm's plane at zero, never
+  // opposite the fingers. Each chain is searched on a grid of its range, the others at zero.
+  void oppose() {
+    std::vector<Vec3> tips_at_zero;
+    for (const Chain& c : chains_) tips_at_zero.push_back(fingertip(tree_, chain_links(c), zero_));
+    for (std::size_t c = 0; c < chains_.size(); ++c) {
+      const int drive = chain_drives_[c];
+      std::vector<int> before;
+      for (int k : chains_[c].joints) {
+        if (k == drive) break;
+        if (independent(k) && !spreads(k) && tree_.joints[k].type == JointType::revolute) before.push_back(k);
+      }
+      if (drive < 0 || before.empty() || before.size() > 3) continue;
+      std::vector<TipStop> others;
+      Vec3 middle = Vec3::Zero();
+      for (std::size_t o = 0; o < chains_.size(); ++o)
+        if (chain_drives_[o] >= 0 && chain_drives_[o] != drive) middle += tips_at_zero[o];
+      for (std::size_t o = 0; o < chains_.size(); ++o)
+        if (chain_drives_[o] >= 0 && chain_drives_[o] != drive)
+          for (const TipStop& p : tip_sweep(o, zero_, tips_at_zero[c])) others.push_back(p);
+      if (others.empty()) continue;
+      middle /= double(others.size() / 5);
+      const auto nearest = [&](const std::vector<double>& values) {
+        double least = std::numeric_limits<double>::infinity();
+        for (const TipStop& p : tip_sweep(c, values, middle))
+          for (const TipStop& q : others)
+            if (p.closing.dot(q.closing) < -0.3) least = std::min(least, (p.at - q.at).norm());
+        return least;
+      };
+      constexpr int kSteps = 6;  // a grid of 7 values per joint
+      double best = 0.5 * nearest(zero_);
+      std::vector<double> chosen;
+      std::vector<int> step(before.size(), 0);
+      for (bool more = true; more;) {
+        std::vector<double> values = zero_;
+        for (std::size_t i = 0; i < before.size(); ++i) {
+          const Joint& j = tree_.joints[before[i]];
+          values[before[i]] = j.lower + (j.upper - j.lower) * step[i] / kSteps;
+        }
+        if (const double d = nearest(values); d < best) {
+          best = d, chosen.clear();
+          for (int k : before) chosen.push_back(values[k]);
+        }
+        more = false;
+        for (std::size_t i = 0; i < step.size() && !more; ++i)
+          if (++step[i] <= kSteps)
+            more = true;
+          else
+            step[i] = 0;
+      }
+      for (std::size_t i = 0; i < chosen.size(); ++i)
+        opposed_[before[i]] = chosen[i], rest_[before[i]] = chosen[i];
+    }
+    tree_.apply_mimics(rest_);
   }
 
   // A chain moved only by mimic joints belongs to the finger of the joint they follow (-1: none does).
@@ -752,7 +839,7 @@ class HandInference {
   // How far finger f's tip is from the approach axis (a jaw's branches: from each other) with `joint` at
   // `value` and the rest at zero.
   double tip_distance(std::size_t f, const std::vector<int>& finger_links, int joint, double value) const {
-    std::vector<double> v = zero_;
+    std::vector<double> v = rest_;
     v[joint] = value;
     tree_.apply_mimics(v);
     const std::vector<Pose> p = tree_.link_poses(Pose::Identity(), v);
@@ -809,7 +896,7 @@ class HandInference {
   // palm's face (the farthest reach of the links no joint moves, along z), x across the first finger (a jaw's
   // branches: between them).
   Approach approach_frame(const json& fingers) const {
-    std::vector<double> half = zero_;
+    std::vector<double> half = rest_;
     for (const json& finger : fingers) {
       const int k = tree_.joint_index(finger["joint"].get<std::string>());
       half[k] = 0.5 * (tree_.joints[k].lower + tree_.joints[k].upper);
@@ -848,6 +935,7 @@ class HandInference {
         spread_joints_.empty() ? std::vector<double>{0.0} : std::vector<double>{0.0, 0.5, 1.0};
     for (double t : fractions) {
       json values = json::object();
+      for (const auto& [k, value] : opposed_) values[tree_.joints[k].name] = value;
       for (int k : spread_joints_) {
         const Joint& j = tree_.joints[k];
         const double near = std::clamp(0.0, j.lower, j.upper);
@@ -864,11 +952,14 @@ class HandInference {
 
   const KinematicTree& tree_;
   const std::vector<double> zero_;  // every joint at 0 clamped to its range, mimics applied
+  std::vector<double> rest_;        // zero_ with the opposing joints at their values
   const std::vector<Pose> poses_;   // the links' poses at zero_
   std::vector<Chain> chains_;
   std::vector<Vec3> tips_;  // of chains_, at zero_
   Vec3 centroid_ = Vec3::Zero(), z_ = Vec3::UnitZ();
   std::vector<int> drives_, spread_joints_;
+  std::vector<int> chain_drives_;            // of chains_ (-1: none)
+  std::map<int, double> opposed_;            // joint -> the value that opposes its chain to the others
   std::map<int, std::vector<int>> bending_;  // drive -> later bending joints of its chains
 };
 

@@ -290,6 +290,64 @@ TEST(Urdf, APalmBelowAWristIsWhereTheFingersBranch) {
   EXPECT_EQ(grasp::load_hand(path + "#palm").links.size(), hand.links.size() - 3);
 }
 
+// Two fingers and a thumb that lies in the palm's plane at zero, across its front: its flexion then moves it
+// along the palm, never towards the fingers; turned about its own length it faces them.
+std::string flat_thumb_hand_urdf() {
+  const auto box = [](const char* size, const char* z) {
+    return std::string("<collision><origin xyz=\"0 0 ") + z + "\"/><geometry><box size=\"" + size +
+           "\"/></geometry></collision>";
+  };
+  const auto revolute = [](const std::string& name, const std::string& parent, const std::string& child,
+                           const std::string& origin, const std::string& axis) {
+    return "<joint name=\"" + name + "\" type=\"revolute\"><parent link=\"" + parent + "\"/><child link=\"" +
+           child + "\"/><origin " + origin + "/><axis xyz=\"" + axis +
+           "\"/><limit lower=\"-0.3\" upper=\"1.5\" effort=\"1\" velocity=\"1\"/></joint>";
+  };
+  std::string u =
+      "<robot name=\"flat_thumb\"><link name=\"palm\">" + box("0.08 0.02 0.09", "0.045") + "</link>";
+  for (const std::string x : {"-0.02", "0.02"}) {
+    const std::string f = x[0] == '-' ? "f0" : "f1";
+    u += "<link name=\"" + f + "_proximal\">" + box("0.015 0.015 0.04", "0.02") + "</link><link name=\"" + f +
+         "_distal\">" + box("0.015 0.015 0.03", "0.015") + "</link>";
+    u += revolute(f + "_j3", "palm", f + "_proximal", "xyz=\"" + x + " 0 0.09\"", "1 0 0");
+    u += revolute(f + "_j2", f + "_proximal", f + "_distal", "xyz=\"0 0 0.04\"", "1 0 0");
+  }
+  // The thumb's frame: z along it, tilted across the palm's front; it flexes about y, the palm's normal.
+  u += "<link name=\"thumb_base\"/><link name=\"thumb_proximal\">" + box("0.015 0.015 0.06", "0.03") +
+       "</link><link name=\"thumb_distal\">" + box("0.015 0.015 0.04", "0.02") + "</link>";
+  u += revolute("thumb_rotation", "palm", "thumb_base", "xyz=\"0.03 -0.02 0.04\" rpy=\"0 -0.8 0\"", "0 0 -1");
+  u += revolute("thumb_j2", "thumb_base", "thumb_proximal", "xyz=\"0 0 0\"", "0 1 0");
+  u += revolute("thumb_j1", "thumb_proximal", "thumb_distal", "xyz=\"0 0 0.06\"", "0 1 0");
+  return u + "</robot>";
+}
+
+TEST(Urdf, AThumbInThePalmsPlaneTurnsToFaceTheFingers) {
+  const std::string path = write(testing::temp_dir("urdf-flat-thumb"), "hand.urdf", flat_thumb_hand_urdf());
+  const grasp::HandModel hand = grasp::load_hand(path);
+  std::set<std::string> drives;
+  for (const grasp::Finger& f : hand.fingers) drives.insert(hand.joints[f.joint].name);
+  EXPECT_EQ(drives, (std::set<std::string>{"f0_j3", "f1_j3", "thumb_j2"}));
+  // Every posture turns the thumb, and nothing else: the fingers have no joint before their drives.
+  const int rotation = hand.joint_index("thumb_rotation");
+  ASSERT_FALSE(hand.postures.empty());
+  for (const grasp::Posture& p : hand.postures) {
+    ASSERT_EQ(p.values.size(), 1u);
+    EXPECT_EQ(p.values.begin()->first, rotation);
+    EXPECT_GT(p.values.begin()->second, 0.5);
+  }
+  // Turned, the thumb closes against the fingers: a rod and a can are held at least twice as firmly (ε) as
+  // with the thumb lying flat (every posture at zero), 2.2 and 4.9 times when this was written.
+  grasp::HandModel flat = hand;
+  for (grasp::Posture& p : flat.postures) p.values.clear();
+  for (const double radius : {0.01, 0.03}) {
+    const geometry::SurfaceQueries object(testing::cylinder(radius, 0.1, 32));
+    const JawPlan turned = plan_box(hand, object, {}), lying = plan_box(flat, object, {});
+    ASSERT_FALSE(turned.result.grasps.empty()) << radius;
+    ASSERT_FALSE(lying.result.grasps.empty()) << radius;
+    EXPECT_GT(turned.result.grasps[0].quality.epsilon, 2 * lying.result.grasps[0].quality.epsilon) << radius;
+  }
+}
+
 TEST(Urdf, SubtreesAndSidecars) {
   const std::string dir = testing::temp_dir("urdf-sidecar");
   std::ifstream in(kGripper);
