@@ -51,6 +51,12 @@ double span(const grasp::HandModel& hand) {
   return widest;
 }
 
+// The narrowest opening between opposing fingertips: a three-fingertip gripper's smallest; 0 for a hand whose
+// fingers close onto each other.
+double narrowest(const grasp::HandModel& hand) {
+  return hand.contact_model == grasp::ContactModel::gripper3 ? hand.gripper3.min_opening : 0.0;
+}
+
 }  // namespace
 
 // What `hand --json` prints: links, joints, fingers, postures and the approach as loaded and inferred.
@@ -101,6 +107,7 @@ json hand_report(const grasp::HandModel& hand) {
               {"standoffs", hand.standoffs},
               {"pads", hand.pads},
               {"span", span(hand)},
+              {"narrowest", narrowest(hand)},
               {"collision_spheres", proxies}};
   if (!hand.warnings.empty()) out["warnings"] = hand.warnings;
   return out;

@@ -5,7 +5,9 @@ Each (hand, object) pair is one `graspkit plan` (a seed, one grasp asked for); t
 force-closure grasp was found, its epsilon, the candidates tried and the time, and with --physics whether the
 grasp holds in MuJoCo (SPEC section 15). A pair counts against a hand only where the object fits it: the object's
 thinnest width (across its principal axes) is at most the hand's span (`graspkit hand --json`, the widest
-distance between two open fingertips).
+distance between two open fingertips) and, for a hand that cannot close fully (`narrowest` > 0: gripper3's
+fingertips stop 1 cm apart), some pinch of the object (from a surface point straight in to where the line
+leaves it facing back) is within the hand's opening: gripper3 cannot hold a 4 mm plate or a 3 mm bowl wall.
 
 Hands: the shipped ones, the URDF fixture gripper, the URDF hands of ../shared/data when present, and with
 --dex-urdf DIR every hand of a checkout of github.com/dexsuite/dex-urdf (MIT, each hand with its own licence in
@@ -77,32 +79,89 @@ def write_off(path, vertices, faces):
         f.writelines(f"3 {a} {b} {c}\n" for a, b, c in faces)
 
 
-def read_vertices(path):
-    """The vertices of an OBJ or OFF file (enough to measure it); None for other formats."""
+def read_mesh(path):
+    """(vertices, triangles) of an OBJ or OFF file (polygons fanned); (None, None) for other formats."""
     ext = os.path.splitext(path)[1].lower()
-    points = []
+    points, faces = [], []
     with open(path, errors="replace") as f:
         if ext == ".obj":
-            points = [[float(v) for v in line.split()[1:4]] for line in f if line.startswith("v ")]
+            for line in f:
+                if line.startswith("v "):
+                    points.append([float(v) for v in line.split()[1:4]])
+                elif line.startswith("f "):
+                    ids = [int(w.split("/")[0]) for w in line.split()[1:]]
+                    ids = [i - 1 if i > 0 else len(points) + i for i in ids]
+                    faces += [[ids[0], ids[k], ids[k + 1]] for k in range(1, len(ids) - 1)]
         elif ext == ".off":
             words = f.read().split()
             if words and words[0] == "OFF":
-                n = int(words[1])
+                n, m = int(words[1]), int(words[2])
                 points = [[float(w) for w in words[4 + 3 * i:7 + 3 * i]] for i in range(n)]
-    return np.array(points) if points else None
+                at = 4 + 3 * n
+                for _ in range(m):
+                    k = int(words[at])
+                    ids = [int(w) for w in words[at + 1:at + 1 + k]]
+                    faces += [[ids[0], ids[j], ids[j + 1]] for j in range(1, k - 1)]
+                    at += 1 + k
+    if not points:
+        return None, None
+    return np.array(points), np.array(faces, dtype=int).reshape(-1, 3)
 
 
-def thinnest_width(path, graspkit):
-    """The object's smallest extent across its principal axes (its axis-aligned box when unreadable here)."""
-    points = read_vertices(path)
+def pinch_widths(vertices, triangles, samples=300, seed=0):
+    """Widths a two-sided pinch could close on: from area-weighted surface points straight into the object,
+    the distance to each point where the line leaves it facing back (within 30 degrees)."""
+    a, b, c = (vertices[triangles[:, k]] for k in range(3))
+    normal = np.cross(b - a, c - a)
+    area = np.linalg.norm(normal, axis=1)
+    keep = area > 0
+    a, b, c, normal, area = a[keep], b[keep], c[keep], normal[keep] / area[keep, None], area[keep]
+    rng = np.random.default_rng(seed)
+    picked = rng.choice(len(a), samples, p=area / area.sum())
+    u, v = rng.random(samples), rng.random(samples)
+    flip = u + v > 1
+    u[flip], v[flip] = 1 - u[flip], 1 - v[flip]
+    origins = a[picked] + u[:, None] * (b[picked] - a[picked]) + v[:, None] * (c[picked] - a[picked])
+    e1, e2 = b - a, c - a
+    widths = []
+    for origin, direction in zip(origins, -normal[picked]):
+        p = np.cross(direction, e2)
+        det = np.einsum("ij,ij->i", e1, p)
+        ok = np.abs(det) > 1e-20
+        inv = np.where(ok, 1 / np.where(ok, det, 1), 0)
+        s = origin - a
+        bu = np.einsum("ij,ij->i", s, p) * inv
+        q = np.cross(s, e1)
+        bv = (q @ direction) * inv
+        t = np.einsum("ij,ij->i", e2, q) * inv
+        leaves = ok & (bu >= 0) & (bv >= 0) & (bu + bv <= 1) & (t > 1e-9) & (normal @ direction > math.cos(math.radians(30)))
+        widths += list(t[leaves])
+    return np.array(widths)
+
+
+def measure_object(path, graspkit):
+    """(the object's smallest extent across its principal axes, its pinch widths or None when unreadable
+    here); the axis-aligned box's smallest extent for a format read only by graspkit."""
+    points, triangles = read_mesh(path)
     if points is None:
         box = json.loads(subprocess.run([graspkit, "inspect", path, "--json"], capture_output=True, text=True,
                                         check=True).stdout)["bbox"]
-        return min(b - a for a, b in zip(box["min"], box["max"]))
+        return min(b - a for a, b in zip(box["min"], box["max"])), None
     centred = points - points.mean(axis=0)
     axes = np.linalg.eigh(centred.T @ centred)[1]
     extents = np.ptp(centred @ axes, axis=0)
-    return float(extents.min())
+    return float(extents.min()), pinch_widths(points, triangles)
+
+
+def fits(description, width, pinches):
+    """The object fits a hand when its thinnest width is at most the hand's span and, for a hand that cannot
+    close fully (a three-fingertip gripper), some pinch of it is within the hand's opening."""
+    if not description:
+        return False
+    span, narrowest = description["span"], description.get("narrowest", 0)
+    if width > span:
+        return False
+    return narrowest <= 0 or pinches is None or bool(((pinches >= narrowest) & (pinches <= span)).any())
 
 
 def dex_urdf_hands(directory):
@@ -208,7 +267,8 @@ def markdown(rows, hands, objects):
         lines.append(f"| {name_of(hand)} | {span_text} | " + " | ".join(cells) + f" | {share} |")
     lines.append("")
     lines.append("ε: the best grasp's Ferrari–Canny epsilon (one grasp asked for, seed fixed); none: no "
-                 "force-closure grasp; (…): the object is wider than the hand's span at its thinnest.")
+                 "force-closure grasp; (…): the object does not fit the hand: wider than its span at its thinnest, "
+                 "or (gripper3) no pinch of it within the gripper's opening.")
     return "\n".join(lines)
 
 
@@ -242,14 +302,15 @@ def main(argv=None):
         if args.object_dir:
             objects += [os.path.join(args.object_dir, f) for f in sorted(os.listdir(args.object_dir))
                         if os.path.splitext(f)[1].lower() in (".obj", ".off", ".stl", ".ply")]
-        widths = {o: thinnest_width(o, args.graspkit) for o in objects}
+        measured = {o: measure_object(o, args.graspkit) for o in objects}
         rows, failed = {}, False
         for hand in hands:
             description, error = hand_span(args.graspkit, hand)
             span = description["span"] if description else None
             for obj in objects:
                 row = {"error": error} if error else plan(args.graspkit, hand, obj, args)
-                row.update(span=span, width=widths[obj], fits=bool(span and widths[obj] <= span))
+                width, pinches = measured[obj]
+                row.update(span=span, width=width, fits=fits(description, width, pinches))
                 rows[(hand, obj)] = row
                 print(f"{name_of(hand):28s} {name_of(obj):28s} " +
                       (row["error"] if "error" in row else
