@@ -11,7 +11,8 @@ leaves it facing back) is within the hand's opening: gripper3 cannot hold a 4 mm
 
 Hands: the shipped ones, the URDF fixture gripper, the URDF hands of ../shared/data when present, and with
 --dex-urdf DIR every hand of a checkout of github.com/dexsuite/dex-urdf (MIT, each hand with its own licence in
-its folder; --fetch clones it there). Objects: the bundled scans, thin and flat ones made here as surfaces of
+its folder; --fetch clones it there), and with --airobot DIR the Robotiq 2F-140 of a checkout of
+github.com/Improbable-AI/airobot (MIT; a parallel jaw on a four-bar linkage of mimic joints). Objects: the bundled scans, thin and flat ones made here as surfaces of
 revolution (a screwdriver, a pen, a plate), and any mesh of --object-dir.
 
     bench/grasp_suite.py build/cli/graspkit --markdown suite.md
@@ -33,6 +34,10 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SHARED = os.path.join(ROOT, "..", "shared", "data")
 DEX_URDF = "https://github.com/dexsuite/dex-urdf"
 DEX_URDF_COMMIT = "93505db"
+AIROBOT = "https://github.com/Improbable-AI/airobot"
+AIROBOT_COMMIT = "1baf187"
+# The Robotiq 2F-140 of airobot's UR5e (MIT): a parallel jaw on a four-bar linkage of mimic joints.
+AIROBOT_ROBOTIQ = os.path.join("src", "airobot", "urdfs", "ur5e_2f140_pybullet.urdf") + "#robotiq_arg2f_coupling"
 
 
 def revolve(profile, segments=48):
@@ -277,7 +282,8 @@ def main(argv=None):
     parser.add_argument("graspkit", help="the graspkit executable")
     parser.add_argument("--hands", nargs="*", help="hand specs (default: shipped, fixture and ../shared URDFs)")
     parser.add_argument("--dex-urdf", help="a checkout of dexsuite/dex-urdf: every hand in it joins the suite")
-    parser.add_argument("--fetch", action="store_true", help="clone dex-urdf into --dex-urdf first")
+    parser.add_argument("--airobot", help="a checkout of Improbable-AI/airobot: its Robotiq 2F-140 joins the suite")
+    parser.add_argument("--fetch", action="store_true", help="clone dex-urdf and airobot into their folders first")
     parser.add_argument("--objects", nargs="*", help="meshes (default: bundled scans and made thin objects)")
     parser.add_argument("--object-dir", help="every .obj/.off/.stl/.ply of this folder joins the objects")
     parser.add_argument("--small", action="store_true", help="the CI size: three hands, three objects")
@@ -298,6 +304,11 @@ def main(argv=None):
                 subprocess.run(["git", "-C", args.dex_urdf, "checkout", "-q", DEX_URDF_COMMIT], check=True)
             known = {name_of(h) for h in hands}  # dex-urdf's Barrett is ../shared's
             hands += [h for h in dex_urdf_hands(args.dex_urdf) if name_of(h) not in known]
+        if args.airobot:
+            if args.fetch and not os.path.isdir(args.airobot):
+                subprocess.run(["git", "clone", "-q", AIROBOT, args.airobot], check=True)
+                subprocess.run(["git", "-C", args.airobot, "checkout", "-q", AIROBOT_COMMIT], check=True)
+            hands.append(os.path.join(args.airobot, AIROBOT_ROBOTIQ))
         objects = args.objects or default_objects(args.small, made_dir)
         if args.object_dir:
             objects += [os.path.join(args.object_dir, f) for f in sorted(os.listdir(args.object_dir))

@@ -855,10 +855,17 @@ class HandInference {
         }
       branches[first].push_back(l);
     }
-    if (branches.size() >= 2)
-      return (tip_point(tree_, branches.begin()->second, p) -
-              tip_point(tree_, std::next(branches.begin())->second, p))
-          .norm();
+    // The jaws are the two branches whose tips lie farthest apart: a linkage's inner knuckles are branches
+    // too (a Robotiq 2F's four-bar, each side two), which close with their side, not towards the other.
+    if (branches.size() >= 2) {
+      std::vector<Vec3> tips;
+      for (const auto& [first, links] : branches) tips.push_back(tip_point(tree_, links, p));
+      double widest = 0;
+      for (std::size_t a = 0; a < tips.size(); ++a)
+        for (std::size_t b = a + 1; b < tips.size(); ++b)
+          widest = std::max(widest, (tips[a] - tips[b]).norm());
+      return widest;
+    }
     const Vec3 off = tip_point(tree_, finger_links, p) - centroid_;
     return (off - off.dot(z_) * z_).norm();
   }

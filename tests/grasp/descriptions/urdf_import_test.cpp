@@ -348,6 +348,61 @@ TEST(Urdf, AThumbInThePalmsPlaneTurnsToFaceTheFingers) {
   }
 }
 
+// A parallel jaw whose fingers ride a four-bar linkage, as a Robotiq 2F's URDF has it: on each side an outer
+// knuckle (the drive on the left, a mimic on the right), an inner finger on it that a mimic keeps upright,
+// and an inner knuckle beside it, a leaf of its own (URDF has no closed loops). The left side's two
+// branches come first in the file.
+std::string linkage_jaw_urdf() {
+  const auto box = [](const char* size, const std::string& xyz) {
+    return "<collision><origin xyz=\"" + xyz + "\"/><geometry><box size=\"" + size +
+           "\"/></geometry></collision>";
+  };
+  const auto joint = [](const std::string& name, const std::string& parent, const std::string& child,
+                        const std::string& xyz, const char* axis, const std::string& mimic) {
+    return "<joint name=\"" + name + "\" type=\"revolute\"><parent link=\"" + parent + "\"/><child link=\"" +
+           child + "\"/><origin xyz=\"" + xyz + "\"/><axis xyz=\"" + axis +
+           "\"/><limit lower=\"-0.8\" upper=\"0.8\" effort=\"10\" velocity=\"1\"/>" +
+           (mimic.empty() ? "" : "<mimic joint=\"finger_joint\" multiplier=\"" + mimic + "\"/>") + "</joint>";
+  };
+  std::string u =
+      "<robot name=\"linkage_jaw\"><link name=\"base\">" + box("0.04 0.08 0.03", "0 0 0.015") + "</link>";
+  for (const std::string side : {"left", "right"}) {
+    const bool left = side == "left";
+    const std::string y = left ? "-0.03" : "0.03", inward = left ? "0.004" : "-0.004";
+    const char* axis = left ? "-1 0 0" : "1 0 0";
+    u += "<link name=\"" + side + "_outer_knuckle\">" + box("0.01 0.01 0.05", "0 0 0.025") + "</link>";
+    u += "<link name=\"" + side + "_inner_finger\">" + box("0.02 0.006 0.04", "0 " + inward + " 0.02") +
+         "</link>";
+    u += "<link name=\"" + side + "_inner_knuckle\">" + box("0.008 0.008 0.05", "0 0 0.025") + "</link>";
+    u += joint(left ? "finger_joint" : "right_outer_knuckle_joint", "base", side + "_outer_knuckle",
+               "0 " + y + " 0.05", axis, left ? "" : "1");
+    u += joint(side + "_inner_finger_joint", side + "_outer_knuckle", side + "_inner_finger", "0 0 0.05",
+               axis, "-1");
+    u +=
+        joint(side + "_inner_knuckle_joint", "base", side + "_inner_knuckle", "0 " + y + " 0.035", axis, "1");
+  }
+  return u + "</robot>";
+}
+
+TEST(Urdf, ALinkageJawClosesItsInnerFingersOnEachOther) {
+  // Its closing sense is the one that brings the two sides together, not the left side's two branches.
+  const std::string path = write(testing::temp_dir("urdf-linkage"), "jaw.urdf", linkage_jaw_urdf());
+  const grasp::HandModel hand = grasp::load_hand(path);
+  ASSERT_EQ(hand.fingers.size(), 1u);
+  const grasp::Finger& jaw = hand.fingers[0];
+  EXPECT_EQ(hand.joints[jaw.joint].name, "finger_joint");
+  EXPECT_EQ(jaw.open, -0.8);
+  EXPECT_EQ(jaw.closed, 0.8);
+  // And it holds a 3 cm box between its inner fingers.
+  const geometry::SurfaceQueries box(
+      testing::translated(testing::box(0.02, 0.03, 0.06), Vec3(-0.01, -0.015, 0)));
+  const JawPlan plan = plan_box(hand, box, {});
+  ASSERT_FALSE(plan.result.grasps.empty());
+  std::set<std::string> links;
+  for (const grasp::FingerContact& c : plan.result.grasps[0].contacts) links.insert(hand.links[c.link].name);
+  EXPECT_EQ(links, (std::set<std::string>{"left_inner_finger", "right_inner_finger"}));
+}
+
 TEST(Urdf, SubtreesAndSidecars) {
   const std::string dir = testing::temp_dir("urdf-sidecar");
   std::ifstream in(kGripper);
