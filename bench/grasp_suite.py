@@ -13,7 +13,8 @@ Hands: the shipped ones, the URDF fixture gripper, the URDF hands of ../shared/d
 --dex-urdf DIR every hand of a checkout of github.com/dexsuite/dex-urdf (MIT, each hand with its own licence in
 its folder; --fetch clones it there), and with --airobot DIR the Robotiq 2F-140 of a checkout of
 github.com/Improbable-AI/airobot (MIT; a parallel jaw on a four-bar linkage of mimic joints). Objects: the bundled scans, thin and flat ones made here as surfaces of
-revolution (a screwdriver, a pen, a plate), and any mesh of --object-dir.
+revolution (a screwdriver, a pen, a plate), a CAD-style mug whose handle is a second shell through its wall,
+and any mesh of --object-dir.
 
     bench/grasp_suite.py build/cli/graspkit --markdown suite.md
     bench/grasp_suite.py build/cli/graspkit --small --require 1.0   # CI: fails unless every fitting pair grasps
@@ -75,6 +76,39 @@ MADE_OBJECTS = {
     "plate": [(0, 0), (0.07, 0), (0.085, 0.016), (0.11, 0.016), (0.11, 0.02), (0.084, 0.02), (0.068, 0.004),
               (0, 0.004)],
 }
+
+
+def cad_mug(segments=48, along=32, around=16):
+    """A 9.5 cm mug 8 cm across (a 3 mm wall, a 6 mm bottom) with its handle as a CAD file has it: a second
+    closed shell, a capped tube along an arc, whose ends pass through the wall into the cup."""
+    vertices, faces = revolve([(0, 0), (0.04, 0), (0.04, 0.095), (0.037, 0.095), (0.037, 0.006), (0, 0.006)],
+                              segments)
+    centre, radius, tube = np.array([0.04, 0.0, 0.05]), 0.028, 0.006
+    first = len(vertices)
+    angles = np.radians(np.linspace(-100, 100, along))
+    for theta in angles:
+        out = np.array([math.cos(theta), 0.0, math.sin(theta)])
+        for k in range(around):
+            phi = 2 * math.pi * k / around
+            vertices.append(tuple(centre + radius * out + tube * (math.cos(phi) * out + math.sin(phi) * np.array([0, 1.0, 0]))))
+    tube_faces = []
+    for i in range(along - 1):
+        for k in range(around):
+            a, b = first + i * around + k, first + i * around + (k + 1) % around
+            c, d = a + around, b + around
+            tube_faces += [(a, b, d), (a, d, c)]
+    for i, flip in ((0, False), (along - 1, True)):  # the caps, fanned from each end's centre
+        theta = angles[i]
+        vertices.append(tuple(centre + radius * np.array([math.cos(theta), 0.0, math.sin(theta)])))
+        hub = len(vertices) - 1
+        for k in range(around):
+            a, b = first + i * around + k, first + i * around + (k + 1) % around
+            tube_faces.append((hub, b, a) if not flip else (hub, a, b))
+    v = np.array(vertices)
+    volume = sum(np.dot(v[a], np.cross(v[b], v[c])) for a, b, c in tube_faces) / 6
+    if volume < 0:  # outward
+        tube_faces = [(a, c, b) for a, b, c in tube_faces]
+    return vertices, faces + tube_faces
 
 
 def write_off(path, vertices, faces):
@@ -201,6 +235,8 @@ def default_objects(small, made_dir):
     for name, profile in MADE_OBJECTS.items():
         made[name] = os.path.join(made_dir, name + ".off")
         write_off(made[name], *revolve(profile))
+    made["cad_mug"] = os.path.join(made_dir, "cad_mug.off")
+    write_off(made["cad_mug"], *cad_mug())
     data = os.path.join(ROOT, "tests", "data")
     scans = [os.path.join(data, f) for f in sorted(os.listdir(data)) if f.endswith(".obj")]
     if small:
