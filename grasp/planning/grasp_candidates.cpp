@@ -30,9 +30,11 @@ void set_frame_and_extent(GraspTarget& t, const geometry::MassProperties& mass,
 
 // Points of the surface, area-weighted and seeded, that admit a contact, with their triangles' normals: aims
 // besides the principal axes, so that thin parts off them, a handle, a rim, a plate's brim, get approach
-// lines through them.
+// lines through them. `thin`: the material behind the point ends within a quarter of the object's thinnest
+// width (a wall, a rim, a brim; not a bottle's shoulder).
 struct SurfacePoint {
   Vec3 point, normal;
+  bool thin = false;
 };
 std::vector<SurfacePoint> surface_aims(const GraspTarget& target, int count, std::mt19937_64& random) {
   if (count <= 0) return {};
@@ -55,7 +57,10 @@ std::vector<SurfacePoint> surface_aims(const GraspTarget& target, int count, std
     const Vec3 p =
         a + u * (mesh.vertices[mesh.triangles[t][1]] - a) + v * (mesh.vertices[mesh.triangles[t][2]] - a);
     if (!target.admits_contact(p)) continue;
-    points.push_back({p, target.surface->normal(int(t))});
+    const Vec3& n = target.surface->normal(int(t));
+    const double thinnest = (target.extent.col(0) + target.extent.col(1)).minCoeff();
+    const bool thin = bool(target.surface->first_hit(p - 1e-9 * thinnest * n, -n, 0.25 * thinnest));
+    points.push_back({p, n, thin});
     ++i;
   }
   return points;
@@ -151,11 +156,14 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
   std::vector<Direction> directions;
   for (int k = 0; k < 3; ++k)
     for (double sign : {1.0, -1.0}) directions.push_back({sign * axes.col(k), k, 0, false, true});
-  // A hand on no arm also comes along the surface at each aim, towards the centre of mass, turns starting
-  // across the surface: across a plate's brim from its edge, down a bowl's wall from above its rim, which no
-  // inertial direction does where the aim lies off the axes. A point of the axes comes against the surface
-  // nearest to it.
-  if (!surface_points.empty() && extra_directions.empty())
+  // A hand on no arm also comes along the surface at each aim on thin material, towards the centre of mass,
+  // turns starting across the surface: across a plate's brim from its edge, down a bowl's wall from above its
+  // rim, which no inertial direction does where the aim lies off the axes. (On thick material such frames
+  // pinched a bottle's shoulder, far from its centre of mass: high epsilon, and the human hand's grasps of
+  // the bottles held 5 of 30 times in MuJoCo, against 20 without.) The direction's other origins repeat the
+  // first direction's frames, whose ties cost evaluations only.
+  if (extra_directions.empty() &&
+      std::any_of(surface_points.begin(), surface_points.end(), [](const SurfacePoint& p) { return p.thin; }))
     directions.push_back({axes.col(0), 0, 0, false, false, true});
   for (int shift = 0; shift < kExtraPhases; ++shift)
     for (const Vec3& d : extra_directions) {
@@ -163,6 +171,7 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
       (axes.transpose() * d).cwiseAbs().maxCoeff(&along);
       directions.push_back({d.normalized(), along, double(shift) / kExtraPhases, shift == 0});
     }
+  std::vector<Vec3> first_origins;  // of the first direction, which the along-surface one shares
   for (std::size_t index = 0; index < directions.size(); ++index) {
     const Vec3& approach = directions[index].approach;
     const int k = directions[index].axis;
@@ -170,7 +179,7 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
     if (directions[index].leading)
       leading_directions_.push_back(int(frames_.size()) / (origins_ > 0 ? origins_ * rotations_ : 1));
     std::vector<Vec3> origins{target.center_of_mass};  // the first frame at the centre of mass
-    for (int j = 0; j < 3; ++j) {
+    for (int j = 0; j < 3 && !directions[index].along_surface; ++j) {
       // The palm of an articulated hand slides along the approach line: moving along it changes nothing.
       if (j == k && !gripper) continue;
       for (double f : fractions) {
@@ -179,23 +188,25 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
         origins.push_back(target.center_of_mass + f * jitter * reach * axes.col(j));
       }
     }
-    const std::size_t on_axes = origins.size();
-    for (const SurfacePoint& aim : surface_points) origins.push_back(aim.point);
+    const std::size_t on_axes =
+        directions[index].along_surface ? first_origins.size() - surface_points.size() : origins.size();
+    if (directions[index].along_surface)
+      origins = first_origins;  // and their frames, but at thin aims
+    else
+      for (const SurfacePoint& aim : surface_points) origins.push_back(aim.point);
+    if (index == 0) first_origins = origins;
     origins_ = int(origins.size());  // the same count for every direction
     for (std::size_t o = 0; o < origins.size(); ++o) near_origins_.push_back(two_nearest(origins, o));
     for (std::size_t o = 0; o < origins.size(); ++o) {
       // Aligned: an inertial direction through a point of the axes (a surface aim, a handle, is not), or an
-      // approach along the surface, whose turns start across it.
-      const bool aligned = (directions[index].axis_aligned && o < on_axes) || directions[index].along_surface;
+      // approach along the surface, whose turns start across it. The along-surface direction's frames
+      // elsewhere are the first direction's.
+      const bool surface_frame =
+          directions[index].along_surface && o >= on_axes && surface_points[o - on_axes].thin;
+      const bool aligned = (directions[index].axis_aligned && o < on_axes) || surface_frame;
       Vec3 frame_approach = approach, frame_reference = reference;
-      if (directions[index].along_surface) {
-        SurfacePoint at;
-        if (o < on_axes) {
-          const geometry::ClosestPoint nearest = target.surface->closest(origins[o]);
-          at = {nearest.point, target.surface->normal(nearest.triangle)};
-        } else {
-          at = surface_points[o - on_axes];
-        }
+      if (surface_frame) {
+        const SurfacePoint& at = surface_points[o - on_axes];
         const Vec3 inward = target.center_of_mass - at.point;
         const Vec3 along = inward - inward.dot(at.normal) * at.normal;
         frame_approach = along.norm() > 1e-6 * inward.norm() && along.norm() > 0 ? Vec3(along.normalized())
@@ -205,8 +216,11 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
                               : Vec3(axes.col(frame_approach.cross(axes.col(0)).norm() > 0.5 ? 0 : 1));
       }
       for (int r = 0; r < rotations_; ++r)
-        frames_.push_back({origins[o], frame_approach, frame_reference,
-                           2 * M_PI * (r + directions[index].shift + (aligned ? 0 : phase)) / rotations_});
+        frames_.push_back(
+            directions[index].along_surface && !surface_frame
+                ? frames_[o * std::size_t(rotations_) + std::size_t(r)]  // direction 0's
+                : GraspFrame{origins[o], frame_approach, frame_reference,
+                             2 * M_PI * (r + directions[index].shift + (aligned ? 0 : phase)) / rotations_});
     }
   }
 }

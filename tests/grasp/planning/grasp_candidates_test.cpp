@@ -24,7 +24,7 @@ TEST(GraspCandidates, NumberingFramesAndDeterminism) {
   const CandidateSpace space(hand, target, 7, 6, {-0.5, 0.5});
   ASSERT_GT(space.size(), 0);
   EXPECT_EQ(space.size(), space.frames() * space.postures() * int(hand.standoffs.size()));
-  EXPECT_EQ(space.directions(), 7) << "the six inertial directions and one along the surface at each aim";
+  EXPECT_EQ(space.directions(), 6) << "a box has no thin material to come along";
   EXPECT_EQ(space.rotations(), 6);
   for (int id = 0; id < space.size(); ++id) ASSERT_EQ(space.id(space[id]), id);
   // The six directions are ± each principal axis, and each starts at the centre of mass.
@@ -51,29 +51,37 @@ TEST(GraspCandidates, NumberingFramesAndDeterminism) {
   EXPECT_TRUE(differs) << "the seed moves the displaced origins";
 }
 
-TEST(GraspCandidates, AlongTheSurfaceAtEachAim) {
-  // A hand on no arm comes along the surface at each aim, towards the centre of mass, its turns starting
-  // across the surface (a pinch across a plate's brim from the plate's edge); on an arm it does not.
-  const geometry::SurfaceQueries object(testing::box(0.2, 0.2, 0.01));
-  const grasp::GraspTarget target = grasp::GraspTarget::of(object);
+TEST(GraspCandidates, AlongTheSurfaceAtAimsOnThinMaterial) {
+  // A hand on no arm comes along the surface at each aim on thin material (a cup's 1.5 mm wall and 2 mm
+  // floor), towards the centre of mass, its turns starting across the surface; the direction's other frames
+  // repeat the first direction's. On a solid (a box) and on an arm there is no such direction.
+  const geometry::SurfaceQueries cup(testing::thin_cup(48));
+  const grasp::GraspTarget target = grasp::GraspTarget::of(cup);
   const grasp::HandModel hand = grasp::load_hand("gripper3");
   const CandidateSpace space(hand, target, 3, 8, {-0.5, 0.5});
   ASSERT_EQ(space.directions(), 7);
   const int origins = space.frames() / (space.directions() * space.rotations());
-  int aims = 0;
-  for (int o = 0; o < origins; ++o) {
-    const grasp::GraspFrame& f = space.frame(space.frame_index(6, o, 0));
-    const geometry::ClosestPoint at = object.closest(f.origin);
-    if (at.distance > 1e-12) continue;  // a point of the axes
-    ++aims;
-    const Vec3 normal = object.normal(at.triangle);
-    const Vec3 inward = target.center_of_mass - f.origin;
-    if ((inward - inward.dot(normal) * normal).norm() < 1e-6) continue;
-    EXPECT_NEAR(f.approach.dot(normal), 0, 1e-12);
-    EXPECT_GT(f.approach.dot(inward), 0);
-    EXPECT_NEAR(f.pose(f.origin).linear().col(0).dot(normal), 1, 1e-12) << "turn 0 closes across the surface";
-  }
-  EXPECT_GT(aims, 0);
+  int along = 0;
+  for (int o = 0; o < origins; ++o)
+    for (int r = 0; r < space.rotations(); ++r) {
+      const grasp::GraspFrame &f = space.frame(space.frame_index(6, o, r)),
+                              &first = space.frame(space.frame_index(0, o, r));
+      ASSERT_EQ(f.origin, first.origin);
+      if (f.approach == first.approach && f.reference == first.reference && f.turn == first.turn) continue;
+      ++along;
+      const geometry::ClosestPoint at = cup.closest(f.origin);
+      ASSERT_LE(at.distance, 1e-12) << "an aim on the surface";
+      const Vec3 normal = cup.normal(at.triangle), inward = target.center_of_mass - f.origin;
+      EXPECT_NEAR(f.approach.dot(normal), 0, 1e-12);
+      EXPECT_GT(f.approach.dot(inward), 0);
+      if (r == 0) {
+        EXPECT_NEAR(f.pose(f.origin).linear().col(0).dot(normal), 1, 1e-12)
+            << "turn 0 closes across the surface";
+      }
+    }
+  EXPECT_GT(along, 0);
+  const geometry::SurfaceQueries box(testing::box(0.1, 0.06, 0.2));
+  EXPECT_EQ(CandidateSpace(hand, grasp::GraspTarget::of(box), 3, 8, {-0.5, 0.5}).directions(), 6);
   const CandidateSpace on_arm(hand, target, 3, 8, {-0.5, 0.5}, {Vec3(0, 0, -1)});
   EXPECT_EQ(on_arm.directions(), 6 + 3) << "the inertial six and the arm's direction's three combs";
 }
