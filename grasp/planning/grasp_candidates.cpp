@@ -78,6 +78,57 @@ std::vector<int> two_nearest(const std::vector<Vec3>& points, std::size_t o) {
   return others;
 }
 
+// An approach direction of the sampling: the axis it runs along (the one its origins are not displaced on),
+// the shift of its turn comb, and what kind it is.
+struct Direction {
+  Vec3 approach;
+  int axis;
+  double shift = 0;  // of the turn comb, in steps
+  bool leading = false;
+  bool axis_aligned = false;   // one of the six inertial directions
+  bool along_surface = false;  // each thin aim's own approach: see sampled_directions
+};
+
+// The six inertial axis directions, then (a hand on no arm) one along the surface, then those the caller adds
+// (an arm's easiest approaches). The extra directions come kExtraPhases times, their turn combs shifted by a
+// fraction of a step each: an arm reaches a narrow band of turns (a person's wrist), which a comb of a few
+// turns may straddle.
+std::vector<Direction> sampled_directions(const Eigen::Matrix3d& axes, const std::vector<SurfacePoint>& aims,
+                                          const std::vector<Vec3>& extra_directions) {
+  std::vector<Direction> directions;
+  for (int k = 0; k < 3; ++k)
+    for (double sign : {1.0, -1.0}) directions.push_back({sign * axes.col(k), k, 0, false, true});
+  // A hand on no arm also comes along the surface at each aim on thin material, towards the centre of mass,
+  // turns starting across the surface: across a plate's brim from its edge, down a bowl's wall from above its
+  // rim, which no inertial direction does where the aim lies off the axes. (On thick material such frames
+  // pinched a bottle's shoulder, far from its centre of mass: high epsilon, and the human hand's grasps of
+  // the bottles held 5 of 30 times in MuJoCo, against 20 without.) The direction's other origins repeat the
+  // first direction's frames, whose ties cost evaluations only.
+  if (extra_directions.empty() &&
+      std::any_of(aims.begin(), aims.end(), [](const SurfacePoint& p) { return p.thin; }))
+    directions.push_back({axes.col(0), 0, 0, false, false, true});
+  for (int shift = 0; shift < kExtraPhases; ++shift)
+    for (const Vec3& d : extra_directions) {
+      int along = 0;
+      (axes.transpose() * d).cwiseAbs().maxCoeff(&along);
+      directions.push_back({d.normalized(), along, double(shift) / kExtraPhases, shift == 0});
+    }
+  return directions;
+}
+
+// The approach along the surface at `at`, towards `centre` (against the surface where the centre lies
+// straight behind it), and the reference its turns start from: across the surface.
+std::pair<Vec3, Vec3> along_surface(const SurfacePoint& at, const Vec3& centre, const Eigen::Matrix3d& axes) {
+  const Vec3 inward = centre - at.point;
+  const Vec3 along = inward - inward.dot(at.normal) * at.normal;
+  const Vec3 approach =
+      along.norm() > 1e-6 * inward.norm() && along.norm() > 0 ? Vec3(along.normalized()) : Vec3(-at.normal);
+  const Vec3 reference = at.normal.cross(approach).norm() > 1e-6
+                             ? at.normal
+                             : Vec3(axes.col(approach.cross(axes.col(0)).norm() > 0.5 ? 0 : 1));
+  return {approach, reference};
+}
+
 }  // namespace
 
 GraspTarget GraspTarget::of(const geometry::SurfaceQueries& surface) {
@@ -141,47 +192,17 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
   // UR5e and a person) into 24 tries without a pair where one try found it.
   const int aims = gripper ? kSurfaceAims : extra_directions.empty() ? kArticulatedAims : 0;
   const std::vector<SurfacePoint> surface_points = surface_aims(target, aims, random);
-  // The six inertial axis directions, then those the caller adds (an arm's easiest approaches), each with the
-  // axis it runs along (the one its origins are not displaced on) and the reference its turns start from. The
-  // extra directions come kExtraPhases times, their turn combs shifted by a fraction of a step each: an arm
-  // reaches a narrow band of turns (a person's wrist), which a comb of a few turns may straddle.
-  struct Direction {
-    Vec3 approach;
-    int axis;
-    double shift = 0;  // of the turn comb, in steps
-    bool leading = false;
-    bool axis_aligned = false;   // one of the six inertial directions
-    bool along_surface = false;  // each origin's own approach: see below
-  };
-  std::vector<Direction> directions;
-  for (int k = 0; k < 3; ++k)
-    for (double sign : {1.0, -1.0}) directions.push_back({sign * axes.col(k), k, 0, false, true});
-  // A hand on no arm also comes along the surface at each aim on thin material, towards the centre of mass,
-  // turns starting across the surface: across a plate's brim from its edge, down a bowl's wall from above its
-  // rim, which no inertial direction does where the aim lies off the axes. (On thick material such frames
-  // pinched a bottle's shoulder, far from its centre of mass: high epsilon, and the human hand's grasps of
-  // the bottles held 5 of 30 times in MuJoCo, against 20 without.) The direction's other origins repeat the
-  // first direction's frames, whose ties cost evaluations only.
-  if (extra_directions.empty() &&
-      std::any_of(surface_points.begin(), surface_points.end(), [](const SurfacePoint& p) { return p.thin; }))
-    directions.push_back({axes.col(0), 0, 0, false, false, true});
-  for (int shift = 0; shift < kExtraPhases; ++shift)
-    for (const Vec3& d : extra_directions) {
-      int along = 0;
-      (axes.transpose() * d).cwiseAbs().maxCoeff(&along);
-      directions.push_back({d.normalized(), along, double(shift) / kExtraPhases, shift == 0});
-    }
+  const std::vector<Direction> directions = sampled_directions(axes, surface_points, extra_directions);
   std::vector<Vec3> first_origins;  // of the first direction, which the along-surface one shares
   for (std::size_t index = 0; index < directions.size(); ++index) {
-    const Vec3& approach = directions[index].approach;
-    const int k = directions[index].axis;
-    const Vec3 reference = axes.col((k + 1) % 3);
-    if (directions[index].leading)
+    const Direction& direction = directions[index];
+    const Vec3 reference = axes.col((direction.axis + 1) % 3);
+    if (direction.leading)
       leading_directions_.push_back(int(frames_.size()) / (origins_ > 0 ? origins_ * rotations_ : 1));
     std::vector<Vec3> origins{target.center_of_mass};  // the first frame at the centre of mass
-    for (int j = 0; j < 3 && !directions[index].along_surface; ++j) {
+    for (int j = 0; j < 3 && !direction.along_surface; ++j) {
       // The palm of an articulated hand slides along the approach line: moving along it changes nothing.
-      if (j == k && !gripper) continue;
+      if (j == direction.axis && !gripper) continue;
       for (double f : fractions) {
         const double reach = f < 0 ? target.extent(j, 0) : target.extent(j, 1);
         const double jitter = 1 + 0.1 * (unit(random) - 0.5);
@@ -189,8 +210,8 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
       }
     }
     const std::size_t on_axes =
-        directions[index].along_surface ? first_origins.size() - surface_points.size() : origins.size();
-    if (directions[index].along_surface)
+        direction.along_surface ? first_origins.size() - surface_points.size() : origins.size();
+    if (direction.along_surface)
       origins = first_origins;  // and their frames, but at thin aims
     else
       for (const SurfacePoint& aim : surface_points) origins.push_back(aim.point);
@@ -201,26 +222,17 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
       // Aligned: an inertial direction through a point of the axes (a surface aim, a handle, is not), or an
       // approach along the surface, whose turns start across it. The along-surface direction's frames
       // elsewhere are the first direction's.
-      const bool surface_frame =
-          directions[index].along_surface && o >= on_axes && surface_points[o - on_axes].thin;
-      const bool aligned = (directions[index].axis_aligned && o < on_axes) || surface_frame;
-      Vec3 frame_approach = approach, frame_reference = reference;
-      if (surface_frame) {
-        const SurfacePoint& at = surface_points[o - on_axes];
-        const Vec3 inward = target.center_of_mass - at.point;
-        const Vec3 along = inward - inward.dot(at.normal) * at.normal;
-        frame_approach = along.norm() > 1e-6 * inward.norm() && along.norm() > 0 ? Vec3(along.normalized())
-                                                                                 : Vec3(-at.normal);
-        frame_reference = at.normal.cross(frame_approach).norm() > 1e-6
-                              ? at.normal
-                              : Vec3(axes.col(frame_approach.cross(axes.col(0)).norm() > 0.5 ? 0 : 1));
-      }
+      const bool surface_frame = direction.along_surface && o >= on_axes && surface_points[o - on_axes].thin;
+      const bool aligned = (direction.axis_aligned && o < on_axes) || surface_frame;
+      const auto [approach, turned_from] =
+          surface_frame ? along_surface(surface_points[o - on_axes], target.center_of_mass, axes)
+                        : std::make_pair(direction.approach, reference);
       for (int r = 0; r < rotations_; ++r)
         frames_.push_back(
-            directions[index].along_surface && !surface_frame
+            direction.along_surface && !surface_frame
                 ? frames_[o * std::size_t(rotations_) + std::size_t(r)]  // direction 0's
-                : GraspFrame{origins[o], frame_approach, frame_reference,
-                             2 * M_PI * (r + directions[index].shift + (aligned ? 0 : phase)) / rotations_});
+                : GraspFrame{origins[o], approach, turned_from,
+                             2 * M_PI * (r + direction.shift + (aligned ? 0 : phase)) / rotations_});
     }
   }
 }
