@@ -114,7 +114,8 @@ Finger parse_finger(const json& f, const HandModel& hand, const std::string& fil
   for (auto& [k, links] : branches) finger.branches.push_back(links);
   if (finger.branches.size() > 2) {
     // A linkage's jaw is several branches (a Robotiq's knuckles and fingers): they go together by the way
-    // their proxies move as the drive closes, with or against the fastest one.
+    // their proxies move as the drive closes, with or against the fastest one, once the motion all share is
+    // taken out (a Robotiq's pads also rise as they close, as much as they move in).
     std::vector<double> values(hand.joints.size(), 0.0), moved;
     for (std::size_t k = 0; k < values.size(); ++k)
       values[k] = std::clamp(0.0, hand.joints[k].lower, hand.joints[k].upper);
@@ -125,14 +126,18 @@ Finger parse_finger(const json& f, const HandModel& hand, const std::string& fil
     hand.apply_mimics(moved);
     const std::vector<Pose> before = hand.link_poses(Pose::Identity(), values),
                             after = hand.link_poses(Pose::Identity(), moved);
-    std::vector<Vec3> velocity;
+    std::vector<Vec3> velocity;  // of each branch's proxies on average
+    Vec3 shared = Vec3::Zero();
     for (const std::vector<int>& branch : finger.branches) {
       Vec3 v = Vec3::Zero();
+      int proxies = 0;
       for (int l : branch)
         for (const Sphere& sphere : hand.links[l].spheres)
-          v += after[l] * sphere.center - before[l] * sphere.center;
-      velocity.push_back(v);
+          v += after[l] * sphere.center - before[l] * sphere.center, ++proxies;
+      velocity.push_back(proxies ? Vec3(v / proxies) : v);
+      shared += velocity.back() / double(finger.branches.size());
     }
+    for (Vec3& v : velocity) v -= shared;
     std::size_t fastest = 0;
     for (std::size_t b = 1; b < velocity.size(); ++b)
       if (velocity[b].norm() > velocity[fastest].norm()) fastest = b;

@@ -398,6 +398,14 @@ TEST(Urdf, ALinkageJawClosesItsInnerFingersOnEachOther) {
   EXPECT_EQ(hand.joints[jaw.joint].name, "finger_joint");
   EXPECT_EQ(jaw.open, -0.8);
   EXPECT_EQ(jaw.closed, 0.8);
+  // Its two jaws are its two sides, each an outer knuckle with its inner finger and an inner knuckle.
+  ASSERT_EQ(jaw.branches.size(), 2u);
+  for (const std::vector<int>& side : jaw.branches) {
+    std::set<std::string> sides;
+    for (int l : side) sides.insert(hand.links[l].name.substr(0, hand.links[l].name.find('_')));
+    EXPECT_EQ(sides.size(), 1u) << "a jaw of both sides";
+    EXPECT_EQ(side.size(), 3u);
+  }
   // And it holds a 3 cm box between its inner fingers.
   const geometry::SurfaceQueries box(
       testing::translated(testing::box(0.02, 0.03, 0.06), Vec3(-0.01, -0.015, 0)));
