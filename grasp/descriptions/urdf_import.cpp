@@ -837,7 +837,7 @@ class HandInference {
   }
 
   // How far finger f's tip is from the approach axis (a jaw's branches: from each other) with `joint` at
-  // `value` and the rest at zero.
+  // `value` and the rest at zero, opposing joints at their values.
   double tip_distance(std::size_t f, const std::vector<int>& finger_links, int joint, double value) const {
     std::vector<double> v = rest_;
     v[joint] = value;
