@@ -100,6 +100,14 @@ Finger parse_finger(const json& f, const HandModel& hand, const std::string& fil
         std::find(finger.links.begin(), finger.links.end(), hand.joints[k].child) != finger.links.end())
       finger.tip_joint = int(k);
   if (finger.tip_joint < 0) finger.tip_joint = finger.joint;
+  // A tip joint that mimics a joint of its own (the Schunk SVH's last knuckle follows the distal joint)
+  // closes with it: breakaway drives that joint. One that mimics the drive (the Barrett's distal joint) is
+  // what breakaway decouples.
+  for (std::size_t s = 0; hand.joints[finger.tip_joint].mimic >= 0 && s < hand.joints.size(); ++s) {
+    const int master = hand.joints[finger.tip_joint].mimic;
+    if (master == finger.joint || hand.follows(master, finger.joint)) break;
+    finger.tip_joint = master;
+  }
   const Joint& tip = hand.joints[finger.tip_joint];
   const double tip_closing = detail::number(f, "tip_closing", 1.0, what);
   if (tip_closing != 1 && tip_closing != -1) throw Error(what + ".tip_closing must be 1 or -1");

@@ -511,24 +511,32 @@ ClosingResult close_finger(const HandModel& hand, const Posture& posture, int fi
     result.contacts.push_back(contact_of(world, centre, finger_index, touching));
     if (hand.pads) add_pad_contacts(hand, poses[touching], touching, finger_index, world, result.contacts);
   }
-  const int tip = finger.links.back();
-  if (!finger.breakaway || link == tip) return result;
+  // Breakaway: the inner link is stopped, the tip joint alone keeps closing (with the joints that mimic it,
+  // unless it is itself the drive's mimic), moving the links after it.
+  std::vector<int> tip_links = hand.moved_links(finger.tip_joint);
+  if (!finger.breakaway || std::find(tip_links.begin(), tip_links.end(), link) != tip_links.end())
+    return result;
+  tip_links.erase(std::remove_if(tip_links.begin(), tip_links.end(),
+                                 [&](int l) { return hand.links[l].spheres.empty(); }),
+                  tip_links.end());
   std::vector<MovingSphere> spheres;
-  // Breakaway: the inner link is stopped, the tip joint alone keeps closing.
   std::vector<double> tip_rates(values.size(), 0.0);
-  tip_rates[finger.tip_joint] = 1;
+  if (hand.joints[finger.tip_joint].mimic < 0)
+    tip_rates = drive_rates(hand, posture, finger.tip_joint, values);
+  else
+    tip_rates[finger.tip_joint] = 1;
   const Advance tip_closing =
-      advance(hand, finger_motion(hand, palm, {tip}, finger.tip_joint, tip_rates, values),
+      advance(hand, finger_motion(hand, palm, tip_links, finger.tip_joint, tip_rates, values),
               values[finger.tip_joint], finger.tip_closed, world, spheres);
   if (tip_closing.blocked || tip_closing.obstructed || tip_closing.touching < 0)
     return result;  // the inner link's contact stands alone
   drive_joints(values, tip_rates, tip_closing.t - values[finger.tip_joint], values);
-  refine(hand, palm, hand.chain_to(tip), tip_rates, finger.tip_joint, tip_closing.previous, finger.tip_closed,
-         spheres[tip_closing.touching], values, world);
-  const Pose tip_pose = hand.link_poses(palm, values)[tip];
-  result.contacts.push_back(
-      contact_of(world, tip_pose * spheres[tip_closing.touching].local.center, finger_index, tip));
-  if (hand.pads) add_pad_contacts(hand, tip_pose, tip, finger_index, world, result.contacts);
+  const MovingSphere& touch = spheres[tip_closing.touching];
+  refine(hand, palm, hand.chain_to(touch.link), tip_rates, finger.tip_joint, tip_closing.previous,
+         finger.tip_closed, touch, values, world);
+  const Pose tip_pose = hand.link_poses(palm, values)[touch.link];
+  result.contacts.push_back(contact_of(world, tip_pose * touch.local.center, finger_index, touch.link));
+  if (hand.pads) add_pad_contacts(hand, tip_pose, touch.link, finger_index, world, result.contacts);
   return result;
 }
 

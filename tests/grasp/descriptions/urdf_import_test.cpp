@@ -416,6 +416,57 @@ TEST(Urdf, ALinkageJawClosesItsInnerFingersOnEachOther) {
   EXPECT_EQ(links, (std::set<std::string>{"left_inner_finger", "right_inner_finger"}));
 }
 
+// Two opposed fingers of three links: the knuckle drives, the middle joint closes by breakaway, and the last
+// joint mimics the middle one (as the Schunk SVH's last knuckle does), not the drive.
+std::string mimic_tip_hand_urdf() {
+  const auto box = [](const char* size, const char* z) {
+    return std::string("<collision><origin xyz=\"0 0 ") + z + "\"/><geometry><box size=\"" + size +
+           "\"/></geometry></collision>";
+  };
+  const auto revolute = [](const std::string& name, const std::string& parent, const std::string& child,
+                           const std::string& xyz, const std::string& axis, const std::string& extra = "") {
+    return "<joint name=\"" + name + "\" type=\"revolute\"><parent link=\"" + parent + "\"/><child link=\"" +
+           child + "\"/><origin xyz=\"" + xyz + "\"/><axis xyz=\"" + axis +
+           "\"/><limit lower=\"0\" upper=\"1.5\" effort=\"1\" velocity=\"1\"/>" + extra + "</joint>";
+  };
+  std::string u =
+      "<robot name=\"mimic_tip\"><link name=\"palm\">" + box("0.08 0.03 0.02", "0.01") + "</link>";
+  for (const std::string side : {"a", "b"}) {
+    const std::string x = side == "a" ? "0.03" : "-0.03", axis = side == "a" ? "0 -1 0" : "0 1 0";
+    u += "<link name=\"" + side + "_proximal\">" + box("0.012 0.012 0.04", "0.02") + "</link>";
+    u += "<link name=\"" + side + "_middle\">" + box("0.012 0.012 0.03", "0.015") + "</link>";
+    u += "<link name=\"" + side + "_distal\">" + box("0.012 0.012 0.025", "0.0125") + "</link>";
+    u += revolute(side + "_j3", "palm", side + "_proximal", x + " 0 0.02", axis);
+    u += revolute(side + "_j2", side + "_proximal", side + "_middle", "0 0 0.04", axis);
+    u += revolute(side + "_j1", side + "_middle", side + "_distal", "0 0 0.03", axis,
+                  "<mimic joint=\"" + side + "_j2\" multiplier=\"1.2\"/>");
+  }
+  return u + "</robot>";
+}
+
+TEST(Urdf, BreakawayKeepsTheTipsMimic) {
+  // A block between the proximal links stops them; the middle joint closes on and the last one follows it by
+  // its mimic, j1 = 1.2 j2 (before, breakaway drove j1 alone and left j2 open).
+  const std::string path = write(testing::temp_dir("urdf-mimic-tip"), "hand.urdf", mimic_tip_hand_urdf());
+  const grasp::HandModel hand = grasp::load_hand(path);
+  const geometry::SurfaceQueries block(
+      testing::translated(testing::box(0.04, 0.04, 0.02), Vec3(-0.02, -0.02, 0.03)));
+  grasp::CollisionWorld world;
+  world.object = &block;
+  for (std::size_t f = 0; f < hand.fingers.size(); ++f) {
+    ASSERT_TRUE(hand.fingers[f].breakaway);
+    std::vector<double> values = hand.open_configuration(hand.postures.front());
+    const grasp::ClosingResult r =
+        grasp::close_finger(hand, hand.postures.front(), int(f), Pose::Identity(), values, world);
+    ASSERT_EQ(r.outcome, grasp::FingerOutcome::touched);
+    const std::string side = hand.links[hand.fingers[f].links.front()].name.substr(0, 1);
+    const double j2 = values[hand.joint_index(side + "_j2")], j1 = values[hand.joint_index(side + "_j1")];
+    EXPECT_GT(j2, 0.1) << side << ": the middle joint closed on";
+    EXPECT_NEAR(j1, 1.2 * j2, 1e-12) << side;
+    EXPECT_GE(r.contacts.size(), 2u) << "the proximal link's and the tip's";
+  }
+}
+
 TEST(Urdf, SubtreesAndSidecars) {
   const std::string dir = testing::temp_dir("urdf-sidecar");
   std::ifstream in(kGripper);
