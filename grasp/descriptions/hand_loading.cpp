@@ -77,6 +77,54 @@ Pose fingertip_approach(const HandModel& hand, const Posture& posture, const std
   return frame;
 }
 
+// The finger's links by the joint that first moves them out of the palm: a jaw each. A linkage's jaw is
+// several branches (a Robotiq's knuckles and fingers): they go together by the way their proxies move as the
+// drive closes, with or against the fastest one, once the motion all share is taken out (a Robotiq's pads
+// also rise as they close, as much as they move in).
+std::vector<std::vector<int>> jaw_branches(const HandModel& hand, const Finger& finger) {
+  std::map<int, std::vector<int>> by_joint;
+  for (int l : finger.links)
+    for (int k : hand.chain_to(l))
+      if (k == finger.joint || hand.follows(k, finger.joint)) {
+        by_joint[k].push_back(l);
+        break;
+      }
+  std::vector<std::vector<int>> branches;
+  for (auto& [k, links] : by_joint) branches.push_back(links);
+  if (branches.size() <= 2) return branches;
+  std::vector<double> values(hand.joints.size(), 0.0), moved;
+  for (std::size_t k = 0; k < values.size(); ++k)
+    values[k] = std::clamp(0.0, hand.joints[k].lower, hand.joints[k].upper);
+  values[finger.joint] = finger.open;
+  hand.apply_mimics(values);
+  moved = values;
+  moved[finger.joint] += 1e-3 * (finger.closed - finger.open);
+  hand.apply_mimics(moved);
+  const std::vector<Pose> before = hand.link_poses(Pose::Identity(), values),
+                          after = hand.link_poses(Pose::Identity(), moved);
+  std::vector<Vec3> velocity;  // of each branch's proxies on average
+  Vec3 shared = Vec3::Zero();
+  for (const std::vector<int>& branch : branches) {
+    Vec3 v = Vec3::Zero();
+    int proxies = 0;
+    for (int l : branch)
+      for (const Sphere& sphere : hand.links[l].spheres)
+        v += after[l] * sphere.center - before[l] * sphere.center, ++proxies;
+    velocity.push_back(proxies ? Vec3(v / proxies) : v);
+    shared += velocity.back() / double(branches.size());
+  }
+  for (Vec3& v : velocity) v -= shared;
+  std::size_t fastest = 0;
+  for (std::size_t b = 1; b < velocity.size(); ++b)
+    if (velocity[b].norm() > velocity[fastest].norm()) fastest = b;
+  std::vector<std::vector<int>> jaws(2);
+  for (std::size_t b = 0; b < velocity.size(); ++b) {
+    auto& jaw = jaws[velocity[b].dot(velocity[fastest]) >= 0 ? 0 : 1];
+    jaw.insert(jaw.end(), branches[b].begin(), branches[b].end());
+  }
+  return jaws[1].empty() ? branches : jaws;
+}
+
 Finger parse_finger(const json& f, const HandModel& hand, const std::string& file) {
   Finger finger;
   finger.name = detail::text(detail::member(f, "name", file + ": a finger"), file + ": a finger's name");
@@ -112,50 +160,7 @@ Finger parse_finger(const json& f, const HandModel& hand, const std::string& fil
   const double tip_closing = detail::number(f, "tip_closing", 1.0, what);
   if (tip_closing != 1 && tip_closing != -1) throw Error(what + ".tip_closing must be 1 or -1");
   finger.tip_closed = tip_closing > 0 ? tip.upper : tip.lower;
-  std::map<int, std::vector<int>> branches;  // by the joint that first moves them out of the palm
-  for (int l : finger.links)
-    for (int k : hand.chain_to(l))
-      if (k == finger.joint || hand.follows(k, finger.joint)) {
-        branches[k].push_back(l);
-        break;
-      }
-  for (auto& [k, links] : branches) finger.branches.push_back(links);
-  if (finger.branches.size() > 2) {
-    // A linkage's jaw is several branches (a Robotiq's knuckles and fingers): they go together by the way
-    // their proxies move as the drive closes, with or against the fastest one, once the motion all share is
-    // taken out (a Robotiq's pads also rise as they close, as much as they move in).
-    std::vector<double> values(hand.joints.size(), 0.0), moved;
-    for (std::size_t k = 0; k < values.size(); ++k)
-      values[k] = std::clamp(0.0, hand.joints[k].lower, hand.joints[k].upper);
-    values[finger.joint] = finger.open;
-    hand.apply_mimics(values);
-    moved = values;
-    moved[finger.joint] += 1e-3 * (finger.closed - finger.open);
-    hand.apply_mimics(moved);
-    const std::vector<Pose> before = hand.link_poses(Pose::Identity(), values),
-                            after = hand.link_poses(Pose::Identity(), moved);
-    std::vector<Vec3> velocity;  // of each branch's proxies on average
-    Vec3 shared = Vec3::Zero();
-    for (const std::vector<int>& branch : finger.branches) {
-      Vec3 v = Vec3::Zero();
-      int proxies = 0;
-      for (int l : branch)
-        for (const Sphere& sphere : hand.links[l].spheres)
-          v += after[l] * sphere.center - before[l] * sphere.center, ++proxies;
-      velocity.push_back(proxies ? Vec3(v / proxies) : v);
-      shared += velocity.back() / double(finger.branches.size());
-    }
-    for (Vec3& v : velocity) v -= shared;
-    std::size_t fastest = 0;
-    for (std::size_t b = 1; b < velocity.size(); ++b)
-      if (velocity[b].norm() > velocity[fastest].norm()) fastest = b;
-    std::vector<std::vector<int>> jaws(2);
-    for (std::size_t b = 0; b < velocity.size(); ++b) {
-      auto& jaw = jaws[velocity[b].dot(velocity[fastest]) >= 0 ? 0 : 1];
-      jaw.insert(jaw.end(), finger.branches[b].begin(), finger.branches[b].end());
-    }
-    if (!jaws[1].empty()) finger.branches = jaws;
-  }
+  finger.branches = jaw_branches(hand, finger);
   // The fingertip: the last moved link with collision geometry.
   while (!finger.links.empty() && hand.links[finger.links.back()].spheres.empty()) finger.links.pop_back();
   if (finger.links.empty()) throw Error(what + ": no link it moves has collision geometry (a fingertip)");
