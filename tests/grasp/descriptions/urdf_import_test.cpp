@@ -335,13 +335,16 @@ TEST(Urdf, AThumbInThePalmsPlaneTurnsToFaceTheFingers) {
     EXPECT_EQ(p.values.begin()->first, rotation);
     EXPECT_GT(p.values.begin()->second, 0.5);
   }
-  // Turned, the thumb closes against the fingers: the best grasp of the whole sampling holds a 2 cm rod more
-  // firmly (ε) than with the thumb lying flat (every posture at zero) and a 6 cm can at least twice as
-  // firmly, 1.5 and 3.0 times when this was written.
+  // Turned, the thumb closes against the fingers: the best grasp of a whole, coarse sampling (four turns, two
+  // displacements; the hand's own took the sanitizer build nearly four minutes) holds a 2 cm rod more firmly
+  // (ε) than with the thumb lying flat (every posture at zero) and a 6 cm can at least twice as firmly, 2.4
+  // and 5.0 times when this was written.
   grasp::HandModel flat = hand;
   for (grasp::Posture& p : flat.postures) p.values.clear();
   grasp::PlannerOptions exhaustive;  // the best of the whole sampling: no search order to depend on
   exhaustive.patience = 0;
+  exhaustive.rotations = 4;
+  exhaustive.displacements = {-0.3, 0.3};
   for (const double radius : {0.01, 0.03}) {
     const geometry::SurfaceQueries object(testing::cylinder(radius, 0.1, 32));
     const JawPlan turned = plan_box(hand, object, exhaustive), lying = plan_box(flat, object, exhaustive);
