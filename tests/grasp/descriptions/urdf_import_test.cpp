@@ -214,42 +214,53 @@ TEST(Urdf, AMissingVisualMeshIsDrawnAsTheCollisionGeometry) {
       Error);
 }
 
+// Pieces of the hand URDFs the tests write: a link's collision box of `size` centred at `xyz`; a revolute
+// joint with `limits` as the URDF writes them (lower, upper, effort), its origin at `xyz` (turned by `rpy`),
+// then any further tags (a mimic).
+std::string collision_box(const std::string& size, const std::string& xyz) {
+  return "<collision><origin xyz=\"" + xyz + "\"/><geometry><box size=\"" + size +
+         "\"/></geometry></collision>";
+}
+std::string revolute_joint(const std::string& limits, const std::string& name, const std::string& parent,
+                           const std::string& child, const std::string& xyz, const std::string& axis,
+                           const std::string& extra = "", const std::string& rpy = "") {
+  return "<joint name=\"" + name + "\" type=\"revolute\"><parent link=\"" + parent + "\"/><child link=\"" +
+         child + "\"/><origin xyz=\"" + xyz + "\"" + (rpy.empty() ? "" : " rpy=\"" + rpy + "\"") +
+         "/><axis xyz=\"" + axis + "\"/><limit " + limits + " velocity=\"1\"/>" + extra + "</joint>";
+}
+std::string mimic_of(const std::string& joint, const std::string& multiplier) {
+  return "<mimic joint=\"" + joint + "\" multiplier=\"" + multiplier + "\"/>";
+}
+
 // A humanlike hand as a new user's URDF has it: the fingers hang below a forearm and a two-joint wrist, each
 // finger has a sideways joint before its knuckles, and one finger's spread, about a tilted axis, is mimicked
 // by its neighbour's.
 std::string forearm_hand_urdf() {
-  const auto box = [](const char* size, const char* z) {
-    return std::string("<collision><origin xyz=\"0 0 ") + z + "\"/><geometry><box size=\"" + size +
-           "\"/></geometry></collision>";
-  };
-  const auto revolute = [](const std::string& name, const std::string& parent, const std::string& child,
-                           const std::string& xyz, const std::string& axis, const std::string& extra = "") {
-    return "<joint name=\"" + name + "\" type=\"revolute\"><parent link=\"" + parent + "\"/><child link=\"" +
-           child + "\"/><origin xyz=\"" + xyz + "\"/><axis xyz=\"" + axis +
-           "\"/><limit lower=\"-0.3\" upper=\"1.5\" effort=\"1\" velocity=\"1\"/>" + extra + "</joint>";
-  };
+  const std::string range = R"(lower="-0.3" upper="1.5" effort="1")";
   std::string u = "<robot name=\"forearm_hand\"><link name=\"world\"/>";
-  u += "<link name=\"forearm\">" + box("0.06 0.06 0.2", "-0.1") + "</link><link name=\"wrist\"/>";
-  u += "<link name=\"palm\">" + box("0.08 0.02 0.09", "0.045") + "</link>";
+  u += "<link name=\"forearm\">" + collision_box("0.06 0.06 0.2", "0 0 -0.1") +
+       "</link><link name=\"wrist\"/>";
+  u += "<link name=\"palm\">" + collision_box("0.08 0.02 0.09", "0 0 0.045") + "</link>";
   u += R"(<joint name="mount" type="fixed"><parent link="world"/><child link="forearm"/></joint>)";
   u += "<joint name=\"WRJ1\" type=\"revolute\"><parent link=\"forearm\"/><child link=\"wrist\"/>"
        "<origin xyz=\"0 0 0.01\" rpy=\"0 0 0.3\"/><axis xyz=\"0 1 0\"/>"
        "<limit lower=\"-0.5\" upper=\"0.5\" effort=\"1\" velocity=\"1\"/></joint>";
-  u += revolute("WRJ2", "wrist", "palm", "0 0 0.02", "1 0 0");
+  u += revolute_joint(range, "WRJ2", "wrist", "palm", "0 0 0.02", "1 0 0");
   const char* xs[] = {"-0.025", "0", "0.025"};
   for (int i = 0; i < 3; ++i) {
     const std::string f = "f" + std::to_string(i), base = f + "_base", proximal = f + "_proximal";
-    u += "<link name=\"" + base + "\"/><link name=\"" + proximal + "\">" + box("0.015 0.015 0.04", "0.02") +
-         "</link><link name=\"" + f + "_distal\">" + box("0.015 0.015 0.03", "0.015") + "</link>";
+    u += "<link name=\"" + base + "\"/><link name=\"" + proximal + "\">" +
+         collision_box("0.015 0.015 0.04", "0 0 0.02") + "</link><link name=\"" + f + "_distal\">" +
+         collision_box("0.015 0.015 0.03", "0 0 0.015") + "</link>";
     // Finger 0's spread about a tilted axis, finger 1's mimicking it; finger 2 turns sideways on its own.
     const std::string sideways = i == 0 ? "spread" : i == 1 ? "f1_spread" : "f2_abduction";
-    u += revolute(sideways, "palm", base, std::string(xs[i]) + " 0 0.09", i == 2 ? "0 1 0" : "0 0.8 0.6",
-                  i == 1 ? "<mimic joint=\"spread\" multiplier=\"-0.5\"/>" : "");
-    u += revolute(f + "_j3", base, proximal, "0 0 0", "1 0 0");
-    u += revolute(f + "_j2", proximal, f + "_distal", "0 0 0.04", "1 0 0");
+    u += revolute_joint(range, sideways, "palm", base, std::string(xs[i]) + " 0 0.09",
+                        i == 2 ? "0 1 0" : "0 0.8 0.6", i == 1 ? mimic_of("spread", "-0.5") : "");
+    u += revolute_joint(range, f + "_j3", base, proximal, "0 0 0", "1 0 0");
+    u += revolute_joint(range, f + "_j2", proximal, f + "_distal", "0 0 0.04", "1 0 0");
   }
-  u += "<link name=\"thumb\">" + box("0.015 0.015 0.05", "0.025") + "</link>";
-  u += revolute("thumb_j1", "palm", "thumb", "0 -0.03 0.03", "1 0 0");
+  u += "<link name=\"thumb\">" + collision_box("0.015 0.015 0.05", "0 0 0.025") + "</link>";
+  u += revolute_joint(range, "thumb_j1", "palm", "thumb", "0 -0.03 0.03", "1 0 0");
   return u + "</robot>";
 }
 
@@ -293,31 +304,25 @@ TEST(Urdf, APalmBelowAWristIsWhereTheFingersBranch) {
 // Two fingers and a thumb that lies in the palm's plane at zero, across its front: its flexion then moves it
 // along the palm, never towards the fingers; turned about its own length it faces them.
 std::string flat_thumb_hand_urdf() {
-  const auto box = [](const char* size, const char* z) {
-    return std::string("<collision><origin xyz=\"0 0 ") + z + "\"/><geometry><box size=\"" + size +
-           "\"/></geometry></collision>";
-  };
-  const auto revolute = [](const std::string& name, const std::string& parent, const std::string& child,
-                           const std::string& origin, const std::string& axis) {
-    return "<joint name=\"" + name + "\" type=\"revolute\"><parent link=\"" + parent + "\"/><child link=\"" +
-           child + "\"/><origin " + origin + "/><axis xyz=\"" + axis +
-           "\"/><limit lower=\"-0.3\" upper=\"1.5\" effort=\"1\" velocity=\"1\"/></joint>";
-  };
-  std::string u =
-      "<robot name=\"flat_thumb\"><link name=\"palm\">" + box("0.08 0.02 0.09", "0.045") + "</link>";
+  const std::string range = R"(lower="-0.3" upper="1.5" effort="1")";
+  std::string u = "<robot name=\"flat_thumb\"><link name=\"palm\">" +
+                  collision_box("0.08 0.02 0.09", "0 0 0.045") + "</link>";
   for (const std::string x : {"-0.02", "0.02"}) {
     const std::string f = x[0] == '-' ? "f0" : "f1";
-    u += "<link name=\"" + f + "_proximal\">" + box("0.015 0.015 0.04", "0.02") + "</link><link name=\"" + f +
-         "_distal\">" + box("0.015 0.015 0.03", "0.015") + "</link>";
-    u += revolute(f + "_j3", "palm", f + "_proximal", "xyz=\"" + x + " 0 0.09\"", "1 0 0");
-    u += revolute(f + "_j2", f + "_proximal", f + "_distal", "xyz=\"0 0 0.04\"", "1 0 0");
+    u += "<link name=\"" + f + "_proximal\">" + collision_box("0.015 0.015 0.04", "0 0 0.02") +
+         "</link><link name=\"" + f + "_distal\">" + collision_box("0.015 0.015 0.03", "0 0 0.015") +
+         "</link>";
+    u += revolute_joint(range, f + "_j3", "palm", f + "_proximal", x + " 0 0.09", "1 0 0");
+    u += revolute_joint(range, f + "_j2", f + "_proximal", f + "_distal", "0 0 0.04", "1 0 0");
   }
   // The thumb's frame: z along it, tilted across the palm's front; it flexes about y, the palm's normal.
-  u += "<link name=\"thumb_base\"/><link name=\"thumb_proximal\">" + box("0.015 0.015 0.06", "0.03") +
-       "</link><link name=\"thumb_distal\">" + box("0.015 0.015 0.04", "0.02") + "</link>";
-  u += revolute("thumb_rotation", "palm", "thumb_base", "xyz=\"0.03 -0.02 0.04\" rpy=\"0 -0.8 0\"", "0 0 -1");
-  u += revolute("thumb_j2", "thumb_base", "thumb_proximal", "xyz=\"0 0 0\"", "0 1 0");
-  u += revolute("thumb_j1", "thumb_proximal", "thumb_distal", "xyz=\"0 0 0.06\"", "0 1 0");
+  u += "<link name=\"thumb_base\"/><link name=\"thumb_proximal\">" +
+       collision_box("0.015 0.015 0.06", "0 0 0.03") + "</link><link name=\"thumb_distal\">" +
+       collision_box("0.015 0.015 0.04", "0 0 0.02") + "</link>";
+  u += revolute_joint(range, "thumb_rotation", "palm", "thumb_base", "0.03 -0.02 0.04", "0 0 -1", "",
+                      "0 -0.8 0");
+  u += revolute_joint(range, "thumb_j2", "thumb_base", "thumb_proximal", "0 0 0", "0 1 0");
+  u += revolute_joint(range, "thumb_j1", "thumb_proximal", "thumb_distal", "0 0 0.06", "0 1 0");
   return u + "</robot>";
 }
 
@@ -361,33 +366,26 @@ TEST(Urdf, AThumbInThePalmsPlaneTurnsToFaceTheFingers) {
 // and an inner knuckle beside it, a leaf of its own (URDF has no closed loops). The left side's two
 // branches come first in the file.
 std::string linkage_jaw_urdf() {
-  const auto box = [](const char* size, const std::string& xyz) {
-    return "<collision><origin xyz=\"" + xyz + "\"/><geometry><box size=\"" + size +
-           "\"/></geometry></collision>";
-  };
-  const auto joint = [](const std::string& name, const std::string& parent, const std::string& child,
-                        const std::string& xyz, const char* axis, const std::string& mimic) {
-    return "<joint name=\"" + name + "\" type=\"revolute\"><parent link=\"" + parent + "\"/><child link=\"" +
-           child + "\"/><origin xyz=\"" + xyz + "\"/><axis xyz=\"" + axis +
-           "\"/><limit lower=\"-0.8\" upper=\"0.8\" effort=\"10\" velocity=\"1\"/>" +
-           (mimic.empty() ? "" : "<mimic joint=\"finger_joint\" multiplier=\"" + mimic + "\"/>") + "</joint>";
-  };
-  std::string u =
-      "<robot name=\"linkage_jaw\"><link name=\"base\">" + box("0.04 0.08 0.03", "0 0 0.015") + "</link>";
+  const std::string range = R"(lower="-0.8" upper="0.8" effort="10")";
+  std::string u = "<robot name=\"linkage_jaw\"><link name=\"base\">" +
+                  collision_box("0.04 0.08 0.03", "0 0 0.015") + "</link>";
   for (const std::string side : {"left", "right"}) {
     const bool left = side == "left";
     const std::string y = left ? "-0.03" : "0.03", inward = left ? "0.004" : "-0.004";
     const char* axis = left ? "-1 0 0" : "1 0 0";
-    u += "<link name=\"" + side + "_outer_knuckle\">" + box("0.01 0.01 0.05", "0 0 0.025") + "</link>";
-    u += "<link name=\"" + side + "_inner_finger\">" + box("0.02 0.006 0.04", "0 " + inward + " 0.02") +
+    u += "<link name=\"" + side + "_outer_knuckle\">" + collision_box("0.01 0.01 0.05", "0 0 0.025") +
          "</link>";
-    u += "<link name=\"" + side + "_inner_knuckle\">" + box("0.008 0.008 0.05", "0 0 0.025") + "</link>";
-    u += joint(left ? "finger_joint" : "right_outer_knuckle_joint", "base", side + "_outer_knuckle",
-               "0 " + y + " 0.05", axis, left ? "" : "1");
-    u += joint(side + "_inner_finger_joint", side + "_outer_knuckle", side + "_inner_finger", "0 0 0.05",
-               axis, "-1");
-    u +=
-        joint(side + "_inner_knuckle_joint", "base", side + "_inner_knuckle", "0 " + y + " 0.035", axis, "1");
+    u += "<link name=\"" + side + "_inner_finger\">" +
+         collision_box("0.02 0.006 0.04", "0 " + inward + " 0.02") + "</link>";
+    u += "<link name=\"" + side + "_inner_knuckle\">" + collision_box("0.008 0.008 0.05", "0 0 0.025") +
+         "</link>";
+    u += revolute_joint(range, left ? "finger_joint" : "right_outer_knuckle_joint", "base",
+                        side + "_outer_knuckle", "0 " + y + " 0.05", axis,
+                        left ? "" : mimic_of("finger_joint", "1"));
+    u += revolute_joint(range, side + "_inner_finger_joint", side + "_outer_knuckle", side + "_inner_finger",
+                        "0 0 0.05", axis, mimic_of("finger_joint", "-1"));
+    u += revolute_joint(range, side + "_inner_knuckle_joint", "base", side + "_inner_knuckle",
+                        "0 " + y + " 0.035", axis, mimic_of("finger_joint", "1"));
   }
   return u + "</robot>";
 }
@@ -422,27 +420,18 @@ TEST(Urdf, ALinkageJawClosesItsInnerFingersOnEachOther) {
 // Two opposed fingers of three links: the knuckle drives, the middle joint closes by breakaway, and the last
 // joint mimics the middle one (as the Schunk SVH's last knuckle does), not the drive.
 std::string mimic_tip_hand_urdf() {
-  const auto box = [](const char* size, const char* z) {
-    return std::string("<collision><origin xyz=\"0 0 ") + z + "\"/><geometry><box size=\"" + size +
-           "\"/></geometry></collision>";
-  };
-  const auto revolute = [](const std::string& name, const std::string& parent, const std::string& child,
-                           const std::string& xyz, const std::string& axis, const std::string& extra = "") {
-    return "<joint name=\"" + name + "\" type=\"revolute\"><parent link=\"" + parent + "\"/><child link=\"" +
-           child + "\"/><origin xyz=\"" + xyz + "\"/><axis xyz=\"" + axis +
-           "\"/><limit lower=\"0\" upper=\"1.5\" effort=\"1\" velocity=\"1\"/>" + extra + "</joint>";
-  };
-  std::string u =
-      "<robot name=\"mimic_tip\"><link name=\"palm\">" + box("0.08 0.03 0.02", "0.01") + "</link>";
+  const std::string range = R"(lower="0" upper="1.5" effort="1")";
+  std::string u = "<robot name=\"mimic_tip\"><link name=\"palm\">" +
+                  collision_box("0.08 0.03 0.02", "0 0 0.01") + "</link>";
   for (const std::string side : {"a", "b"}) {
     const std::string x = side == "a" ? "0.03" : "-0.03", axis = side == "a" ? "0 -1 0" : "0 1 0";
-    u += "<link name=\"" + side + "_proximal\">" + box("0.012 0.012 0.04", "0.02") + "</link>";
-    u += "<link name=\"" + side + "_middle\">" + box("0.012 0.012 0.03", "0.015") + "</link>";
-    u += "<link name=\"" + side + "_distal\">" + box("0.012 0.012 0.025", "0.0125") + "</link>";
-    u += revolute(side + "_j3", "palm", side + "_proximal", x + " 0 0.02", axis);
-    u += revolute(side + "_j2", side + "_proximal", side + "_middle", "0 0 0.04", axis);
-    u += revolute(side + "_j1", side + "_middle", side + "_distal", "0 0 0.03", axis,
-                  "<mimic joint=\"" + side + "_j2\" multiplier=\"1.2\"/>");
+    u += "<link name=\"" + side + "_proximal\">" + collision_box("0.012 0.012 0.04", "0 0 0.02") + "</link>";
+    u += "<link name=\"" + side + "_middle\">" + collision_box("0.012 0.012 0.03", "0 0 0.015") + "</link>";
+    u += "<link name=\"" + side + "_distal\">" + collision_box("0.012 0.012 0.025", "0 0 0.0125") + "</link>";
+    u += revolute_joint(range, side + "_j3", "palm", side + "_proximal", x + " 0 0.02", axis);
+    u += revolute_joint(range, side + "_j2", side + "_proximal", side + "_middle", "0 0 0.04", axis);
+    u += revolute_joint(range, side + "_j1", side + "_middle", side + "_distal", "0 0 0.03", axis,
+                        mimic_of(side + "_j2", "1.2"));
   }
   return u + "</robot>";
 }
