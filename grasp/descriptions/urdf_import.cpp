@@ -781,14 +781,15 @@ class HandInference {
       }
       if (drive < 0 || before.empty() || before.size() > 3) continue;
       std::vector<TipStop> others;
-      Vec3 middle = Vec3::Zero();
+      Vec3 middle = Vec3::Zero();  // of the other fingers' tips
+      int fingers = 0;
       for (std::size_t o = 0; o < chains_.size(); ++o)
-        if (chain_drives_[o] >= 0 && chain_drives_[o] != drive) middle += tips_at_zero[o];
-      for (std::size_t o = 0; o < chains_.size(); ++o)
-        if (chain_drives_[o] >= 0 && chain_drives_[o] != drive)
+        if (chain_drives_[o] >= 0 && chain_drives_[o] != drive) {
+          middle += tips_at_zero[o], ++fingers;
           for (const TipStop& p : tip_sweep(o, zero_, tips_at_zero[c])) others.push_back(p);
-      if (others.empty()) continue;
-      middle /= double(others.size() / 5);
+        }
+      if (fingers == 0) continue;
+      middle /= double(fingers);
       const auto nearest = [&](const std::vector<double>& values) {
         double least = std::numeric_limits<double>::infinity();
         for (const TipStop& p : tip_sweep(c, values, middle))

@@ -48,6 +48,7 @@ std::vector<SurfacePoint> surface_aims(const GraspTarget& target, int count, std
                   .norm();
   }
   std::discrete_distribution<std::size_t> pick(area.begin(), area.end());
+  const double thinnest = (target.extent.col(0) + target.extent.col(1)).minCoeff();
   std::vector<SurfacePoint> points;
   for (int i = 0, draws = 0; i < count && draws < count * kDrawsPerAim; ++draws) {
     const std::size_t t = pick(random);
@@ -58,7 +59,6 @@ std::vector<SurfacePoint> surface_aims(const GraspTarget& target, int count, std
         a + u * (mesh.vertices[mesh.triangles[t][1]] - a) + v * (mesh.vertices[mesh.triangles[t][2]] - a);
     if (!target.admits_contact(p)) continue;
     const Vec3& n = target.surface->normal(int(t));
-    const double thinnest = (target.extent.col(0) + target.extent.col(1)).minCoeff();
     const bool thin = bool(target.surface->first_hit(p - 1e-9 * thinnest * n, -n, 0.25 * thinnest));
     points.push_back({p, n, thin});
     ++i;
