@@ -12,9 +12,9 @@ leaves it facing back) is within the hand's opening: gripper3 cannot hold a 4 mm
 Hands: the shipped ones, the URDF fixture gripper, the URDF hands of ../shared/data when present, and with
 --dex-urdf DIR every hand of a checkout of github.com/dexsuite/dex-urdf (MIT, each hand with its own licence in
 its folder; --fetch clones it there), and with --airobot DIR the Robotiq 2F-140 of a checkout of
-github.com/Improbable-AI/airobot (MIT; a parallel jaw on a four-bar linkage of mimic joints). Objects: the bundled scans, thin and flat ones made here as surfaces of
-revolution (a screwdriver, a pen, a plate), a CAD-style mug whose handle is a second shell through its wall,
-and any mesh of --object-dir.
+github.com/Improbable-AI/airobot (MIT; a parallel jaw on a four-bar linkage of mimic joints). Objects: the
+bundled scans, thin and flat ones made here as surfaces of revolution (a screwdriver, a pen, a plate), a
+CAD-style mug whose handle is a second shell through its wall, and any mesh of --object-dir.
 
     bench/grasp_suite.py build/cli/graspkit --markdown suite.md
     bench/grasp_suite.py build/cli/graspkit --small --require 1.0   # CI: fails unless every fitting pair grasps
