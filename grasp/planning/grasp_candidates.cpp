@@ -4,15 +4,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace graspkit::grasp {
 namespace {
 
-constexpr int kSurfaceAims = 48;     // gripper3's, a few microseconds a candidate
-constexpr int kArticulatedAims = 4;  // an articulated hand's, a closing of every finger a candidate
-constexpr int kDrawsPerAim = 64;     // tries to draw a surface point inside a component's region
-constexpr int kExtraPhases = 3;      // the extra directions' turn combs, each shifted by a third of a step
+constexpr int kSurfaceAims = 48;      // gripper3's, a few microseconds a candidate
+constexpr int kArticulatedAims = 12;  // an articulated hand's, a closing of every finger a candidate
+constexpr int kAimPool = 96;          // surface points drawn, from which the aims are spread
+constexpr int kDrawsPerAim = 64;      // tries to draw a surface point inside a component's region
+constexpr int kExtraPhases = 3;       // the extra directions' turn combs, each shifted by a third of a step
 
 void set_frame_and_extent(GraspTarget& t, const geometry::MassProperties& mass,
                           const geometry::TriangleMesh& mesh) {
@@ -28,10 +30,12 @@ void set_frame_and_extent(GraspTarget& t, const geometry::MassProperties& mass,
   }
 }
 
-// Points of the surface, area-weighted and seeded, that admit a contact, with their triangles' normals: aims
-// besides the principal axes, so that thin parts off them, a handle, a rim, a plate's brim, get approach
-// lines through them. `thin`: the material behind the point ends within a quarter of the object's thinnest
-// width (a wall, a rim, a brim; not a bottle's shoulder).
+// Points of the surface that admit a contact, with their triangles' normals: aims besides the principal axes,
+// so that thin parts off them, a handle, a rim, a plate's brim, get approach lines through them. Drawn
+// area-weighted and seeded, kAimPool of them or one per aim, and then spread: each next the drawn point
+// farthest from those taken (a few aims drawn at random can all land on a plate's well and none on its brim).
+// `thin`: the material behind the point ends within a quarter of the object's thinnest width (a wall, a rim,
+// a brim; not a bottle's shoulder).
 struct SurfacePoint {
   Vec3 point, normal;
   bool thin = false;
@@ -48,20 +52,29 @@ std::vector<SurfacePoint> surface_aims(const GraspTarget& target, int count, std
                   .norm();
   }
   std::discrete_distribution<std::size_t> pick(area.begin(), area.end());
-  const double thinnest = (target.extent.col(0) + target.extent.col(1)).minCoeff();
-  std::vector<SurfacePoint> points;
-  for (int i = 0, draws = 0; i < count && draws < count * kDrawsPerAim; ++draws) {
+  const int pool_size = std::max(count, kAimPool);
+  std::vector<std::pair<Vec3, std::size_t>> pool;  // a point and its triangle
+  for (int draws = 0; int(pool.size()) < pool_size && draws < pool_size * kDrawsPerAim; ++draws) {
     const std::size_t t = pick(random);
     double u = unit(random), v = unit(random);
     if (u + v > 1) u = 1 - u, v = 1 - v;
     const Vec3& a = mesh.vertices[mesh.triangles[t][0]];
     const Vec3 p =
         a + u * (mesh.vertices[mesh.triangles[t][1]] - a) + v * (mesh.vertices[mesh.triangles[t][2]] - a);
-    if (!target.admits_contact(p)) continue;
+    if (target.admits_contact(p)) pool.push_back({p, t});
+  }
+  const double thinnest = (target.extent.col(0) + target.extent.col(1)).minCoeff();
+  std::vector<SurfacePoint> points;
+  std::vector<double> gap(pool.size(), std::numeric_limits<double>::infinity());  // to the nearest taken
+  for (std::size_t next = 0; !pool.empty() && int(points.size()) < count;) {
+    const auto& [p, t] = pool[next];
     const Vec3& n = target.surface->normal(int(t));
     const bool thin = bool(target.surface->first_hit(p - 1e-9 * thinnest * n, -n, 0.25 * thinnest));
     points.push_back({p, n, thin});
-    ++i;
+    for (std::size_t q = 0; q < pool.size(); ++q)
+      gap[q] = std::min(gap[q], (pool[q].first - p).squaredNorm());
+    next = std::size_t(std::max_element(gap.begin(), gap.end()) - gap.begin());
+    if (!(gap[next] > 0)) break;  // every point drawn is taken
   }
   return points;
 }
@@ -85,11 +98,12 @@ struct Direction {
   int axis;
   double shift = 0;  // of the turn comb, in steps
   bool leading = false;
-  bool axis_aligned = false;   // one of the six inertial directions
-  bool along_surface = false;  // each thin aim's own approach: see sampled_directions
+  bool axis_aligned = false;  // one of the six inertial directions
+  // Each thin aim's own approach, towards the centre of mass or square to that: see sampled_directions.
+  enum class Along { no, inwards, sideways } along_surface = Along::no;
 };
 
-// The six inertial axis directions, then (a hand on no arm) one along the surface, then those the caller adds
+// The six inertial axis directions, then (a hand on no arm) two along the surface, then those the caller adds
 // (an arm's easiest approaches). The extra directions come kExtraPhases times, their turn combs shifted by a
 // fraction of a step each: an arm reaches a narrow band of turns (a person's wrist), which a comb of a few
 // turns may straddle.
@@ -98,15 +112,17 @@ std::vector<Direction> sampled_directions(const Eigen::Matrix3d& axes, const std
   std::vector<Direction> directions;
   for (int k = 0; k < 3; ++k)
     for (double sign : {1.0, -1.0}) directions.push_back({sign * axes.col(k), k, 0, false, true});
-  // A hand on no arm also comes along the surface at each aim on thin material, towards the centre of mass,
-  // turns starting across the surface: across a plate's brim from its edge, down a bowl's wall from above its
-  // rim, which no inertial direction does where the aim lies off the axes. (On thick material such frames
-  // pinched a bottle's shoulder, far from its centre of mass: high epsilon, and the human hand's grasps of
-  // the bottles held 5 of 30 times in MuJoCo, against 20 without.) The direction's other origins repeat the
-  // first direction's frames, whose ties cost evaluations only.
+  // A hand on no arm also comes along the surface at each aim on thin material, turns starting across the
+  // surface: towards the centre of mass, across a plate's brim from its edge, down a bowl's wall from above
+  // its rim; and square to that, along a brim's chord, where fingers longer than the brim is wide find it
+  // under both pads. No inertial direction does either where the aim lies off the axes. (On thick material
+  // such frames pinched a bottle's shoulder, far from its centre of mass: high epsilon, and the human hand's
+  // grasps of the bottles held 5 of 30 times in MuJoCo, against 20 without.) These directions' other origins
+  // repeat the first direction's frames, whose ties cost evaluations only.
   if (extra_directions.empty() &&
       std::any_of(aims.begin(), aims.end(), [](const SurfacePoint& p) { return p.thin; }))
-    directions.push_back({axes.col(0), 0, 0, false, false, true});
+    for (const Direction::Along along : {Direction::Along::inwards, Direction::Along::sideways})
+      directions.push_back({axes.col(0), 0, 0, false, false, along});
   for (int shift = 0; shift < kExtraPhases; ++shift)
     for (const Vec3& d : extra_directions) {
       int along = 0;
@@ -117,12 +133,18 @@ std::vector<Direction> sampled_directions(const Eigen::Matrix3d& axes, const std
 }
 
 // The approach along the surface at `at`, towards `centre` (against the surface where the centre lies
-// straight behind it), and the reference its turns start from: across the surface.
-std::pair<Vec3, Vec3> along_surface(const SurfacePoint& at, const Vec3& centre, const Eigen::Matrix3d& axes) {
+// straight behind it) or, `sideways`, square to that in the surface's plane; and the reference its turns
+// start from: across the surface.
+std::pair<Vec3, Vec3> along_surface(const SurfacePoint& at, const Vec3& centre, const Eigen::Matrix3d& axes,
+                                    bool sideways) {
   const Vec3 inward = centre - at.point;
   const Vec3 along = inward - inward.dot(at.normal) * at.normal;
-  const Vec3 approach =
-      along.norm() > 1e-6 * inward.norm() && along.norm() > 0 ? Vec3(along.normalized()) : Vec3(-at.normal);
+  const bool towards = along.norm() > 1e-6 * inward.norm() && along.norm() > 0;
+  Vec3 approach = towards ? Vec3(along.normalized()) : Vec3(-at.normal);
+  if (sideways) {
+    const Vec3 square = at.normal.cross(towards ? approach : Vec3(axes.col(0)));
+    approach = square.norm() > 1e-6 ? square.normalized() : at.normal.cross(axes.col(1)).normalized();
+  }
   const Vec3 reference = at.normal.cross(approach).norm() > 1e-6
                              ? at.normal
                              : Vec3(axes.col(approach.cross(axes.col(0)).norm() > 0.5 ? 0 : 1));
@@ -200,7 +222,8 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
     if (direction.leading)
       leading_directions_.push_back(int(frames_.size()) / (origins_ > 0 ? origins_ * rotations_ : 1));
     std::vector<Vec3> origins{target.center_of_mass};  // the first frame at the centre of mass
-    for (int j = 0; j < 3 && !direction.along_surface; ++j) {
+    const bool surface_direction = direction.along_surface != Direction::Along::no;
+    for (int j = 0; j < 3 && !surface_direction; ++j) {
       // The palm of an articulated hand slides along the approach line: moving along it changes nothing.
       if (j == direction.axis && !gripper) continue;
       for (double f : fractions) {
@@ -210,8 +233,8 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
       }
     }
     const std::size_t on_axes =
-        direction.along_surface ? first_origins.size() - surface_points.size() : origins.size();
-    if (direction.along_surface)
+        surface_direction ? first_origins.size() - surface_points.size() : origins.size();
+    if (surface_direction)
       origins = first_origins;  // and their frames, but at thin aims
     else
       for (const SurfacePoint& aim : surface_points) origins.push_back(aim.point);
@@ -220,16 +243,17 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
     for (std::size_t o = 0; o < origins.size(); ++o) near_origins_.push_back(two_nearest(origins, o));
     for (std::size_t o = 0; o < origins.size(); ++o) {
       // Aligned: an inertial direction through a point of the axes (a surface aim, a handle, is not), or an
-      // approach along the surface, whose turns start across it. The along-surface direction's frames
+      // approach along the surface, whose turns start across it. The along-surface directions' frames
       // elsewhere are the first direction's.
-      const bool surface_frame = direction.along_surface && o >= on_axes && surface_points[o - on_axes].thin;
+      const bool surface_frame = surface_direction && o >= on_axes && surface_points[o - on_axes].thin;
       const bool aligned = (direction.axis_aligned && o < on_axes) || surface_frame;
       const auto [approach, turned_from] =
-          surface_frame ? along_surface(surface_points[o - on_axes], target.center_of_mass, axes)
+          surface_frame ? along_surface(surface_points[o - on_axes], target.center_of_mass, axes,
+                                        direction.along_surface == Direction::Along::sideways)
                         : std::make_pair(direction.approach, reference);
       for (int r = 0; r < rotations_; ++r)
         frames_.push_back(
-            direction.along_surface && !surface_frame
+            surface_direction && !surface_frame
                 ? frames_[o * std::size_t(rotations_) + std::size_t(r)]  // direction 0's
                 : GraspFrame{origins[o], approach, turned_from,
                              2 * M_PI * (r + direction.shift + (aligned ? 0 : phase)) / rotations_});

@@ -96,6 +96,11 @@ TriangleMesh thin_cup(int segments) {
   return revolve({{0.04, 0.0}, {0.04, 0.08}, {0.0385, 0.08}, {0.0385, 0.002}}, segments);
 }
 
+TriangleMesh dinner_plate(int segments) {
+  return revolve({{0.07, 0.0}, {0.085, 0.016}, {0.11, 0.016}, {0.11, 0.02}, {0.084, 0.02}, {0.068, 0.004}},
+                 segments);
+}
+
 std::string binary_stl(const TriangleMesh& mesh, const std::string& header_start) {
   std::string bytes(80, '\0');
   bytes.replace(0, std::min<std::size_t>(80, header_start.size()), header_start.substr(0, 80));

@@ -27,6 +27,9 @@ TriangleMesh glass(int segments, int rings);
 /// A cup with a thin wall: outer radius 40 mm, wall 1.5 mm, 80 mm tall, its floor 2 mm thick.
 TriangleMesh thin_cup(int segments);
 
+/// A 22 cm dinner plate 4 mm thick: a flat well 14 cm across, a slope, a flat brim 2.5 cm wide 2 cm up.
+TriangleMesh dinner_plate(int segments);
+
 /// The paper's bottle of 80 facets (Table I): 8 segments around, 5 rings, 0.26 m tall.
 TriangleMesh paper_bottle();
 

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 namespace graspkit {
@@ -53,37 +54,62 @@ TEST(GraspCandidates, NumberingFramesAndDeterminism) {
 
 TEST(GraspCandidates, AlongTheSurfaceAtAimsOnThinMaterial) {
   // A hand on no arm comes along the surface at each aim on thin material (a cup's 1.5 mm wall and 2 mm
-  // floor), towards the centre of mass, its turns starting across the surface; the direction's other frames
-  // repeat the first direction's. On a solid (a box) and on an arm there is no such direction.
+  // floor), towards the centre of mass and square to that, its turns starting across the surface; the
+  // directions' other frames repeat the first direction's. On a solid (a box) and on an arm there are no
+  // such directions.
   const geometry::SurfaceQueries cup(testing::thin_cup(48));
   const grasp::GraspTarget target = grasp::GraspTarget::of(cup);
   const grasp::HandModel hand = grasp::load_hand("gripper3");
   const CandidateSpace space(hand, target, 3, 8, {-0.5, 0.5});
-  ASSERT_EQ(space.directions(), 7);
+  ASSERT_EQ(space.directions(), 8);
   const int origins = space.frames() / (space.directions() * space.rotations());
-  int along = 0;
-  for (int o = 0; o < origins; ++o)
-    for (int r = 0; r < space.rotations(); ++r) {
-      const grasp::GraspFrame &f = space.frame(space.frame_index(6, o, r)),
-                              &first = space.frame(space.frame_index(0, o, r));
-      ASSERT_EQ(f.origin, first.origin);
-      if (f.approach == first.approach && f.reference == first.reference && f.turn == first.turn) continue;
-      ++along;
-      const geometry::ClosestPoint at = cup.closest(f.origin);
-      ASSERT_LE(at.distance, 1e-12) << "an aim on the surface";
-      const Vec3 normal = cup.normal(at.triangle), inward = target.center_of_mass - f.origin;
-      EXPECT_NEAR(f.approach.dot(normal), 0, 1e-12);
-      EXPECT_GT(f.approach.dot(inward), 0);
-      if (r == 0) {
-        EXPECT_NEAR(f.pose(f.origin).linear().col(0).dot(normal), 1, 1e-12)
-            << "turn 0 closes across the surface";
+  for (const bool sideways : {false, true}) {
+    int along = 0;
+    for (int o = 0; o < origins; ++o)
+      for (int r = 0; r < space.rotations(); ++r) {
+        const grasp::GraspFrame &f = space.frame(space.frame_index(sideways ? 7 : 6, o, r)),
+                                &first = space.frame(space.frame_index(0, o, r));
+        ASSERT_EQ(f.origin, first.origin);
+        if (f.approach == first.approach && f.reference == first.reference && f.turn == first.turn) continue;
+        ++along;
+        const geometry::ClosestPoint at = cup.closest(f.origin);
+        ASSERT_LE(at.distance, 1e-12) << "an aim on the surface";
+        const Vec3 normal = cup.normal(at.triangle), inward = target.center_of_mass - f.origin;
+        EXPECT_NEAR(f.approach.dot(normal), 0, 1e-12);
+        if (sideways)
+          EXPECT_NEAR(f.approach.dot(inward), 0, 1e-12 * inward.norm());
+        else
+          EXPECT_GT(f.approach.dot(inward), 0);
+        if (r == 0) {
+          EXPECT_NEAR(f.pose(f.origin).linear().col(0).dot(normal), 1, 1e-12)
+              << "turn 0 closes across the surface";
+        }
       }
-    }
-  EXPECT_GT(along, 0);
+    EXPECT_GT(along, 0) << (sideways ? "sideways" : "inwards");
+  }
   const geometry::SurfaceQueries box(testing::box(0.1, 0.06, 0.2));
   EXPECT_EQ(CandidateSpace(hand, grasp::GraspTarget::of(box), 3, 8, {-0.5, 0.5}).directions(), 6);
   const CandidateSpace on_arm(hand, target, 3, 8, {-0.5, 0.5}, {Vec3(0, 0, -1)});
   EXPECT_EQ(on_arm.directions(), 6 + 3) << "the inertial six and the arm's direction's three combs";
+}
+
+TEST(GraspCandidates, AimsSpreadOverTheSurface) {
+  // An articulated hand's few aims are spread, not drawn where the area is: on a dinner plate every quarter
+  // of what lies outside its well (the slope and the brim, ~60% of the area) gets an aim, for any seed.
+  const geometry::SurfaceQueries plate(testing::dinner_plate(48));
+  const grasp::GraspTarget target = grasp::GraspTarget::of(plate);
+  const grasp::HandModel hand = grasp::load_hand("barrett");
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const CandidateSpace space(hand, target, seed, 4, {-0.5, 0.5});
+    const int origins = space.frames() / (space.directions() * space.rotations());
+    std::set<int> quarters;
+    for (int o = 0; o < origins; ++o) {
+      const Vec3& p = space.frame(space.frame_index(0, o, 0)).origin;
+      if (plate.closest(p).distance <= 1e-12 && std::hypot(p.x(), p.y()) > 0.07)
+        quarters.insert(int(std::floor(2 * (std::atan2(p.y(), p.x()) / M_PI + 1))) % 4);
+    }
+    EXPECT_EQ(quarters.size(), 4u) << "seed " << seed;
+  }
 }
 
 TEST(GraspCandidates, NeighboursAreNearbyCandidates) {
