@@ -5,16 +5,18 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 
 namespace graspkit::grasp {
 namespace {
 
-constexpr int kSurfaceAims = 48;      // gripper3's, a few microseconds a candidate
-constexpr int kArticulatedAims = 12;  // an articulated hand's, a closing of every finger a candidate
-constexpr int kAimPool = 96;          // surface points drawn, from which the aims are spread
-constexpr int kDrawsPerAim = 64;      // tries to draw a surface point inside a component's region
-constexpr int kExtraPhases = 3;       // the extra directions' turn combs, each shifted by a third of a step
+constexpr int kSurfaceAims = 48;     // gripper3's, a few microseconds a candidate
+constexpr int kArticulatedAims = 4;  // an articulated hand's, a closing of every finger a candidate
+constexpr int kThinAims = 8;         // and its aims on thin material, spread over it
+constexpr int kThinPool = 96;        // surface points drawn for those
+constexpr int kDrawsPerAim = 64;     // tries to draw a surface point inside a component's region
+constexpr int kExtraPhases = 3;      // the extra directions' turn combs, each shifted by a third of a step
 
 void set_frame_and_extent(GraspTarget& t, const geometry::MassProperties& mass,
                           const geometry::TriangleMesh& mesh) {
@@ -31,16 +33,18 @@ void set_frame_and_extent(GraspTarget& t, const geometry::MassProperties& mass,
 }
 
 // Points of the surface that admit a contact, with their triangles' normals: aims besides the principal axes,
-// so that thin parts off them, a handle, a rim, a plate's brim, get approach lines through them. Drawn
-// area-weighted and seeded, kAimPool of them or one per aim, and then spread: each next the drawn point
-// farthest from those taken (a few aims drawn at random can all land on a plate's well and none on its brim).
-// `thin`: the material behind the point ends within a quarter of the object's thinnest width (a wall, a rim,
-// a brim; not a bottle's shoulder).
+// so that thin parts off them, a handle, a rim, a plate's brim, get approach lines through them. `count` of
+// them drawn area-weighted and seeded; then up to `thin_count` more on thin material, spread over it (a few
+// aims drawn where the area is can all land on a plate's well and none on its brim), from kThinPool draws of
+// their own seeded stream, so that an object without thin material keeps the same aims. `thin`: the
+// material behind the point ends within a quarter of the object's thinnest width (a wall, a rim, a brim; not
+// a bottle's shoulder).
 struct SurfacePoint {
   Vec3 point, normal;
   bool thin = false;
 };
-std::vector<SurfacePoint> surface_aims(const GraspTarget& target, int count, std::mt19937_64& random) {
+std::vector<SurfacePoint> surface_aims(const GraspTarget& target, int count, int thin_count,
+                                       std::mt19937_64& random, std::mt19937_64& spread) {
   if (count <= 0) return {};
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const geometry::TriangleMesh& mesh = target.surface->mesh();
@@ -52,29 +56,33 @@ std::vector<SurfacePoint> surface_aims(const GraspTarget& target, int count, std
                   .norm();
   }
   std::discrete_distribution<std::size_t> pick(area.begin(), area.end());
-  const int pool_size = std::max(count, kAimPool);
-  std::vector<std::pair<Vec3, std::size_t>> pool;  // a point and its triangle
-  for (int draws = 0; int(pool.size()) < pool_size && draws < pool_size * kDrawsPerAim; ++draws) {
-    const std::size_t t = pick(random);
-    double u = unit(random), v = unit(random);
+  const double thinnest = (target.extent.col(0) + target.extent.col(1)).minCoeff();
+  const auto draw = [&](std::mt19937_64& stream) -> std::optional<SurfacePoint> {
+    const std::size_t t = pick(stream);
+    double u = unit(stream), v = unit(stream);
     if (u + v > 1) u = 1 - u, v = 1 - v;
     const Vec3& a = mesh.vertices[mesh.triangles[t][0]];
     const Vec3 p =
         a + u * (mesh.vertices[mesh.triangles[t][1]] - a) + v * (mesh.vertices[mesh.triangles[t][2]] - a);
-    if (target.admits_contact(p)) pool.push_back({p, t});
-  }
-  const double thinnest = (target.extent.col(0) + target.extent.col(1)).minCoeff();
-  std::vector<SurfacePoint> points;
-  std::vector<double> gap(pool.size(), std::numeric_limits<double>::infinity());  // to the nearest taken
-  for (std::size_t next = 0; !pool.empty() && int(points.size()) < count;) {
-    const auto& [p, t] = pool[next];
+    if (!target.admits_contact(p)) return std::nullopt;
     const Vec3& n = target.surface->normal(int(t));
-    const bool thin = bool(target.surface->first_hit(p - 1e-9 * thinnest * n, -n, 0.25 * thinnest));
-    points.push_back({p, n, thin});
-    for (std::size_t q = 0; q < pool.size(); ++q)
-      gap[q] = std::min(gap[q], (pool[q].first - p).squaredNorm());
-    next = std::size_t(std::max_element(gap.begin(), gap.end()) - gap.begin());
-    if (!(gap[next] > 0)) break;  // every point drawn is taken
+    return SurfacePoint{p, n, bool(target.surface->first_hit(p - 1e-9 * thinnest * n, -n, 0.25 * thinnest))};
+  };
+  std::vector<SurfacePoint> points;
+  for (int draws = 0; int(points.size()) < count && draws < count * kDrawsPerAim; ++draws)
+    if (const auto point = draw(random)) points.push_back(*point);
+  std::vector<SurfacePoint> pool;  // thin points, for the spread ones
+  for (int draws = 0; thin_count > 0 && draws < kThinPool; ++draws)
+    if (const auto point = draw(spread); point && point->thin) pool.push_back(*point);
+  // Taken in the order drawn, each farther than a sixth of the object's largest width from every aim: spread
+  // evenly, where the farthest point first would put them all on the material's edges.
+  const double apart = (target.extent.col(0) + target.extent.col(1)).maxCoeff() / 6;
+  int added = 0;
+  for (const SurfacePoint& candidate : pool) {
+    if (added == thin_count) break;
+    if (std::all_of(points.begin(), points.end(),
+                    [&](const SurfacePoint& aim) { return (aim.point - candidate.point).norm() > apart; }))
+      points.push_back(candidate), ++added;
   }
   return points;
 }
@@ -209,11 +217,14 @@ CandidateSpace::CandidateSpace(const HandModel& hand, const GraspTarget& target,
   const double phase = unit(random);
   const Eigen::Matrix3d& axes = target.frame.axes;
   // A hand also aims at points of the surface (area-weighted, seeded): thin parts off the principal axes, a
-  // handle, a rim, a plate's brim, get lines through them. An articulated hand on an arm does not: the arm's
-  // own approaches lead its search, and aims there drew a person's hand-over (the mustard bottle between a
-  // UR5e and a person) into 24 tries without a pair where one try found it.
+  // handle, a rim, a plate's brim, get lines through them; an articulated hand, with few such aims, also at
+  // points spread over the thin material. An articulated hand on an arm does not: the arm's own approaches
+  // lead its search, and aims there drew a person's hand-over (the mustard bottle between a UR5e and a
+  // person) into 24 tries without a pair where one try found it.
   const int aims = gripper ? kSurfaceAims : extra_directions.empty() ? kArticulatedAims : 0;
-  const std::vector<SurfacePoint> surface_points = surface_aims(target, aims, random);
+  std::mt19937_64 spread(seed ^ 0x9E3779B97F4A7C15ull);
+  const std::vector<SurfacePoint> surface_points =
+      surface_aims(target, aims, gripper ? 0 : kThinAims, random, spread);
   const std::vector<Direction> directions = sampled_directions(axes, surface_points, extra_directions);
   std::vector<Vec3> first_origins;  // of the first direction, which the along-surface one shares
   for (std::size_t index = 0; index < directions.size(); ++index) {

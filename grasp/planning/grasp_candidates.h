@@ -1,8 +1,8 @@
 // The candidates of Algorithm 1: what is grasped (the object, or one component of its decomposition), and the
 // grasp frames — the first at the centre of mass, then displaced along each inertial axis, then through
-// seeded surface points spread over it (48 for gripper3, 12 for an articulated hand not on an arm),
-// approaching along each of the six axis directions (and, for a hand not on an arm, along the surface at the
-// points on thin material, towards the centre of mass and square to that),
+// seeded surface points (48 for gripper3; for an articulated hand not on an arm 4, and 8 spread over thin
+// material), approaching along each of the six axis directions (and, for a hand not on an arm, along the
+// surface at the points on thin material, towards the centre of mass and square to that),
 // turned about the approach — times the hand's postures and standoffs, numbered, each with its neighbours
 // for the planner's local search.
 #pragma once

@@ -93,23 +93,34 @@ TEST(GraspCandidates, AlongTheSurfaceAtAimsOnThinMaterial) {
   EXPECT_EQ(on_arm.directions(), 6 + 3) << "the inertial six and the arm's direction's three combs";
 }
 
-TEST(GraspCandidates, AimsSpreadOverTheSurface) {
-  // An articulated hand's few aims are spread, not drawn where the area is: on a dinner plate every quarter
-  // of what lies outside its well (the slope and the brim, ~60% of the area) gets an aim, for any seed.
+TEST(GraspCandidates, AimsSpreadOverThinMaterial) {
+  // An articulated hand's few aims drawn where the area is can all miss a dinner plate's brim (its well and
+  // slope hold 63% of the area: 4 miss it one time in six); the aims spread over the thin material do not,
+  // for any seed, and lie apart. On a solid (a box) there are none of them.
   const geometry::SurfaceQueries plate(testing::dinner_plate(48));
   const grasp::GraspTarget target = grasp::GraspTarget::of(plate);
   const grasp::HandModel hand = grasp::load_hand("barrett");
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    const CandidateSpace space(hand, target, seed, 4, {-0.5, 0.5});
+  const auto aims = [](const CandidateSpace& space, const geometry::SurfaceQueries& surface) {
+    std::vector<Vec3> out;
     const int origins = space.frames() / (space.directions() * space.rotations());
-    std::set<int> quarters;
-    for (int o = 0; o < origins; ++o) {
-      const Vec3& p = space.frame(space.frame_index(0, o, 0)).origin;
-      if (plate.closest(p).distance <= 1e-12 && std::hypot(p.x(), p.y()) > 0.07)
-        quarters.insert(int(std::floor(2 * (std::atan2(p.y(), p.x()) / M_PI + 1))) % 4);
-    }
-    EXPECT_EQ(quarters.size(), 4u) << "seed " << seed;
+    for (int o = 0; o < origins; ++o)
+      if (const Vec3& p = space.frame(space.frame_index(0, o, 0)).origin;
+          surface.closest(p).distance <= 1e-12)
+        out.push_back(p);
+    return out;
+  };
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const std::vector<Vec3> on_plate = aims(CandidateSpace(hand, target, seed, 4, {-0.5, 0.5}), plate);
+    EXPECT_GE(on_plate.size(), 4u + 4u) << "seed " << seed;
+    int on_brim = 0;
+    for (const Vec3& p : on_plate) on_brim += p.z() >= 0.016 - 1e-9 && std::hypot(p.x(), p.y()) >= 0.085;
+    EXPECT_GE(on_brim, 2) << "seed " << seed;
+    for (std::size_t a = 4; a < on_plate.size(); ++a)  // the spread ones, after the four drawn
+      for (std::size_t b = 0; b < a; ++b)
+        EXPECT_GT((on_plate[a] - on_plate[b]).norm(), 0.22 / 6) << "seed " << seed;
   }
+  const geometry::SurfaceQueries box(testing::box(0.1, 0.06, 0.2));
+  EXPECT_EQ(aims(CandidateSpace(hand, grasp::GraspTarget::of(box), 1, 4, {-0.5, 0.5}), box).size(), 4u);
 }
 
 TEST(GraspCandidates, NeighboursAreNearbyCandidates) {
