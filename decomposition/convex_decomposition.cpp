@@ -1,6 +1,7 @@
 #include "convex_decomposition.h"
 
 #include "../common/error.h"
+#include "../common/parallel_for.h"
 #include "../geometry/convex_hull_3d.h"
 #include "../geometry/detail/mesh_topology.h"
 #include "../geometry/mass_properties.h"
@@ -248,7 +249,7 @@ double within_triangle(const geometry::SurfaceQueries& reference, int t, const s
 // most (so a thin wall's two sides fall in different leaves, and a box's faces too), each leaf cut further
 // until its slab lies within the bound (or no plane parts it).
 std::vector<Piece> leaves(const Decomposer& decomposer, const TriangleMesh& solid,
-                          const std::vector<std::int32_t>& triangles) {
+                          const std::vector<std::int32_t>& triangles, ParallelFor& pool) {
   const double bound = decomposer.bound(), cell = kLeafSize * bound;
   std::map<std::array<long, 4>, std::vector<std::int32_t>> cells;
   for (std::int32_t t : triangles) {
@@ -261,20 +262,27 @@ std::vector<Piece> leaves(const Decomposer& decomposer, const TriangleMesh& soli
            long(std::floor(centroid.z() / cell)), 2 * axis + (normal[axis] > 0)}]
         .push_back(t);
   }
-  std::vector<Piece> open, done;
-  for (const auto& [key, in_cell] : cells)
-    for (Piece& p : decomposer.hulled(in_cell, kSearchTolerance * bound)) open.push_back(std::move(p));
-  while (!open.empty()) {
-    Piece piece = std::move(open.back());
-    open.pop_back();
-    std::vector<Piece> sides;
-    if (piece.deviation.upper > bound) sides = decomposer.cut(piece);
-    if (sides.empty()) {
-      done.push_back(std::move(piece));
-      continue;
+  // Each cell on its own (cells on the pool's threads), its pieces last in, first cut; the last cell's first.
+  std::vector<const std::vector<std::int32_t>*> in_cells;
+  for (const auto& [key, in_cell] : cells) in_cells.push_back(&in_cell);
+  std::vector<std::vector<Piece>> of_cell(in_cells.size());
+  pool.run(in_cells.size(), [&](std::size_t c, int) {
+    std::vector<Piece> open = decomposer.hulled(*in_cells[c], kSearchTolerance * bound);
+    while (!open.empty()) {
+      Piece piece = std::move(open.back());
+      open.pop_back();
+      std::vector<Piece> sides;
+      if (piece.deviation.upper > bound) sides = decomposer.cut(piece);
+      if (sides.empty()) {
+        of_cell[c].push_back(std::move(piece));
+        continue;
+      }
+      for (Piece& side : sides) open.push_back(std::move(side));
     }
-    for (Piece& side : sides) open.push_back(std::move(side));
-  }
+  });
+  std::vector<Piece> done;
+  for (auto in = of_cell.rbegin(); in != of_cell.rend(); ++in)
+    for (Piece& leaf : *in) done.push_back(std::move(leaf));
   return done;
 }
 
@@ -328,7 +336,8 @@ std::vector<std::vector<int>> leaf_neighbours(const Decomposer& decomposer,
 // 2. Parts grown from the leaves, one after the other: from a seed leaf, each leaf next to the part joins
 // it, the nearest to the seed first, when the part's hull stays within the bound with it. The next seed is
 // a leaf left over next to the part just grown, so the parts follow each other around a ring the way a
-// saw would cut it, each as large as the bound allows.
+// saw would cut it, each as large as the bound allows. (Trying the next few leaves at once on two threads,
+// those after the first that joined tried again, was no faster: most tries join.)
 std::vector<Piece> grow_parts(const Decomposer& decomposer, const std::vector<Piece>& leaves) {
   const double bound = decomposer.bound();
   const std::vector<std::vector<int>> next = leaf_neighbours(decomposer, leaves);
@@ -381,13 +390,12 @@ std::vector<Piece> grow_parts(const Decomposer& decomposer, const std::vector<Pi
   return parts;
 }
 
-// 3. Neighbouring parts (hulls within the bound of each other) merged, the least-straying merge first,
-// while the merged hull stays within `limit` and there are more than `max_parts`. Merges are measured
-// lazily: each is queued at a guess of its cost (the larger of its parts' deviations), measured when it
-// reaches the front only as far as the next merge's cost, and queued again at the distance that found when
-// it stopped there.
-void merge_parts(const Decomposer& decomposer, std::vector<Piece>& parts, double limit,
-                 std::size_t max_parts) {
+// 3. Neighbouring parts (hulls within the bound of each other) merged while there are more than
+// `max_parts`, the least-straying merge first: those that growing one after the other left apart within
+// the bound come first. Merges are measured lazily: each is queued at a guess of its cost (the larger of its
+// parts' deviations), measured when it reaches the front only as far as the next merge's cost, and queued
+// again at the distance that found when it stopped there.
+void merge_parts(const Decomposer& decomposer, std::vector<Piece>& parts, std::size_t max_parts) {
   const double bound = decomposer.bound();
   std::vector<std::optional<Piece>> pieces(parts.size());
   for (std::size_t i = 0; i < parts.size(); ++i) pieces[i] = std::move(parts[i]);
@@ -406,8 +414,7 @@ void merge_parts(const Decomposer& decomposer, std::vector<Piece>& parts, double
   };
   const auto propose = [&](int a, int b) {
     const Piece &pa = *pieces[std::size_t(a)], &pb = *pieces[std::size_t(b)];
-    if (near(pa.box, pb.box, bound))
-      push({std::max(pa.deviation.found, pb.deviation.found), std::min(a, b), std::max(a, b), std::nullopt});
+    if (near(pa.box, pb.box, bound)) push({0.0, std::min(a, b), std::max(a, b), std::nullopt});
   };
   for (std::size_t a = 0; a < pieces.size(); ++a)
     for (std::size_t b = a + 1; b < pieces.size(); ++b) propose(int(a), int(b));
@@ -418,13 +425,14 @@ void merge_parts(const Decomposer& decomposer, std::vector<Piece>& parts, double
     queue.pop_back();
     if (!pieces[std::size_t(m.a)] || !pieces[std::size_t(m.b)]) continue;  // one of them merged since
     if (!m.piece) {
-      const double next = queue.empty() ? limit : std::min(limit, queue.front().cost);
+      const double next = queue.empty() ? std::numeric_limits<double>::infinity() : queue.front().cost;
       Piece merged = decomposer.merged(*pieces[std::size_t(m.a)], *pieces[std::size_t(m.b)], next);
       if (merged.hull.empty()) continue;
-      if (merged.deviation.upper <= limit)
-        push({merged.deviation.found, m.a, m.b, std::move(merged)});
-      else if (merged.deviation.found > next && merged.deviation.found <= limit)  // stopped at `next`
-        push({merged.deviation.found, m.a, m.b, std::nullopt});
+      const double found = merged.deviation.found;
+      if (found > next)  // stopped there: a lower bound, measured again when it comes back to the front
+        push({found, m.a, m.b, std::nullopt});
+      else
+        push({found, m.a, m.b, std::move(merged)});
       continue;
     }
     pieces[std::size_t(m.a)].reset();
@@ -556,16 +564,18 @@ ConvexDecomposition convex_decomposition(const TriangleMesh& solid,
     else
       rest.insert(rest.end(), component.triangles.begin(), component.triangles.end());
   }
-  for (Piece& part : grow_parts(decomposer, leaves(decomposer, solid, rest)))
+  std::optional<ParallelFor> own_pool;
+  ParallelFor& pool = options.pool ? *options.pool : own_pool.emplace(options.threads);
+  for (Piece& part : grow_parts(decomposer, leaves(decomposer, solid, rest, pool)))
     parts.push_back(std::move(part));
-  const std::size_t max_parts = std::size_t(options.max_parts);
-  merge_parts(decomposer, parts, out.bound, max_parts);  // what growing one after the other left apart
-  if (parts.size() > max_parts)  // then the least-straying merges, whatever they stray
-    merge_parts(decomposer, parts, std::numeric_limits<double>::infinity(), max_parts);
-  for (Piece& part : parts) {
+  merge_parts(decomposer, parts, std::size_t(options.max_parts));
+  pool.run(parts.size(), [&](std::size_t k, int) {
     // Measured again, to 2% of the bound, from the bounds the search proved.
-    part.deviation = measure_deviation(part.hull, surface, 0.02 * out.bound, out.bound,
-                                       std::numeric_limits<double>::infinity(), {&part.face_bounds}, nullptr);
+    parts[k].deviation =
+        measure_deviation(parts[k].hull, surface, 0.02 * out.bound, out.bound,
+                          std::numeric_limits<double>::infinity(), {&parts[k].face_bounds}, nullptr);
+  });
+  for (Piece& part : parts) {
     out.max_concavity = std::max(out.max_concavity, part.deviation.upper);
     out.parts.push_back({std::move(part.hull), part.deviation.upper, std::move(part.triangles)});
   }

@@ -19,6 +19,10 @@
 #include <limits>
 #include <vector>
 
+namespace graspkit {
+class ParallelFor;
+}  // namespace graspkit
+
 namespace graspkit::geometry {
 class SurfaceQueries;
 }  // namespace graspkit::geometry
@@ -28,6 +32,10 @@ namespace graspkit::decomposition {
 struct ConvexDecompositionOptions {
   double max_concavity = 0;  // metres; 0: 1% of the bounding-box diagonal
   int max_parts = 64;
+  /// Threads, the caller's included (0: one per core), or a pool the caller keeps (then `threads` is
+  /// ignored). The parts are the same for any number.
+  int threads = 0;
+  ParallelFor* pool = nullptr;
 };
 
 struct ConvexPart {

@@ -3,6 +3,7 @@
 // sampling finds.
 #include <graspkit/common/error.h>
 #include <graspkit/decomposition/convex_decomposition.h>
+#include <graspkit/geometry/convex_hull_3d.h>
 #include <graspkit/geometry/mass_properties.h>
 #include <graspkit/geometry/mesh_repair.h>
 #include <graspkit/geometry/surface_queries.h>
@@ -14,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 namespace graspkit::testing {
@@ -157,6 +159,9 @@ TEST(ConvexDecomposition, TheScannedMugsPartsHoldItAndTheirConcavityIsAnUpperBou
   const ConvexDecomposition d = convex_decomposition(mug);
   EXPECT_NEAR(d.bound, 0.01 * geometry::bounding_box(mug).diagonal(), 1e-15);
   EXPECT_LE(d.parts.size(), 64u);
+  // Its solid bottom ring needs more than 64 parts within 1% (README); the merges down to 64, each measured
+  // in full before it is made, keep it within 3% (3.8% when a merge stopped at the next one's cost was made).
+  EXPECT_LE(d.max_concavity, 3 * d.bound);
   expect_valid(mug, d);
   EXPECT_LE(sampled_concavity(mug, d, 500), d.max_concavity * (1 + 1e-9));
 }
@@ -169,6 +174,63 @@ TEST(ConvexDecomposition, APartLimitStopsTheCutsAndSaysHowFarItGot) {
   EXPECT_LE(d.parts.size(), 2u);
   EXPECT_GT(d.max_concavity, d.bound);
   expect_valid(g, d);
+}
+
+TEST(ConvexDecomposition, OneMergeTooManyIsTheLeastStrayingOne) {
+  // With one part fewer allowed than the bound needs, the two parts merged are those whose hull strays
+  // least: no other pair of neighbours (boxes within the bound of each other), measured here in full, gives
+  // a hull closer to the surface (within the search's precision).
+  const TriangleMesh g = glass(32, 8);
+  const geometry::SurfaceQueries surface(g);
+  decomposition::ConvexDecompositionOptions options;
+  options.max_parts = 1000;
+  const ConvexDecomposition all = convex_decomposition(g, options);
+  ASSERT_GT(all.parts.size(), 2u);
+  const double precision = 0.01 * all.bound;
+  const auto deviation = [&](const TriangleMesh& hull) {
+    return decomposition::surface_deviation(hull, surface, precision).upper;
+  };
+  double least = std::numeric_limits<double>::infinity();
+  for (std::size_t a = 0; a < all.parts.size(); ++a)
+    for (std::size_t b = a + 1; b < all.parts.size(); ++b) {
+      const geometry::BoundingBox p = geometry::bounding_box(all.parts[a].hull),
+                                  q = geometry::bounding_box(all.parts[b].hull);
+      if (((p.min.array() - all.bound) > q.max.array()).any() ||
+          ((q.min.array() - all.bound) > p.max.array()).any())
+        continue;
+      std::vector<Vec3> points = all.parts[a].hull.vertices;
+      points.insert(points.end(), all.parts[b].hull.vertices.begin(), all.parts[b].hull.vertices.end());
+      least = std::min(least, deviation(geometry::convex_hull_3d(points)));
+    }
+  options.max_parts = int(all.parts.size()) - 1;
+  const ConvexDecomposition one_fewer = convex_decomposition(g, options);
+  ASSERT_EQ(one_fewer.parts.size(), all.parts.size() - 1);
+  int merged = 0;  // the part that is none of the parts before
+  for (const auto& part : one_fewer.parts)
+    if (std::none_of(all.parts.begin(), all.parts.end(),
+                     [&](const auto& before) { return before.hull.vertices == part.hull.vertices; })) {
+      ++merged;
+      EXPECT_LE(deviation(part.hull), 1.1 * least + 0.1 * all.bound + precision);
+    }
+  EXPECT_EQ(merged, 1);
+}
+
+TEST(ConvexDecomposition, TheSamePartsForAnyThreadCount) {
+  decomposition::ConvexDecompositionOptions options;
+  options.max_parts = 6;  // and merges above that
+  const TriangleMesh g = glass(32, 8);
+  options.threads = 1;
+  const ConvexDecomposition one = convex_decomposition(g, options);
+  for (int threads : {2, 3}) {
+    options.threads = threads;
+    const ConvexDecomposition more = convex_decomposition(g, options);
+    ASSERT_EQ(more.parts.size(), one.parts.size());
+    EXPECT_EQ(more.max_concavity, one.max_concavity);
+    for (std::size_t k = 0; k < one.parts.size(); ++k) {
+      EXPECT_EQ(more.parts[k].hull.vertices, one.parts[k].hull.vertices) << threads << " threads";
+      EXPECT_EQ(more.parts[k].triangles, one.parts[k].triangles);
+    }
+  }
 }
 
 TEST(ConvexDecomposition, SurfaceDeviationBoundsTheDistanceFromAbove) {
