@@ -38,7 +38,7 @@ void report_transfer(const HandoverJob& job, const std::vector<grasp::RobotModel
                      const grasp::PlannerOptions& planner, ParallelFor& threads, json& out) {
   const auto start = std::chrono::steady_clock::now();
   const physics::PhysicsOptions options = job.physics.options(planner);
-  const physics::ObjectBody object = physics_object(solid, job.physics.density);
+  const physics::ObjectBody object = physics_object(solid, job.physics.density, threads);
   std::vector<physics::PlacedHand> hands;
   for (int r = 0; r < 2; ++r)
     hands.push_back({&robots[r].hand, result.grasps[r].hand_pose, result.grasps[r].joints,

@@ -16,8 +16,11 @@ physics::PhysicsOptions PhysicsInput::options(const grasp::PlannerOptions& plann
   return o;
 }
 
-physics::ObjectBody physics_object(const geometry::TriangleMesh& solid, double density) {
-  return physics::object_body(solid, decomposition::convex_decomposition(solid), density);
+physics::ObjectBody physics_object(const geometry::TriangleMesh& solid, double density,
+                                   ParallelFor& threads) {
+  decomposition::ConvexDecompositionOptions options;
+  options.pool = &threads;
+  return physics::object_body(solid, decomposition::convex_decomposition(solid, options), density);
 }
 
 bool soft_contacts(const grasp::HandModel& hand, const grasp::PlannerOptions& planner) {

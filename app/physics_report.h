@@ -4,6 +4,7 @@
 
 #include "mesh_report.h"
 
+#include <graspkit/common/parallel_for.h>
 #include <graspkit/grasp/planning/grasp_planner.h>
 #include <graspkit/physics/grasp_physics.h>
 
@@ -20,8 +21,9 @@ struct PhysicsInput {
   physics::PhysicsOptions options(const grasp::PlannerOptions& planner) const;
 };
 
-/// The object as a free body: `solid`'s convex decomposition (SPEC §15 defaults) and exact mass properties.
-physics::ObjectBody physics_object(const geometry::TriangleMesh& solid, double density);
+/// The object as a free body: `solid`'s convex decomposition (SPEC §15 defaults, on `threads`) and exact mass
+/// properties.
+physics::ObjectBody physics_object(const geometry::TriangleMesh& solid, double density, ParallelFor& threads);
 
 /// Whether a hand's contacts are soft as `planner` asks (pads, all, none).
 bool soft_contacts(const grasp::HandModel& hand, const grasp::PlannerOptions& planner);

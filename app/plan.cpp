@@ -70,7 +70,7 @@ std::unique_ptr<physics::GraspPhysics> physics_of(const PlanJob& job, const gras
   const auto start = std::chrono::steady_clock::now();
   const grasp::PlannerOptions settings = job.search.planner(object, threads);
   auto test =
-      std::make_unique<physics::GraspPhysics>(hand, physics_object(object, job.physics.density),
+      std::make_unique<physics::GraspPhysics>(hand, physics_object(object, job.physics.density, threads),
                                               job.physics.options(settings), soft_contacts(hand, settings));
   setup_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return test;

@@ -23,7 +23,8 @@ TEST(PhysicsReport, OptionsBodyVerdictAndScenes) {
   EXPECT_EQ(options.mu, 0.6);
   EXPECT_EQ(options.torsion, 0.004);
   EXPECT_EQ(options.density, 800);
-  const physics::ObjectBody body = app::physics_object(box(0.1, 0.1, 0.2), 800);
+  ParallelFor threads(2);
+  const physics::ObjectBody body = app::physics_object(box(0.1, 0.1, 0.2), 800, threads);
   EXPECT_NEAR(body.mass, 800 * 0.002, 1e-12);
   EXPECT_EQ(body.parts.size(), 1u) << "a box is its own convex part";
   const app::json summary = app::physics_summary(body, options, 12.5);
