@@ -395,7 +395,8 @@ std::vector<Piece> grow_parts(const Decomposer& decomposer, const std::vector<Pi
 // the bound come first. Merges are measured lazily: each is queued at a guess of its cost (the larger of its
 // parts' deviations), measured when it reaches the front only as far as the next merge's cost, and queued
 // again at the distance that found when it stopped there.
-void merge_parts(const Decomposer& decomposer, std::vector<Piece>& parts, std::size_t max_parts) {
+void merge_parts(const Decomposer& decomposer, std::vector<Piece>& parts, std::size_t max_parts,
+                 ParallelFor& pool) {
   const double bound = decomposer.bound();
   std::vector<std::optional<Piece>> pieces(parts.size());
   for (std::size_t i = 0; i < parts.size(); ++i) pieces[i] = std::move(parts[i]);
@@ -419,20 +420,39 @@ void merge_parts(const Decomposer& decomposer, std::vector<Piece>& parts, std::s
   for (std::size_t a = 0; a < pieces.size(); ++a)
     for (std::size_t b = a + 1; b < pieces.size(); ++b) propose(int(a), int(b));
   std::size_t alive = pieces.size();
+  const auto alive_pair = [&](const Merge& m) {
+    return pieces[std::size_t(m.a)] && pieces[std::size_t(m.b)];
+  };
+  std::vector<Merge> batch;
   while (!queue.empty() && alive > max_parts) {
     std::pop_heap(queue.begin(), queue.end(), later);
     Merge m = std::move(queue.back());
     queue.pop_back();
-    if (!pieces[std::size_t(m.a)] || !pieces[std::size_t(m.b)]) continue;  // one of them merged since
+    if (!alive_pair(m)) continue;  // one of them merged since
     if (!m.piece) {
+      // It and the unmeasured joins after it, one a thread, each measured as far as the cost of the join
+      // after them; those found dearer come back with that lower bound. A join is made only once measured in
+      // full at the front, so the joins made are the same for any number of threads.
+      batch.assign(1, std::move(m));
+      while (int(batch.size()) < pool.threads() && !queue.empty() && !queue.front().piece) {
+        std::pop_heap(queue.begin(), queue.end(), later);
+        if (alive_pair(queue.back())) batch.push_back(std::move(queue.back()));
+        queue.pop_back();
+      }
       const double next = queue.empty() ? std::numeric_limits<double>::infinity() : queue.front().cost;
-      Piece merged = decomposer.merged(*pieces[std::size_t(m.a)], *pieces[std::size_t(m.b)], next);
-      if (merged.hull.empty()) continue;
-      const double found = merged.deviation.found;
-      if (found > next)  // stopped there: a lower bound, measured again when it comes back to the front
-        push({found, m.a, m.b, std::nullopt});
-      else
-        push({found, m.a, m.b, std::move(merged)});
+      std::vector<Piece> merged(batch.size());
+      pool.run(batch.size(), [&](std::size_t k, int) {
+        merged[k] =
+            decomposer.merged(*pieces[std::size_t(batch[k].a)], *pieces[std::size_t(batch[k].b)], next);
+      });
+      for (std::size_t k = 0; k < batch.size(); ++k) {
+        if (merged[k].hull.empty()) continue;
+        const double found = merged[k].deviation.found;
+        if (found > next)  // stopped there: a lower bound, measured again when it comes back to the front
+          push({found, batch[k].a, batch[k].b, std::nullopt});
+        else
+          push({found, batch[k].a, batch[k].b, std::move(merged[k])});
+      }
       continue;
     }
     pieces[std::size_t(m.a)].reset();
@@ -568,7 +588,7 @@ ConvexDecomposition convex_decomposition(const TriangleMesh& solid,
   ParallelFor& pool = options.pool ? *options.pool : own_pool.emplace(options.threads);
   for (Piece& part : grow_parts(decomposer, leaves(decomposer, solid, rest, pool)))
     parts.push_back(std::move(part));
-  merge_parts(decomposer, parts, std::size_t(options.max_parts));
+  merge_parts(decomposer, parts, std::size_t(options.max_parts), pool);
   pool.run(parts.size(), [&](std::size_t k, int) {
     // Measured again, to 2% of the bound, from the bounds the search proved.
     parts[k].deviation =
