@@ -337,7 +337,7 @@ std::vector<std::vector<int>> leaf_neighbours(const Decomposer& decomposer,
 // it, the nearest to the seed first, when the part's hull stays within the bound with it. The next seed is
 // a leaf left over next to the part just grown, so the parts follow each other around a ring the way a
 // saw would cut it, each as large as the bound allows. (Trying the next few leaves at once on two threads,
-// those after the first that joined tried again, was no faster: most tries join.)
+// those after the first that joined tried again, was no faster on the mug: 2.96 s against 2.81 s.)
 std::vector<Piece> grow_parts(const Decomposer& decomposer, const std::vector<Piece>& leaves) {
   const double bound = decomposer.bound();
   const std::vector<std::vector<int>> next = leaf_neighbours(decomposer, leaves);
@@ -392,9 +392,9 @@ std::vector<Piece> grow_parts(const Decomposer& decomposer, const std::vector<Pi
 
 // 3. Neighbouring parts (hulls within the bound of each other) merged while there are more than
 // `max_parts`, the least-straying merge first: those that growing one after the other left apart within
-// the bound come first. Merges are measured lazily: each is queued at a guess of its cost (the larger of its
-// parts' deviations), measured when it reaches the front only as far as the next merge's cost, and queued
-// again at the distance that found when it stopped there.
+// the bound come first. Merges are measured lazily: each is queued at a lower bound of its cost (0 at first),
+// measured when it reaches the front only as far as the next merge's cost, and queued again at the distance
+// that found when it stopped there.
 void merge_parts(const Decomposer& decomposer, std::vector<Piece>& parts, std::size_t max_parts,
                  ParallelFor& pool) {
   const double bound = decomposer.bound();
