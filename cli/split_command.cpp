@@ -120,6 +120,7 @@ struct DecomposeOptions {
   bool convex = false;
   double max_concavity = 0;
   int max_parts = 64;
+  int threads = 0;
   std::string directory;
   std::string format = "off";
   bool json = false;
@@ -162,6 +163,7 @@ void run_convex_decomposition(const DecomposeOptions& options, const geometry::T
   decomposition::ConvexDecompositionOptions settings;
   settings.max_concavity = options.max_concavity;
   settings.max_parts = options.max_parts;
+  settings.threads = options.threads;
   const auto start = std::chrono::steady_clock::now();
   const decomposition::ConvexDecomposition result = decomposition::convex_decomposition(mesh, settings);
   const double time_ms = milliseconds_since(start);
@@ -215,6 +217,11 @@ void add_decompose_command(CLI::App& app) {
       ->needs(convex);
   command->add_option("--max-parts", options->max_parts, "at most this many convex parts")
       ->check(CLI::Range(1, 100000))
+      ->capture_default_str()
+      ->needs(convex);
+  command
+      ->add_option("--threads", options->threads, "threads (0: one per core); the parts are the same for any")
+      ->check(CLI::Range(0, 256))
       ->capture_default_str()
       ->needs(convex);
   command->add_option("-o,--output", options->directory, "directory for the component files")->required();

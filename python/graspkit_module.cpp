@@ -329,7 +329,7 @@ void bind_planning(py::module_& m) {
 
   m.def(
       "decompose_convex",
-      [](const TriangleMesh& mesh, double max_concavity, int max_parts) {
+      [](const TriangleMesh& mesh, double max_concavity, int max_parts, int threads) {
         decomposition::ConvexDecomposition result;
         {
           py::gil_scoped_release release;
@@ -337,6 +337,7 @@ void bind_planning(py::module_& m) {
           decomposition::ConvexDecompositionOptions options;
           options.max_concavity = max_concavity;
           options.max_parts = max_parts;
+          options.threads = threads;
           result = decomposition::convex_decomposition(app::cleaned_solid(mesh, repaired), options);
         }
         py::list parts;
@@ -347,10 +348,11 @@ void bind_planning(py::module_& m) {
         out["concavity_bound"] = result.bound;
         return out;
       },
-      "mesh"_a, "max_concavity"_a = 0.0, "max_parts"_a = 64,
+      "mesh"_a, "max_concavity"_a = 0.0, "max_parts"_a = 64, "threads"_a = 0,
       "Convex parts holding the mesh's surface, as `graspkit decompose --convex`: {parts: [Mesh], "
-      "max_concavity, "
-      "concavity_bound} (metres; the bound 1% of the diagonal unless given).");
+      "max_concavity, concavity_bound} (metres; the bound 1% of the diagonal unless given; threads 0: one "
+      "per "
+      "core, the same parts for any).");
 }
 
 // The module's the hand-over.

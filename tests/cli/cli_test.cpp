@@ -164,6 +164,28 @@ TEST(Cli, DecomposeListsTheLeaves) {
   }
 }
 
+TEST(Cli, ConvexPartsAreTheSameForAnyThreadCount) {
+  const std::string dir = temp_dir("cli-convex");
+  io::write_mesh(dir + "/glass.off", glass(24, 6));
+  std::array<nlohmann::json, 2> answers;
+  std::array<std::string, 2> first_part;
+  for (int threads : {1, 2}) {
+    const std::string out = dir + "/t" + std::to_string(threads);
+    const CliRun r = run_cli("decompose " + dir + "/glass.off --convex --max-parts 6 --threads " +
+                             std::to_string(threads) + " -o " + out + " --json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    answers[threads - 1] = nlohmann::json::parse(r.out);
+    std::ifstream f(out + "/part0.off");
+    first_part[threads - 1] = std::string(std::istreambuf_iterator<char>(f), {});
+  }
+  EXPECT_LE(answers[0]["parts"].get<int>(), 6);
+  EXPECT_EQ(answers[0]["parts"], answers[1]["parts"]);
+  EXPECT_EQ(answers[0]["max_concavity"], answers[1]["max_concavity"]);
+  EXPECT_FALSE(first_part[0].empty());
+  EXPECT_EQ(first_part[0], first_part[1]);
+  for (const auto& file : answers[0]["files"]) EXPECT_TRUE(file["closed"].get<bool>());
+}
+
 TEST(Cli, QualityOfOneGraspAndOfABatch) {
   const std::string dir = temp_dir("cli-quality");
   const std::string flat =
