@@ -17,8 +17,12 @@ constexpr int kMaxSteps = 400;   // motions of conservative advancement before i
 constexpr double kOvershoot =
     0.25;  // of the object tolerance: how deep a sphere may go before eq. 7 takes over
 // A pad (HandModel::pads) touches wherever its proxies come within this of the surface once one touches: the
-// give of a rubber pad, and the proxies' own waviness.
+// give of a rubber pad under a grasp's force, and the proxies' own waviness. A parallel gripper's jaws, flat
+// pads meant to lie against a face, get twice that: a linkage's 6.5 cm pads a degree off parallel to the face
+// touch along their length (with 0.5 mm counted, only at one end each). A dexterous hand's rounded fingertips
+// keep the narrow band: with the wide one their grasps held in MuJoCo less often (suite: 5 fewer of 88).
 constexpr double kPadBand = 5e-4;
+constexpr double kJawPadBand = 1e-3;
 constexpr std::size_t kPadContacts = 4;
 constexpr double kJawTouch = 1e-6;  // a jaw this close to the surface when the other touches touches too  //
                                     // at most, per touching link: the corners of the area, as far as they go
@@ -400,16 +404,17 @@ double within_gap(const std::vector<SphereNode>& tree, const Pose& pose, const C
   return band;
 }
 
-// The contacts of a link lying against the object: the closest surface points of its proxies within kPadBand
+// The contacts of a link lying against the object: the closest surface points of its proxies within the band
 // of it, thinned to the few that span them most (farthest-point order from the first touch). Appended after
 // the first touch; the first touch itself becomes a pad contact when any other joins it.
 void add_pad_contacts(const HandModel& hand, const Pose& link_pose, int link, int finger,
                       const CollisionWorld& world, std::vector<FingerContact>& contacts) {
   const Link& l = hand.links[link];
+  const double band = hand.fingers[std::size_t(finger)].branches.size() == 2 ? kJawPadBand : kPadBand;
   std::vector<Vec3> centres;
-  within_gap(l.tree, link_pose, world, kPadBand, [&](const Vec3& centre, double) {
+  within_gap(l.tree, link_pose, world, band, [&](const Vec3& centre, double) {
     centres.push_back(centre);
-    return kPadBand;
+    return band;
   });
   std::vector<FingerContact> candidates;
   for (const Vec3& c : centres) candidates.push_back(contact_of(world, c, finger, link));

@@ -1,7 +1,8 @@
 // Finger contacts: each finger of an articulated hand closes until a link touches, and its contact is then on
 // the surface with the normal of a sphere's surface; a finger with nothing in reach closes to its limit;
-// sliding jaws centre on a box off their middle; the gripper3 placement puts its three fingertips on a
-// cylinder, P1 and P2 on one side and P3 across, and both tips of the pair on a flat face of a slab.
+// sliding jaws centre on a box off their middle; pads touch along a face a little off parallel; the gripper3
+// placement puts its three fingertips on a cylinder, P1 and P2 on one side and P3 across, and both tips of
+// the pair on a flat face of a slab.
 #include <graspkit/geometry/surface_queries.h>
 #include <graspkit/grasp/descriptions/hand_loading.h>
 #include <graspkit/grasp/hands/finger_contacts.h>
@@ -94,6 +95,39 @@ TEST(FingerContacts, SlidingJawsCentreOnABoxOffTheirMiddle) {
       least = std::min(least, box.closest(poses[l] * s.center).distance - s.radius);
     EXPECT_GE(least, -1e-12) << jaw;
     EXPECT_LE(least, 1e-12) << jaw;
+  }
+}
+
+// A plate 0.8° off parallel to the fixture's 6 cm pads (a linkage's pads are rarely exactly parallel to a
+// face): each jaw first touches at one end, the other end 0.8 mm off. A rubber pad gives that much under a
+// grasp's force, so each pad touches along its whole length (with 0.5 mm counted, each pad's contacts
+// covered only the end it touched first, at opposite ends: a brim pinched so by a Robotiq 2F-140 was not
+// force closure).
+TEST(FingerContacts, PadsTouchAlongAFaceALittleOffParallel) {
+  const grasp::HandModel hand = grasp::load_hand(testing::data_path("urdf/jaw_gripper.urdf"));
+  const grasp::Posture& posture = hand.postures.front();
+  geometry::TriangleMesh plate =
+      testing::translated(testing::box(0.01, 0.004, 0.08), Vec3(-0.005, -0.002, -0.04));
+  const Eigen::Matrix3d tilt = Eigen::AngleAxisd(0.8 * M_PI / 180, Vec3::UnitX()).toRotationMatrix();
+  for (Vec3& v : plate.vertices) v = tilt * v + Vec3(0, 0, 0.07);
+  const geometry::SurfaceQueries object(plate);
+  grasp::CollisionWorld world;
+  world.object = &object;
+  const std::vector<double> open = hand.open_configuration(posture);
+  const std::optional<Pose> centred = grasp::centre_jaws(hand, posture, 0, Pose::Identity(), open, world);
+  ASSERT_TRUE(centred.has_value());
+  std::vector<double> values = open;
+  const grasp::ClosingResult r = grasp::close_finger(hand, posture, 0, *centred, values, world);
+  ASSERT_EQ(r.outcome, grasp::FingerOutcome::touched);
+  for (const char* jaw : {"left_jaw", "right_jaw"}) {
+    double low = 1, high = -1;
+    for (const grasp::FingerContact& c : r.contacts)
+      if (c.link == hand.link_index(jaw)) {
+        EXPECT_TRUE(c.pad);
+        EXPECT_LE(object.closest(c.contact.position).distance, 1e-12);
+        low = std::min(low, c.contact.position.z()), high = std::max(high, c.contact.position.z());
+      }
+    EXPECT_GT(high - low, 0.045) << jaw << ": its contacts span the pad's length";
   }
 }
 
