@@ -12,7 +12,9 @@ leaves it facing back) is within the hand's opening: gripper3 cannot hold a 4 mm
 Hands: the shipped ones, the URDF fixture gripper, the URDF hands of ../shared/data when present, and with
 --dex-urdf DIR every hand of a checkout of github.com/dexsuite/dex-urdf (MIT, each hand with its own licence in
 its folder; --fetch clones it there), and with --airobot DIR the Robotiq 2F-140 of a checkout of
-github.com/Improbable-AI/airobot (MIT; a parallel jaw on a four-bar linkage of mimic joints). Objects: the
+github.com/Improbable-AI/airobot (MIT; a parallel jaw on a four-bar linkage of mimic joints), and with
+--robotiq85 DIR the Robotiq 2F-85 of a checkout of github.com/a-price/robotiq_arg85_description (BSD; its mimic
+joints' limits contradict their couplings, as public linkage URDFs often have them). Objects: the
 bundled scans, thin and flat ones made here as surfaces of revolution (a screwdriver, a pen, a plate), a
 CAD-style mug whose handle is a second shell through its wall, and any mesh of --object-dir.
 
@@ -37,6 +39,11 @@ DEX_URDF = "https://github.com/dexsuite/dex-urdf"
 DEX_URDF_COMMIT = "93505db"
 AIROBOT = "https://github.com/Improbable-AI/airobot"
 AIROBOT_COMMIT = "1baf187"
+ROBOTIQ85 = "https://github.com/a-price/robotiq_arg85_description"
+ROBOTIQ85_COMMIT = "a65190b"
+# The Robotiq 2F-85 of robotiq_arg85_description (BSD): a four-bar linkage whose mimic joints of multiplier -1
+# keep the limits of the other side, [0, 0.8757]; its meshes are package:// files of the checkout.
+ROBOTIQ85_URDF = os.path.join("robots", "robotiq_arg85_description.URDF")
 # The Robotiq 2F-140 of airobot's UR5e (MIT): a parallel jaw on a four-bar linkage of mimic joints.
 AIROBOT_ROBOTIQ = os.path.join("src", "airobot", "urdfs", "ur5e_2f140_pybullet.urdf") + "#robotiq_arg2f_coupling"
 
@@ -250,8 +257,12 @@ def default_objects(small, made_dir):
     return scans + list(made.values())
 
 
-def hand_span(graspkit, hand):
-    out = subprocess.run([graspkit, "hand", hand, "--json"], capture_output=True, text=True)
+def package_paths(args):
+    return [w for p in args.package_path for w in ("--package-path", p)]
+
+
+def hand_span(graspkit, hand, args):
+    out = subprocess.run([graspkit, "hand", hand, "--json"] + package_paths(args), capture_output=True, text=True)
     if out.returncode != 0:
         return None, out.stderr.strip().splitlines()[-1] if out.stderr.strip() else "failed"
     return json.loads(out.stdout), None
@@ -259,7 +270,7 @@ def hand_span(graspkit, hand):
 
 def plan(graspkit, hand, obj, args):
     command = [graspkit, "plan", obj, "--hand", hand, "--count", "1", "--seed", str(args.seed), "--threads",
-               str(args.threads), "--json"]
+               str(args.threads), "--json"] + package_paths(args)
     if args.physics:
         command += ["--physics", "report"]
     start = time.perf_counter()
@@ -319,7 +330,8 @@ def main(argv=None):
     parser.add_argument("--hands", nargs="*", help="hand specs (default: shipped, fixture and ../shared URDFs)")
     parser.add_argument("--dex-urdf", help="a checkout of dexsuite/dex-urdf: every hand in it joins the suite")
     parser.add_argument("--airobot", help="a checkout of Improbable-AI/airobot: its Robotiq 2F-140 joins the suite")
-    parser.add_argument("--fetch", action="store_true", help="clone dex-urdf and airobot into their folders first")
+    parser.add_argument("--robotiq85", help="a checkout of a-price/robotiq_arg85_description: its Robotiq 2F-85 joins")
+    parser.add_argument("--fetch", action="store_true", help="clone those checkouts into their folders first")
     parser.add_argument("--objects", nargs="*", help="meshes (default: bundled scans and made thin objects)")
     parser.add_argument("--object-dir", help="every .obj/.off/.stl/.ply of this folder joins the objects")
     parser.add_argument("--small", action="store_true", help="the CI size: three hands, three objects")
@@ -345,6 +357,14 @@ def main(argv=None):
                 subprocess.run(["git", "clone", "-q", AIROBOT, args.airobot], check=True)
                 subprocess.run(["git", "-C", args.airobot, "checkout", "-q", AIROBOT_COMMIT], check=True)
             hands.append(os.path.join(args.airobot, AIROBOT_ROBOTIQ))
+        args.package_path = []
+        if args.robotiq85:
+            if args.fetch and not os.path.isdir(args.robotiq85):
+                subprocess.run(["git", "clone", "-q", ROBOTIQ85, args.robotiq85], check=True)
+                subprocess.run(["git", "-C", args.robotiq85, "checkout", "-q", ROBOTIQ85_COMMIT], check=True)
+            if os.path.join(args.robotiq85, ROBOTIQ85_URDF) not in hands:
+                hands.append(os.path.join(args.robotiq85, ROBOTIQ85_URDF))
+            args.package_path.append(args.robotiq85)  # package://robotiq_arg85_description/meshes/... there
         objects = args.objects or default_objects(args.small, made_dir)
         if args.object_dir:
             objects += [os.path.join(args.object_dir, f) for f in sorted(os.listdir(args.object_dir))
@@ -352,7 +372,7 @@ def main(argv=None):
         measured = {o: measure_object(o, args.graspkit) for o in objects}
         rows, failed = {}, False
         for hand in hands:
-            description, error = hand_span(args.graspkit, hand)
+            description, error = hand_span(args.graspkit, hand, args)
             span = description["span"] if description else None
             for obj in objects:
                 row = {"error": error} if error else plan(args.graspkit, hand, obj, args)

@@ -464,6 +464,28 @@ void resolve_mimics(ImportedTree& t, const std::string& file) {
   }
   if (const int k = t.tree.mimic_cycle(); k >= 0)
     throw Error(file + ": the mimic joints of " + t.tree.joints[k].name + " form a cycle");
+  // A mimic joint's own limits that its coupling cannot reach (the master's range carries it over [a, b],
+  // which meets its limits in a point or not at all: a URDF's limits copied from the other side without the
+  // sign of the multiplier) would hold the drive still; such a joint takes [a, b], with a warning. Limits
+  // that cut into [a, b] are the joint's stops and stay. Masters first: one that follows another is
+  // reconciled before the joints that follow it.
+  std::vector<char> done(t.tree.joints.size(), 0);
+  for (std::size_t pass = 0; pass < t.tree.joints.size(); ++pass)
+    for (std::size_t k = 0; k < t.tree.joints.size(); ++k) {
+      Joint& j = t.tree.joints[k];
+      if (done[k] || j.mimic < 0 || (t.tree.joints[j.mimic].mimic >= 0 && !done[j.mimic])) continue;
+      done[k] = 1;
+      const Joint& master = t.tree.joints[j.mimic];
+      const double a = std::min(j.multiplier * master.lower, j.multiplier * master.upper) + j.offset,
+                   b = std::max(j.multiplier * master.lower, j.multiplier * master.upper) + j.offset;
+      if (!(b > a) || std::min(b, j.upper) - std::max(a, j.lower) >= 0.01 * (b - a)) continue;
+      std::ostringstream note;
+      note << file << ": joint " << j.name << " mimics " << master.name << " over [" << a << ", " << b
+           << "], outside its own limits [" << j.lower << ", " << j.upper << "]: it takes [" << a << ", " << b
+           << "]";
+      t.warnings.push_back(note.str());
+      j.lower = a, j.upper = b;
+    }
 }
 
 ImportedTree import_tree(const urdf::ModelInterface& model, const std::string& root, GeometryReader& reader,

@@ -1,6 +1,6 @@
 // Hands and robots from URDF, and soft contacts (SPEC §14): a fixture gripper read as its URDF, parallel jaws
-// holding a box in force closure only with their pads' soft contacts, sidecars, bad files, and the shipped DH
-// arms against their URDFs at random joint values.
+// holding a box in force closure only with their pads' soft contacts, mimic limits a coupling cannot reach,
+// sidecars, bad files, and the shipped DH arms against their URDFs at random joint values.
 #include <graspkit/common/error.h>
 #include <graspkit/geometry/mass_properties.h>
 #include <graspkit/geometry/surface_queries.h>
@@ -212,6 +212,44 @@ TEST(Urdf, AMissingVisualMeshIsDrawnAsTheCollisionGeometry) {
   EXPECT_THROW(
       grasp::load_hand(write(testing::temp_dir("urdf-missing-collision"), "gripper.urdf", no_collision)),
       Error);
+}
+
+// The fixture gripper with its mimic jaw's limits copied from the other jaw with the sign flipped, as public
+// URDFs of linkage grippers have them (a Robotiq 2F-85's: its mimics of multiplier -1 keep [0, 0.8757]): the
+// coupling carries the jaw over [0, 0.05], which meets [-0.05, 0] in a point only, so the drive could not
+// move. The jaw takes [0, 0.05], with a warning naming the file and the joint, and the gripper holds the box
+// again.
+TEST(Urdf, AMimicJointsLimitsItsCouplingCannotReachAreItsCouplings) {
+  std::ifstream in(kGripper);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string urdf = text.str();
+  const std::string limits = R"(<limit lower="0" upper="0.05" effort="20" velocity="0.1"/>
+    <mimic joint="left_slide"/>)";
+  ASSERT_NE(urdf.find(limits), std::string::npos);
+  std::string flipped = limits;
+  flipped.replace(flipped.find(R"(lower="0" upper="0.05")"), 22, R"(lower="-0.05" upper="0")");
+  urdf.replace(urdf.find(limits), limits.size(), flipped);
+  const std::string path = write(testing::temp_dir("urdf-mimic-limits"), "gripper.urdf", urdf);
+  const grasp::HandModel hand = grasp::load_hand(path);
+  const grasp::Joint& jaw = hand.joints[hand.joint_index("right_slide")];
+  EXPECT_EQ(jaw.lower, 0.0);
+  EXPECT_EQ(jaw.upper, 0.05);
+  ASSERT_EQ(hand.warnings.size(), 1u);
+  EXPECT_EQ(hand.warnings[0].rfind(path, 0), 0u) << hand.warnings[0];
+  EXPECT_NE(hand.warnings[0].find("right_slide"), std::string::npos) << hand.warnings[0];
+  const geometry::SurfaceQueries box(
+      testing::translated(testing::box(0.04, 0.05, 0.12), Vec3(-0.02, -0.025, 0)));
+  EXPECT_FALSE(plan_box(hand, box, {}).result.grasps.empty());
+  // Limits that cut into the coupling's range are the joint's stops, kept without a word.
+  std::string stopped = text.str();
+  std::string narrower = limits;
+  narrower.replace(narrower.find(R"(upper="0.05")"), 12, R"(upper="0.03")");
+  stopped.replace(stopped.find(limits), limits.size(), narrower);
+  const grasp::HandModel stopping =
+      grasp::load_hand(write(testing::temp_dir("urdf-mimic-stop"), "gripper.urdf", stopped));
+  EXPECT_EQ(stopping.joints[stopping.joint_index("right_slide")].upper, 0.03);
+  EXPECT_TRUE(stopping.warnings.empty());
 }
 
 // Pieces of the hand URDFs the tests write: a link's collision box of `size` centred at `xyz`; a revolute
