@@ -331,6 +331,7 @@ def main(argv=None):
     parser.add_argument("--dex-urdf", help="a checkout of dexsuite/dex-urdf: every hand in it joins the suite")
     parser.add_argument("--airobot", help="a checkout of Improbable-AI/airobot: its Robotiq 2F-140 joins the suite")
     parser.add_argument("--robotiq85", help="a checkout of a-price/robotiq_arg85_description: its Robotiq 2F-85 joins")
+    parser.add_argument("--package-path", action="append", default=[], help="where package:// files are (repeatable)")
     parser.add_argument("--fetch", action="store_true", help="clone those checkouts into their folders first")
     parser.add_argument("--objects", nargs="*", help="meshes (default: bundled scans and made thin objects)")
     parser.add_argument("--object-dir", help="every .obj/.off/.stl/.ply of this folder joins the objects")
@@ -357,7 +358,6 @@ def main(argv=None):
                 subprocess.run(["git", "clone", "-q", AIROBOT, args.airobot], check=True)
                 subprocess.run(["git", "-C", args.airobot, "checkout", "-q", AIROBOT_COMMIT], check=True)
             hands.append(os.path.join(args.airobot, AIROBOT_ROBOTIQ))
-        args.package_path = []
         if args.robotiq85:
             if args.fetch and not os.path.isdir(args.robotiq85):
                 subprocess.run(["git", "clone", "-q", ROBOTIQ85, args.robotiq85], check=True)
