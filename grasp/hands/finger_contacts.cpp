@@ -18,9 +18,10 @@ constexpr double kOvershoot =
     0.25;  // of the object tolerance: how deep a sphere may go before eq. 7 takes over
 // A pad (HandModel::pads) touches wherever its proxies come within this of the surface once one touches: the
 // give of a rubber pad under a grasp's force, and the proxies' own waviness. A parallel gripper's jaws, flat
-// pads meant to lie against a face, get twice that: a linkage's 6.5 cm pads a degree off parallel to the face
-// touch along their length (with 0.5 mm counted, only at one end each). A dexterous hand's rounded fingertips
-// keep the narrow band: with the wide one their grasps held in MuJoCo less often (suite: 5 fewer of 88).
+// pads meant to lie against a face, get twice that: pads a little off parallel to the face (a Robotiq
+// 2F-140's along a plate's brim) touch along their length (with 0.5 mm counted, only at one end each). A
+// dexterous hand's rounded fingertips keep the narrow band: with the wide one their grasps held in MuJoCo
+// less often (suite: 5 fewer of 88).
 constexpr double kPadBand = 5e-4;
 constexpr double kJawPadBand = 1e-3;
 constexpr std::size_t kPadContacts = 4;
