@@ -351,8 +351,7 @@ void bind_planning(py::module_& m) {
       "mesh"_a, "max_concavity"_a = 0.0, "max_parts"_a = 64, "threads"_a = 0,
       "Convex parts holding the mesh's surface, as `graspkit decompose --convex`: {parts: [Mesh], "
       "max_concavity, concavity_bound} (metres; the bound 1% of the diagonal unless given; threads 0: one "
-      "per "
-      "core, the same parts for any).");
+      "per core, the same parts for any).");
 }
 
 // The module's the hand-over.

@@ -411,7 +411,7 @@ double within_gap(const std::vector<SphereNode>& tree, const Pose& pose, const C
 void add_pad_contacts(const HandModel& hand, const Pose& link_pose, int link, int finger,
                       const CollisionWorld& world, std::vector<FingerContact>& contacts) {
   const Link& l = hand.links[link];
-  const double band = hand.fingers[std::size_t(finger)].branches.size() == 2 ? kJawPadBand : kPadBand;
+  const double band = hand.fingers[std::size_t(finger)].parallel_jaws() ? kJawPadBand : kPadBand;
   std::vector<Vec3> centres;
   within_gap(l.tree, link_pose, world, band, [&](const Vec3& centre, double) {
     centres.push_back(centre);
@@ -651,7 +651,7 @@ std::optional<Pose> centre_turning_jaws(const HandModel& hand, const Posture& po
 std::optional<Pose> centre_jaws(const HandModel& hand, const Posture& posture, int finger_index,
                                 const Pose& palm, const std::vector<double>& values,
                                 const CollisionWorld& world) {
-  if (hand.fingers[finger_index].branches.size() != 2) return palm;
+  if (!hand.fingers[finger_index].parallel_jaws()) return palm;
   Pose centred = palm;
   switch (centre_sliding_jaws(hand, posture, finger_index, palm, values, world, centred)) {
     case Centring::centred:

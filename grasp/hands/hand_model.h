@@ -22,6 +22,8 @@ struct Finger {
   double tip_closed = 0;   // where a breakaway tip joint closes to
   bool active = true;      // contributes contacts (the human ring and little fingers do not)
   bool breakaway = false;  // once an inner link is stopped the tip link keeps closing (Barrett)
+  /// Two jaws on one drive: a parallel gripper, which centres itself on the object and lies flat against it.
+  bool parallel_jaws() const { return branches.size() == 2; }
 };
 
 /// Fixed joint values and coupling ratios of one try (a Barrett spread, a human τ), and where it approaches
